@@ -1,0 +1,25 @@
+# The screwdem library: core, DEM, geometry, io and analysis in one target.
+# Sources are listed by folder; OpenVDB headers stay inside geometry/*.cpp.
+file(GLOB SCREWDEM_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dem/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+
+# the default scene is compiled in, so `screwdem run` works from any folder
+set(SCREWDEM_DEFAULT_SCENE_FILE ${PROJECT_SOURCE_DIR}/data/scenes/default.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SCREWDEM_DEFAULT_SCENE_FILE})
+file(READ ${SCREWDEM_DEFAULT_SCENE_FILE} SCREWDEM_DEFAULT_SCENE)
+configure_file(io/builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp @ONLY)
+
+add_library(screwdem STATIC ${SCREWDEM_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp)
+add_library(screwdem::screwdem ALIAS screwdem)
+target_include_directories(screwdem PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/screwdem>)
+target_link_libraries(screwdem
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE $<BUILD_INTERFACE:screwdem_flags> OpenVDB::openvdb TBB::tbb assimp::assimp
+          screwdem_hdf5 tomlplusplus::tomlplusplus Threads::Threads)
+set_target_properties(screwdem PROPERTIES POSITION_INDEPENDENT_CODE ON)

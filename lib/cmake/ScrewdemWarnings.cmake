@@ -1,0 +1,12 @@
+# Compile flags shared by every screwdem target: warnings, sanitizers, speed.
+add_library(screwdem_flags INTERFACE)
+target_compile_options(screwdem_flags INTERFACE -Wall -Wextra -Wpedantic
+  -Wshadow -Wnon-virtual-dtor -Wconversion-null
+  $<$<BOOL:${SCREWDEM_WERROR}>:-Werror>
+  $<$<CONFIG:Release>:-O3>
+  $<$<BOOL:${SCREWDEM_NATIVE}>:-march=native>)
+if(SCREWDEM_SANITIZE)
+  target_compile_options(screwdem_flags INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(screwdem_flags INTERFACE -fsanitize=address,undefined)
+endif()

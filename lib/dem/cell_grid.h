@@ -1,0 +1,54 @@
+// A uniform grid of cubic cells over the domain, for O(N) neighbour search.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/aabb.h"
+#include "core/vec3.h"
+
+namespace screwdem {
+
+/// Cells of edge `cell_size` (m) covering `domain`; a particle belongs to the
+/// cell holding its centre. After bin(), particles [start[c], start[c+1]) of
+/// `order` are those of cell c, in increasing index.
+class CellGrid {
+ public:
+  CellGrid() = default;
+  /// `cell_size` must be at least the largest interaction distance
+  /// (2 R_max + cohesion range + skin) so neighbours are in adjacent cells.
+  CellGrid(const Aabb& domain, double cell_size);
+
+  /// Linear index of the cell holding `p`, clamped to the grid.
+  std::uint32_t cell_of(const Vec3& p) const;
+  /// Sort `positions` into cells: fills order (particle indices by cell) and start.
+  void bin(const std::vector<Vec3>& positions);
+
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  const std::vector<std::uint32_t>& start() const { return start_; }
+  const std::vector<std::uint32_t>& cell_of_particle() const { return cell_; }
+  const Int3& dims() const { return dims_; }
+  std::size_t cell_count() const { return start_.empty() ? 0 : start_.size() - 1; }
+  double cell_size() const { return cell_size_; }
+  /// Offsets of the 13 neighbour cells that come after a cell in linear
+  /// order (the half stencil); the caller skips those outside the grid.
+  const std::vector<Int3>& forward_stencil() const { return forward_; }
+  Int3 coords(std::uint32_t cell) const;
+  std::uint32_t linear(const Int3& c) const {
+    return static_cast<std::uint32_t>(c.x() + dims_.x() * (c.y() + dims_.y() * c.z()));
+  }
+  bool inside(const Int3& c) const {
+    return (c.array() >= 0).all() && (c.array() < dims_.array()).all();
+  }
+
+ private:
+  Vec3 origin_ = Vec3::Zero();
+  double cell_size_ = 1;
+  Vec3 inv_width_ = Vec3::Ones();  // cells per metre along each axis
+  Int3 dims_ = Int3::Ones();
+  std::vector<Int3> forward_;
+  std::vector<std::uint32_t> cell_, order_, start_;
+};
+
+}  // namespace screwdem

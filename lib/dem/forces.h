@@ -1,0 +1,27 @@
+// The forces stage: every contact law the scene names, composed once when
+// the scene loads (a kernel per combination of effects, no per-contact flag).
+#pragma once
+
+#include <vector>
+
+#include "dem/scene.h"
+#include "dem/state.h"
+
+namespace screwdem {
+
+/// Per-thread force and torque buffers, so that threads never write the
+/// same particle; reduced in thread order, so results are bitwise the same
+/// for a given thread count.
+struct ForceWorkspace {
+  std::vector<std::vector<Vec3>> force, torque;  ///< [thread][particle], thread 0 unused
+  std::vector<std::vector<Vec3>> body_force, body_torque;  ///< [thread][body]
+};
+
+/// Computes State::particles.force/torque (contacts only) and
+/// State::body_force/body_torque from the pair and wall lists.
+using ForceKernel = void (*)(const Scene&, State&, ForceWorkspace&, int threads);
+
+/// The kernel for the scene's effects, picked once when the scene loads.
+ForceKernel select_force_kernel(const Effects& effects);
+
+}  // namespace screwdem

@@ -1,0 +1,20 @@
+// Velocity Verlet (kick-drift-kick) for translation and rotation of spheres.
+#pragma once
+
+#include "core/vec3.h"
+#include "dem/particles.h"
+
+namespace screwdem {
+
+/// First half of a step: v += dt/2 (F/m + g), w += dt/2 T/I, then
+/// x += dt v. `gravity` in m/s^2 (a scene without gravity uses the
+/// instantiation without it). Updates State-level bookkeeping through the
+/// return value: the largest squared displacement since the last neighbour
+/// rebuild, m^2.
+double kick_drift(Particles& p, double dt, const Vec3& gravity, bool with_gravity, int threads);
+
+/// Second half of a step: v += dt/2 (F/m + g), w += dt/2 T/I. Returns false
+/// if any velocity became non-finite (the caller names the particle).
+bool kick(Particles& p, double dt, const Vec3& gravity, bool with_gravity, int threads);
+
+}  // namespace screwdem

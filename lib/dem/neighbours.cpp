@@ -1,0 +1,213 @@
+#include "dem/neighbours.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace screwdem {
+namespace {
+
+// sort (key, value) pairs by key
+void sort_carry(std::vector<std::uint64_t>& keys, std::vector<Vec3>& values) {
+  std::vector<std::size_t> idx(keys.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  std::vector<std::uint64_t> k(keys.size());
+  std::vector<Vec3> v(keys.size());
+  for (std::size_t n = 0; n < idx.size(); ++n) {
+    k[n] = keys[idx[n]];
+    v[n] = values[idx[n]];
+  }
+  keys.swap(k);
+  values.swap(v);
+}
+
+Vec3 find_carry(const std::vector<std::uint64_t>& keys, const std::vector<Vec3>& values,
+                std::uint64_t key) {
+  const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+  if (it == keys.end() || *it != key) return Vec3::Zero();
+  return values[static_cast<std::size_t>(it - keys.begin())];
+}
+
+// split [0, n) into `parts` contiguous chunks; chunk t is [lo, hi)
+std::pair<std::size_t, std::size_t> chunk(std::size_t n, int parts, int t) {
+  const std::size_t lo = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(parts);
+  const std::size_t hi = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(parts);
+  return {lo, hi};
+}
+
+// concatenate per-thread CSR pieces (each covering a contiguous chunk of i) in order
+template <class T>
+void concatenate(const std::vector<std::vector<std::uint32_t>>& counts,
+                 const std::vector<std::vector<T>>& items, std::vector<std::uint32_t>& offset,
+                 std::vector<T>& out, std::size_t n) {
+  offset.assign(n + 1, 0);
+  std::size_t i = 0;
+  for (const auto& c : counts)
+    for (std::uint32_t k : c) {
+      offset[i + 1] = offset[i] + k;
+      ++i;
+    }
+  out.clear();
+  out.reserve(offset[n]);
+  for (const auto& v : items) out.insert(out.end(), v.begin(), v.end());
+}
+
+}  // namespace
+
+void detach_contacts(const Scene& scene, State& state) {
+  if (state.detached) return;
+  const bool friction = scene.effects.tangential_friction;
+  const auto& id = state.particles.id;
+  HistoryCarry& carry = state.carry;
+  carry.clear();
+  if (friction) {
+    const std::size_t n = state.particles.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {
+        const Vec3& h = state.pairs.history[k];
+        if (h.isZero(0.0)) continue;
+        carry.pair_keys.push_back(pair_key(id[i], id[state.pairs.partner[k]]));
+        carry.pair_values.push_back(h);
+      }
+      for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k) {
+        const Vec3& h = state.walls.history[k];
+        if (h.isZero(0.0)) continue;
+        carry.wall_keys.push_back(wall_key(id[i], state.walls.part[k]));
+        carry.wall_values.push_back(h);
+      }
+    }
+    sort_carry(carry.pair_keys, carry.pair_values);
+    sort_carry(carry.wall_keys, carry.wall_values);
+  }
+  state.pairs = PairList{};
+  state.walls = WallList{};
+  state.detached = true;
+  state.rebuild_needed = true;
+}
+
+bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads) {
+  const double half_skin = 0.5 * scene.skin;
+  if (!state.rebuild_needed && state.max_displacement2 <= half_skin * half_skin) return false;
+  detach_contacts(scene, state);
+  Particles& p = state.particles;
+  const std::size_t n = p.size();
+
+  // sort particles by cell so that neighbours are near in memory
+  grid.bin(p.position);
+  {
+    std::vector<std::size_t> order(grid.order().begin(), grid.order().end());
+    p.permute(order);
+  }
+  std::vector<std::uint32_t> cell(n);
+  for (std::size_t k = 0; k < n; ++k) cell[k] = grid.cell_of_particle()[grid.order()[k]];
+  p.position_at_rebuild = p.position;
+  state.max_displacement2 = 0;
+
+  const double margin = list_margin(scene);
+  const auto& start = grid.start();
+  const auto& stencil = grid.forward_stencil();
+  const std::size_t n_parts = scene.wall_parts.size();
+  const int nt = std::max(1, threads);
+  std::vector<std::vector<std::uint32_t>> pair_counts(nt), pair_items(nt), wall_counts(nt),
+      wall_items(nt);
+
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const auto [lo, hi] = chunk(n, nt, t);
+    auto& pc = pair_counts[t];
+    auto& pi = pair_items[t];
+    auto& wc = wall_counts[t];
+    auto& wi = wall_items[t];
+    pc.reserve(hi - lo);
+    wc.reserve(hi - lo);
+    for (std::size_t i = lo; i < hi; ++i) {
+      const Vec3 xi = p.position[i];
+      const double ri = p.radius[i];
+      std::uint32_t found = 0;
+      // own cell: partners after i; forward cells: all of them
+      auto scan = [&](std::uint32_t from, std::uint32_t to) {
+        for (std::uint32_t j = from; j < to; ++j) {
+          const double reach = ri + p.radius[j] + margin;
+          if ((p.position[j] - xi).squaredNorm() < reach * reach) {
+            pi.push_back(j);
+            ++found;
+          }
+        }
+      };
+      const std::uint32_t c = cell[i];
+      scan(static_cast<std::uint32_t>(i) + 1, start[c + 1]);
+      const Int3 cc = grid.coords(c);
+      for (const Int3& d : stencil) {
+        const Int3 nc = cc + d;
+        if (!grid.inside(nc)) continue;
+        const std::uint32_t l = grid.linear(nc);
+        scan(start[l], start[l + 1]);
+      }
+      pc.push_back(found);
+
+      // wall parts within reach
+      std::uint32_t walls = 0;
+      const double reach = ri + margin;
+      for (std::size_t g = 0; g < n_parts; ++g) {
+        const WallPart& wp = scene.wall_parts[g];
+        if (!wp.reach.near(xi, reach)) continue;
+        if (!wp.reach.rotating) {
+          SurfaceSample s;
+          const Shape& shape = *scene.bodies[wp.body].parts[wp.part];
+          if (!shape.sample(xi, reach, s) || s.distance >= reach) continue;
+        }
+        wi.push_back(static_cast<std::uint32_t>(g));
+        ++walls;
+      }
+      wc.push_back(walls);
+    }
+  }
+  concatenate(pair_counts, pair_items, state.pairs.offset, state.pairs.partner, n);
+  concatenate(wall_counts, wall_items, state.walls.offset, state.walls.part, n);
+
+  // put carried histories back
+  if (scene.effects.tangential_friction) {
+    const auto& id = p.id;
+    const HistoryCarry& carry = state.carry;
+    state.pairs.history.assign(state.pairs.partner.size(), Vec3::Zero());
+    state.walls.history.assign(state.walls.part.size(), Vec3::Zero());
+    if (!carry.empty()) {
+#pragma omp parallel for num_threads(nt) schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k)
+          state.pairs.history[k] = find_carry(carry.pair_keys, carry.pair_values,
+                                              pair_key(id[i], id[state.pairs.partner[k]]));
+        for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k)
+          state.walls.history[k] =
+              find_carry(carry.wall_keys, carry.wall_values, wall_key(id[i], state.walls.part[k]));
+      }
+    }
+  }
+  state.carry.clear();
+  state.detached = false;
+  state.rebuild_needed = false;
+  ++state.rebuilds;
+  return true;
+}
+
+PairList brute_force_pairs(const Scene& scene, const State& state) {
+  const Particles& p = state.particles;
+  const std::size_t n = p.size();
+  const double margin = list_margin(scene);
+  PairList list;
+  list.offset.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double reach = p.radius[i] + p.radius[j] + margin;
+      if ((p.position[j] - p.position[i]).squaredNorm() < reach * reach)
+        list.partner.push_back(static_cast<std::uint32_t>(j));
+    }
+    list.offset[i + 1] = static_cast<std::uint32_t>(list.partner.size());
+  }
+  return list;
+}
+
+}  // namespace screwdem

@@ -1,0 +1,125 @@
+#include "dem/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "dem/time_step.h"
+
+namespace screwdem {
+namespace {
+
+PairCoefficients coefficients(const Scene& s, const Material& ma, const Material& mb,
+                              const ContactParameters& cp, double weight, double diameter) {
+  PairCoefficients c;
+  c.e_star = effective_modulus(ma, mb);
+  c.mindlin = mindlin_factor(ma, mb);
+  c.sliding = cp.sliding_friction;
+  c.rolling = cp.rolling_friction;
+  c.damping_n = cp.normal_damping;
+  c.damping_t = cp.tangential_damping;
+  if (s.effects.cohesion) {
+    c.cohesion_force = cp.cohesion * weight;
+    c.cohesion_range = cp.cohesion_range * diameter;
+  }
+  return c;
+}
+
+}  // namespace
+
+void finalize_scene(Scene& s) {
+  if (s.materials.empty()) throw Error("scene: no materials");
+  if (s.particle_types.empty()) throw Error("scene: no particle types");
+  const std::size_t nm = s.materials.size();
+  if (s.contact_parameters.size() != nm * nm)
+    s.contact_parameters.assign(nm * nm, ContactParameters{});
+
+  // particle types: mass and inertia of a solid sphere
+  s.max_radius = 0;
+  s.rayleigh_time = std::numeric_limits<double>::infinity();
+  for (ParticleType& t : s.particle_types) {
+    if (t.material < 0 || static_cast<std::size_t>(t.material) >= nm)
+      throw Error("particle type '" + t.name + "': unknown material");
+    if (!(t.radius > 0)) throw Error("particle type '" + t.name + "': radius must be > 0");
+    const Material& m = s.materials[t.material];
+    t.mass = m.density * 4.0 / 3.0 * M_PI * t.radius * t.radius * t.radius;
+    t.inertia = 0.4 * t.mass * t.radius * t.radius;
+    s.max_radius = std::max(s.max_radius, t.radius);
+    s.rayleigh_time = std::min(s.rayleigh_time, rayleigh_time(m, t.radius));
+  }
+
+  // the time step, refused above the stable limit unless forced
+  s.dt = s.time_step.value > 0 ? s.time_step.value : s.time_step.rayleigh_fraction * s.rayleigh_time;
+  const double limit = kMaxRayleighFraction * s.rayleigh_time;
+  if (!(s.dt > 0) || !std::isfinite(s.dt)) throw Error("time_step: the step must be > 0");
+  if (s.dt > limit && !s.time_step.force) {
+    std::ostringstream m;
+    m << "time_step: dt = " << s.dt << " s is above the stable limit " << limit << " s ("
+      << kMaxRayleighFraction << " x the Rayleigh time " << s.rayleigh_time
+      << " s of the smallest particle); lower time_step.value or rayleigh_fraction, or set "
+         "time_step.force = true to run anyway";
+    throw Error(m.str());
+  }
+
+  // coefficient tables: particle pairs, then particle type x body
+  const double g = s.gravity.norm() > 0 ? s.gravity.norm() : 9.81;  // |g| defines the cohesion unit
+  const std::size_t nt = s.particle_types.size(), nb = s.bodies.size();
+  s.particle_pairs.assign(nt * nt, PairCoefficients{});
+  s.wall_pairs.assign(nt * nb, PairCoefficients{});
+  s.max_cohesion_range = 0;
+  for (std::size_t a = 0; a < nt; ++a) {
+    const ParticleType& ta = s.particle_types[a];
+    for (std::size_t b = 0; b < nt; ++b) {
+      const ParticleType& tb = s.particle_types[b];
+      const PairCoefficients c = coefficients(
+          s, s.materials[ta.material], s.materials[tb.material], s.parameters(ta.material, tb.material),
+          g * std::min(ta.mass, tb.mass), 2.0 * std::min(ta.radius, tb.radius));
+      s.particle_pairs[a * nt + b] = c;
+      s.max_cohesion_range = std::max(s.max_cohesion_range, c.cohesion_range);
+    }
+    for (std::size_t b = 0; b < nb; ++b) {
+      const Body& body = s.bodies[b];
+      if (body.material < 0 || static_cast<std::size_t>(body.material) >= nm)
+        throw Error("wall '" + body.name + "': unknown material");
+      const PairCoefficients c =
+          coefficients(s, s.materials[ta.material], s.materials[body.material],
+                       s.parameters(ta.material, body.material), g * ta.mass, 2.0 * ta.radius);
+      s.wall_pairs[a * nb + b] = c;
+      s.max_cohesion_range = std::max(s.max_cohesion_range, c.cohesion_range);
+    }
+  }
+
+  // every part of every body, numbered scene-wide
+  s.wall_parts.clear();
+  for (std::size_t b = 0; b < nb; ++b)
+    for (std::size_t k = 0; k < s.bodies[b].parts.size(); ++k)
+      s.wall_parts.push_back(
+          {static_cast<int>(b), static_cast<int>(k), PartReach::of(s.bodies[b], *s.bodies[b].parts[k])});
+
+  // default domain: the finite walls and fill regions, with room to spare
+  if (s.domain.empty()) {
+    Aabb d;
+    for (const WallPart& wp : s.wall_parts) {
+      const Aabb b = s.bodies[wp.body].parts[wp.part]->bounds();
+      for (int k = 0; k < 3; ++k) {
+        if (std::isfinite(b.lo[k])) d.lo[k] = std::min(d.lo[k], b.lo[k]);
+        if (std::isfinite(b.hi[k])) d.hi[k] = std::max(d.hi[k], b.hi[k]);
+      }
+    }
+    for (const FillSpec& f : s.fills) d.include(f.region);
+    if (d.empty() || !d.lo.allFinite() || !d.hi.allFinite())
+      throw Error("domain: cannot be derived from the walls and fills; give [domain] min and max");
+    s.domain = d.grown(4.0 * s.max_radius);
+  }
+  for (const FillSpec& f : s.fills) {
+    if (f.type < 0 || static_cast<std::size_t>(f.type) >= nt)
+      throw Error("fill '" + f.name + "': unknown particle type");
+    if (f.region.empty()) throw Error("fill '" + f.name + "': empty region");
+    if (f.method == FillSpec::Method::pour && !(f.rate > 0))
+      throw Error("fill '" + f.name + "': a pour needs rate > 0 (particles/s)");
+  }
+  if (!(s.skin > 0)) throw Error("neighbours.skin must be > 0");
+}
+
+}  // namespace screwdem

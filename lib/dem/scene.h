@@ -1,0 +1,142 @@
+// The immutable description of a run, built once from a scene file and
+// passed as const& (MuJoCo's mjModel). What changes lives in State.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/aabb.h"
+#include "core/vec3.h"
+#include "dem/contact_law.h"
+#include "dem/effects.h"
+#include "dem/material.h"
+#include "geometry/body.h"
+
+namespace screwdem {
+
+/// A kind of particle: one size and one material.
+struct ParticleType {
+  std::string name;
+  int material = 0;    ///< index into Scene::materials
+  double radius = 0;   ///< m
+  double mass = 0;     ///< kg, derived: density * 4/3 pi R^3
+  double inertia = 0;  ///< kg m^2, derived: 2/5 m R^2
+};
+
+/// Particles to create: all at once at random non-overlapping places
+/// (random), or a stream through a region at a rate (pour).
+struct FillSpec {
+  enum class Method { random, pour };
+  std::string name;
+  int type = 0;               ///< index into Scene::particle_types
+  Method method = Method::random;
+  Aabb region;                ///< where centres are placed, m
+  std::uint64_t count = 0;    ///< particles to create
+  double rate = 0;            ///< pour: particles per second
+  double interval = 0.01;     ///< pour: s between batches
+  Vec3 velocity = Vec3::Zero();  ///< initial velocity, m/s
+  double start_time = 0;      ///< s
+};
+
+/// A region whose particles are removed and recorded as discharged.
+struct Outlet {
+  std::string name;
+  Aabb region;  ///< m
+};
+
+/// When the bed counts as settled after filling.
+struct SettleSpec {
+  double min_time = 0.05;               ///< s after the last particle is inserted
+  double max_time = 1.0;                ///< s; settling stops here even if not settled
+  double kinetic_energy_per_particle = 1e-9;  ///< J, mean (translation + rotation)
+};
+
+/// How the step is chosen: a fraction of the Rayleigh time, or a value.
+struct TimeStepSpec {
+  double rayleigh_fraction = 0.2;  ///< dt = this * Rayleigh time (open in the study)
+  double value = 0;                ///< s; when > 0 it overrides rayleigh_fraction
+  bool force = false;              ///< run even above the stable limit
+};
+
+/// How results are written.
+struct OutputSpec {
+  double snapshot_interval = 0.05;  ///< s between particle snapshots (0: none)
+  double series_interval = 1e-3;    ///< s between scalar time-series samples
+};
+
+/// One wall part, numbered scene-wide (derived from bodies when the scene loads).
+struct WallPart {
+  int body = 0;      ///< index into Scene::bodies
+  int part = 0;      ///< index into Body::parts
+  PartReach reach;   ///< cheap test for particles that could touch it
+};
+
+/// Everything about one run that does not change while it runs.
+struct Scene {
+  // identity and reproducibility
+  std::string name = "scene";
+  std::string source_file;    ///< where it was read from ("<built-in>" for the default)
+  std::string source_text;    ///< the scene file as given
+  std::string resolved_text;  ///< the scene with every default filled in (TOML)
+  std::uint64_t seed = 1;
+  int threads = 0;  ///< 0 = all cores
+
+  // world
+  Aabb domain;  ///< particles leaving it are removed and counted as lost, m
+  Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s^2
+  Effects effects;
+
+  // materials, particle types and contact coefficients
+  std::vector<Material> materials;
+  std::vector<ParticleType> particle_types;
+  /// user coefficients per material pair: index a * n_materials + b (symmetric)
+  std::vector<ContactParameters> contact_parameters;
+  /// coefficients per particle-type pair: index a * n_types + b
+  std::vector<PairCoefficients> particle_pairs;
+  /// coefficients per (particle type, body): index type * n_bodies + body
+  std::vector<PairCoefficients> wall_pairs;
+
+  // walls, sources and sinks
+  std::vector<Body> bodies;
+  std::vector<WallPart> wall_parts;  ///< derived: every part of every body
+  std::vector<FillSpec> fills;
+  std::vector<Outlet> outlets;
+
+  // time stepping
+  TimeStepSpec time_step;
+  double dt = 0;             ///< s, the step used (derived)
+  double rayleigh_time = 0;  ///< s, of the smallest, softest particle type (derived)
+  double skin = 4e-4;        ///< m, Verlet skin (open: 0.1 d_p for the study's particles)
+  double max_cohesion_range = 0;  ///< m, largest cohesion gap of any pair (derived)
+  double max_radius = 0;     ///< m (derived)
+
+  // phases: fill, settle, then run with bodies moving
+  SettleSpec settle;
+  bool settle_enabled = true;
+  double run_duration = 0;  ///< s of the run phase
+
+  OutputSpec output;
+
+  const ContactParameters& parameters(int material_a, int material_b) const {
+    return contact_parameters[static_cast<std::size_t>(material_a) * materials.size() +
+                              static_cast<std::size_t>(material_b)];
+  }
+  const PairCoefficients& pair(int type_a, int type_b) const {
+    return particle_pairs[static_cast<std::size_t>(type_a) * particle_types.size() +
+                          static_cast<std::size_t>(type_b)];
+  }
+  const PairCoefficients& wall_pair(int type, int body) const {
+    return wall_pairs[static_cast<std::size_t>(type) * bodies.size() +
+                      static_cast<std::size_t>(body)];
+  }
+};
+
+/// Fill in every derived value of a scene whose user values are set: type
+/// masses, coefficient tables, wall parts, the time step (refused above the
+/// stable limit unless forced) and a default domain. Throws Error on
+/// inconsistent input, naming what is wrong.
+void finalize_scene(Scene& scene);
+
+}  // namespace screwdem

@@ -1,0 +1,152 @@
+#include "dem/simulation.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/error.h"
+#include "dem/diagnostics.h"
+#include "dem/integrator.h"
+#include "dem/neighbours.h"
+#include "dem/sinks.h"
+#include "dem/sources.h"
+
+namespace screwdem {
+
+int resolve_threads(int requested) { return requested > 0 ? requested : std::max(1, omp_get_num_procs()); }
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::fill: return "fill";
+    case Phase::settle: return "settle";
+    case Phase::run: return "run";
+    case Phase::done: return "done";
+  }
+  return "?";
+}
+
+Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
+  threads_ = resolve_threads(threads > 0 ? threads : scene.threads);
+  forces_ = select_force_kernel(scene.effects);
+  grid_ = CellGrid(scene.domain, 2.0 * scene.max_radius + list_margin(scene));
+  settle_check_every_ = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(scene.output.series_interval / scene.dt)));
+  state_.rng = Random(scene.seed);
+  for (const Body& b : scene.bodies) state_.poses.push_back(BodyPose::of(b.motion, 0.0, 0.0));
+  state_.body_force.assign(scene.bodies.size(), Vec3::Zero());
+  state_.body_torque.assign(scene.bodies.size(), Vec3::Zero());
+  start_phase(Phase::fill);
+  // forces at t = 0, so the first half kick has F(0)
+  insert_particles(scene_, state_);
+  update_neighbours(scene_, state_, grid_, threads_);
+  forces_(scene_, state_, workspace_, threads_);
+  advance_phase();
+}
+
+void Simulation::state_restored() {
+  state_.rebuild_needed = true;
+  state_.detached = true;
+}
+
+// One time step: a flat list of named stages.
+void Simulation::step() {
+  const double dt = scene_.dt;
+  const bool gravity = scene_.effects.gravity;
+
+  // 1. integrate, first half: kick with F(t), drift to x(t + dt)
+  state_.max_displacement2 = std::max(
+      state_.max_displacement2, kick_drift(state_.particles, dt, scene_.gravity, gravity, threads_));
+  ++state_.step;
+  state_.time = static_cast<double>(state_.step) * dt;
+
+  // 2. bodies: prescribed motion to t + dt
+  move_bodies();
+
+  // 3. sinks and sources: outlets, domain, fills
+  remove_particles(scene_, state_);
+  insert_particles(scene_, state_);
+
+  // 4. neighbours: rebuild the lists when the skin is used up
+  update_neighbours(scene_, state_, grid_, threads_);
+
+  // 5. forces: every contact law the scene names
+  forces_(scene_, state_, workspace_, threads_);
+
+  // 6. integrate, second half: kick with F(t + dt)
+  if (!kick(state_.particles, dt, scene_.gravity, gravity, threads_)) check_state("integrate");
+
+  // 7. phases: fill -> settle -> run -> done
+  advance_phase();
+}
+
+void Simulation::run_until(double time) {
+  while (!done() && state_.time < time - 0.5 * scene_.dt) step();
+}
+
+void Simulation::start_phase(Phase phase) {
+  state_.phase = phase;
+  state_.phase_start = state_.time;
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+    const Motion& m = scene_.bodies[b].motion;
+    const double speed = phase == Phase::run ? m.speed : 0.0;
+    state_.poses[b] = BodyPose::of(m, state_.poses[b].angle, speed);
+  }
+}
+
+void Simulation::move_bodies() {
+  if (state_.phase != Phase::run) return;
+  const double elapsed = state_.time - state_.phase_start;
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+    const Motion& m = scene_.bodies[b].motion;
+    if (!m.moving()) continue;
+    // the angle from the phase start, in double: no drift over long runs
+    state_.poses[b] = BodyPose::of(m, m.speed * elapsed, m.speed);
+  }
+}
+
+void Simulation::advance_phase() {
+  // each test may move on to the next phase, so one step can pass several
+  if (state_.phase == Phase::fill && fills_complete(scene_, state_))
+    start_phase(scene_.settle_enabled ? Phase::settle : Phase::run);
+
+  if (state_.phase == Phase::settle && state_.step % settle_check_every_ == 0) {
+    const double elapsed = state_.time - state_.phase_start;
+    const std::size_t n = state_.particles.size();
+    last_ke_ = n ? kinetic_energies(scene_, state_).kinetic() / static_cast<double>(n) : 0.0;
+    const bool settled =
+        elapsed >= scene_.settle.min_time && last_ke_ < scene_.settle.kinetic_energy_per_particle;
+    const bool out_of_time = elapsed >= scene_.settle.max_time;
+    if (!settled && out_of_time)
+      std::fprintf(stderr,
+                   "warning: not settled after settle.max_time = %g s (kinetic energy %.3g J "
+                   "per particle, threshold %.3g J); going on\n",
+                   scene_.settle.max_time, last_ke_, scene_.settle.kinetic_energy_per_particle);
+    if (settled || out_of_time) start_phase(Phase::run);
+  }
+
+  if (state_.phase == Phase::run &&
+      state_.time - state_.phase_start >= scene_.run_duration - 0.5 * scene_.dt)
+    start_phase(Phase::done);
+}
+
+void Simulation::check_state(const char* stage) const {
+  const Particles& p = state_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool finite = p.position[i].allFinite() && p.velocity[i].allFinite() &&
+                        p.angular_velocity[i].allFinite() && p.force[i].allFinite() &&
+                        p.torque[i].allFinite();
+    if (finite) continue;
+    std::ostringstream m;
+    m << "non-finite state after stage '" << stage << "' at step " << state_.step
+      << " (t = " << state_.time << " s): particle id " << p.id[i] << " has position ("
+      << p.position[i].transpose() << ") m, velocity (" << p.velocity[i].transpose()
+      << ") m/s, force (" << p.force[i].transpose()
+      << ") N; the run stops here (what was written so far is kept)";
+    throw Error(m.str());
+  }
+}
+
+}  // namespace screwdem

@@ -1,0 +1,54 @@
+// One run: a Scene, its State, and the step as a flat list of named stages.
+#pragma once
+
+#include <string>
+
+#include "dem/cell_grid.h"
+#include "dem/forces.h"
+#include "dem/scene.h"
+#include "dem/state.h"
+
+namespace screwdem {
+
+/// Drives a State through the phases fill -> settle -> run -> done.
+class Simulation {
+ public:
+  /// `threads` = 0 uses the scene's setting (0 there: all cores).
+  explicit Simulation(const Scene& scene, int threads = 0);
+
+  /// Advance one time step (see step() in simulation.cpp for the stages).
+  void step();
+  /// Step until the run is done or `time` (s) is reached.
+  void run_until(double time);
+
+  bool done() const { return state_.phase == Phase::done; }
+  const Scene& scene() const { return scene_; }
+  const State& state() const { return state_; }
+  State& state() { return state_; }
+  int threads() const { return threads_; }
+  /// Mean kinetic energy per particle at the last settle check, J.
+  double last_kinetic_energy_per_particle() const { return last_ke_; }
+
+  /// After state() was replaced (a restart): rebuild derived structures.
+  void state_restored();
+
+ private:
+  void start_phase(Phase phase);
+  void advance_phase();
+  void move_bodies();
+  void check_state(const char* stage) const;
+
+  const Scene& scene_;
+  State state_;
+  CellGrid grid_;
+  ForceKernel forces_;
+  ForceWorkspace workspace_;
+  int threads_ = 1;
+  std::uint64_t settle_check_every_ = 1;
+  double last_ke_ = 0;
+};
+
+/// The number of threads "0 = all cores" means here.
+int resolve_threads(int requested);
+
+}  // namespace screwdem

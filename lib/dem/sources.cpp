@@ -1,0 +1,160 @@
+#include "dem/sources.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "dem/neighbours.h"
+
+namespace screwdem {
+namespace {
+
+// spheres already in or near a region, hashed by cell, for overlap checks
+class OverlapIndex {
+ public:
+  OverlapIndex(double cell) : cell_(cell) {}
+  void add(const Vec3& x, double r) { cells_[key(x)].push_back({x, r}); }
+  bool overlaps(const Vec3& x, double r) const {
+    const Int3 c = coords(x);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = cells_.find(pack(c + Int3(dx, dy, dz)));
+          if (it == cells_.end()) continue;
+          for (const Sphere& s : it->second) {
+            const double reach = s.r + r;
+            if ((s.x - x).squaredNorm() < reach * reach) return true;
+          }
+        }
+    return false;
+  }
+
+ private:
+  struct Sphere {
+    Vec3 x;
+    double r;
+  };
+  Int3 coords(const Vec3& x) const {
+    return Int3(static_cast<int>(std::floor(x.x() / cell_)), static_cast<int>(std::floor(x.y() / cell_)),
+                static_cast<int>(std::floor(x.z() / cell_)));
+  }
+  static std::uint64_t pack(const Int3& c) {
+    const auto u = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v + (1 << 20))) & 0x1fffff; };
+    return (u(c.x()) << 42) | (u(c.y()) << 21) | u(c.z());
+  }
+  std::uint64_t key(const Vec3& x) const { return pack(coords(x)); }
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<Sphere>> cells_;
+};
+
+bool touches_wall(const Scene& scene, const State& state, const Vec3& x, double r) {
+  for (const WallPart& wp : scene.wall_parts) {
+    if (!wp.reach.near(x, r)) continue;
+    const Body& body = scene.bodies[wp.body];
+    WallSample s;
+    if (query_wall(body, state.poses[wp.body], *body.parts[wp.part], x, r, s) && s.distance < r)
+      return true;
+  }
+  return false;
+}
+
+// place up to `wanted` particles of the fill in its region; returns how many
+std::size_t place_batch(const Scene& scene, State& state, std::size_t fill_index,
+                        std::uint64_t wanted) {
+  const FillSpec& fill = scene.fills[fill_index];
+  const double r = scene.particle_types[fill.type].radius;
+  OverlapIndex index(2.0 * scene.max_radius);
+  const Aabb near = fill.region.grown(2.0 * scene.max_radius);
+  const Particles& p = state.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (near.contains(p.position[i])) index.add(p.position[i], p.radius[i]);
+
+  constexpr int kAttempts = 500;  // per particle before the region counts as full
+  std::size_t placed = 0;
+  for (; placed < wanted; ++placed) {
+    bool ok = false;
+    for (int attempt = 0; attempt < kAttempts && !ok; ++attempt) {
+      const Vec3 x = state.rng.uniform(fill.region.lo, fill.region.hi);
+      if (index.overlaps(x, r) || touches_wall(scene, state, x, r)) continue;
+      add_particle(scene, state, fill.type, x, fill.velocity);
+      index.add(x, r);
+      ok = true;
+    }
+    if (!ok) break;
+  }
+  return placed;
+}
+
+}  // namespace
+
+void add_particle(const Scene& scene, State& state, int type, const Vec3& position,
+                  const Vec3& velocity) {
+  if (state.next_id >= (std::uint64_t{1} << 32)) throw Error("more than 2^32 particles created");
+  const ParticleType& pt = scene.particle_types[type];
+  Particles& p = state.particles;
+  const std::size_t i = p.size();
+  p.resize(i + 1);
+  p.id[i] = state.next_id++;
+  p.type[i] = static_cast<std::uint32_t>(type);
+  p.radius[i] = pt.radius;
+  p.mass[i] = pt.mass;
+  p.inv_mass[i] = 1.0 / pt.mass;
+  p.inv_inertia[i] = 1.0 / pt.inertia;
+  p.position[i] = position;
+  p.velocity[i] = velocity;
+  p.angular_velocity[i] = Vec3::Zero();
+  p.force[i] = Vec3::Zero();
+  p.torque[i] = Vec3::Zero();
+  p.position_at_rebuild[i] = position;
+  ++state.ledger.inserted;
+  state.rebuild_needed = true;
+}
+
+std::size_t insert_particles(const Scene& scene, State& state) {
+  std::size_t added = 0;
+  state.fill_inserted.resize(scene.fills.size(), 0);
+  state.fill_next_batch.resize(scene.fills.size(), -1.0);
+  for (std::size_t f = 0; f < scene.fills.size(); ++f) {
+    const FillSpec& fill = scene.fills[f];
+    std::uint64_t& done = state.fill_inserted[f];
+    if (done >= fill.count || state.time < fill.start_time) continue;
+    std::uint64_t wanted = fill.count - done;
+    if (fill.method == FillSpec::Method::pour) {
+      double& next = state.fill_next_batch[f];
+      if (next < 0) next = fill.start_time;
+      if (state.time < next) continue;
+      // each batch brings what the rate owes since the start; what did not fit waits
+      const auto owed = std::min<std::uint64_t>(
+          fill.count,
+          static_cast<std::uint64_t>(fill.rate * (state.time - fill.start_time + fill.interval)));
+      wanted = owed > done ? owed - done : 0;
+      next += fill.interval;
+    }
+    if (wanted == 0) continue;
+    detach_contacts(scene, state);
+    const std::size_t placed = place_batch(scene, state, f, wanted);
+    done += placed;
+    added += placed;
+    if (fill.method == FillSpec::Method::random && done < fill.count) {
+      throw Error("fill '" + fill.name + "': placed " + std::to_string(done) + " of " +
+                  std::to_string(fill.count) +
+                  " particles without overlap; the region is too small for them (random "
+                  "packing jams near a solid fraction of 0.3): enlarge fill.region or use "
+                  "method = \"pour\"");
+    }
+  }
+  return added;
+}
+
+bool fills_complete(const Scene& scene, const State& state) {
+  for (std::size_t f = 0; f < scene.fills.size(); ++f) {
+    const std::uint64_t done = f < state.fill_inserted.size() ? state.fill_inserted[f] : 0;
+    if (done < scene.fills[f].count) return false;
+  }
+  return true;
+}
+
+}  // namespace screwdem

@@ -1,0 +1,146 @@
+#include "io/run_output.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <type_traits>
+
+#include "core/error.h"
+#include "io/xdmf.h"
+
+namespace screwdem {
+namespace {
+
+template <class T>
+constexpr h5::Type h5_type() {
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, Vec3>) return h5::Type::f64;
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return h5::Type::u64;
+  else return h5::Type::u32;
+}
+
+template <class T>
+constexpr int width() {
+  return std::is_same_v<T, Vec3> ? 3 : 1;
+}
+
+}  // namespace
+
+RunOutput::RunOutput(const std::string& h5_path, const std::string& xdmf_path, const Scene& scene,
+                     std::vector<SeriesColumn> series)
+    : h5_path_(h5_path), xdmf_path_(xdmf_path), columns_(std::move(series)) {
+  file_ = h5::create_file(h5_path);
+  const auto root = file_.id();
+
+  // the scene, as given and resolved
+  {
+    h5::Handle g = h5::create_group(root, "scene");
+    h5::write_string(g.id(), "source", scene.source_text);
+    h5::write_string(g.id(), "resolved", scene.resolved_text);
+    h5::write_attribute(g.id(), "name", scene.name);
+    h5::write_attribute(g.id(), "file", scene.source_file);
+    h5::write_attribute(g.id(), "time_step", scene.dt);
+    h5::write_attribute(g.id(), "rayleigh_time", scene.rayleigh_time);
+  }
+
+  series_group_ = h5::create_group(root, "series");
+  for (const SeriesColumn& c : columns_) {
+    series_.emplace_back(series_group_.id(), c.name, h5::Type::f64, 1, 1024, c.unit);
+  }
+
+  snapshot_group_ = h5::create_group(root, "snapshots");
+  const auto sg = snapshot_group_.id();
+  snap_time_ = h5::Growing(sg, "time", h5::Type::f64, 1, 64, "s");
+  snap_step_ = h5::Growing(sg, "step", h5::Type::u64, 1, 64, "");
+  snap_offset_ = h5::Growing(sg, "offset", h5::Type::u64, 1, 64, "row");
+  snap_count_ = h5::Growing(sg, "count", h5::Type::u64, 1, 64, "particles");
+  Particles none;
+  for_each_field(none, [&](const char* name, const char* unit, bool snapshot, const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    if (!snapshot) return;
+    snap_fields_.emplace(name, h5::Growing(sg, name, h5_type<T>(), width<T>(), 4096, unit));
+    snap_widths_[name] = width<T>();
+  });
+
+  discharge_group_ = h5::create_group(root, "discharges");
+  const auto dg = discharge_group_.id();
+  dis_id_ = h5::Growing(dg, "id", h5::Type::u64, 1, 1024, "");
+  dis_time_ = h5::Growing(dg, "time", h5::Type::f64, 1, 1024, "s");
+  dis_outlet_ = h5::Growing(dg, "outlet", h5::Type::i32, 1, 1024, "index into the scene's outlets");
+  dis_mass_ = h5::Growing(dg, "mass", h5::Type::f64, 1, 1024, "kg");
+  h5::flush(root);
+}
+
+RunOutput::~RunOutput() {
+  try {
+    close();
+  } catch (...) {
+    // a destructor must not throw; close() reported nothing we can act on here
+  }
+}
+
+void RunOutput::append_series(const std::vector<double>& values) {
+  if (values.size() != series_.size()) throw Error("series sample has the wrong number of values");
+  for (std::size_t k = 0; k < values.size(); ++k) series_[k].append(&values[k], 1);
+}
+
+void RunOutput::write_snapshot(const State& state) {
+  const Particles& p = state.particles;
+  const std::uint64_t n = p.size();
+  for_each_field(p, [&](const char* name, const char*, bool snapshot, const auto& v) {
+    if (!snapshot) return;
+    snap_fields_.at(name).append(v.data(), v.size());
+  });
+  snap_time_.append(&state.time, 1);
+  snap_step_.append(&state.step, 1);
+  snap_offset_.append(&rows_written_, 1);
+  snap_count_.append(&n, 1);
+  snapshot_times_.push_back(state.time);
+  snapshot_offsets_.push_back(rows_written_);
+  snapshot_counts_.push_back(n);
+  rows_written_ += n;
+  append_discharges(state);
+  flush();
+  write_xdmf();
+}
+
+void RunOutput::append_discharges(const State& state) {
+  const auto& d = state.discharges;
+  for (; discharges_written_ < d.size(); ++discharges_written_) {
+    const DischargeRecord& r = d[discharges_written_];
+    dis_id_.append(&r.id, 1);
+    dis_time_.append(&r.time, 1);
+    dis_outlet_.append(&r.outlet, 1);
+    dis_mass_.append(&r.mass, 1);
+  }
+}
+
+void RunOutput::flush() {
+  if (file_.valid()) h5::flush(file_.id());
+}
+
+void RunOutput::close() {
+  if (!file_.valid()) return;
+  flush();
+  series_.clear();
+  snap_fields_.clear();
+  for (h5::Growing* g : {&snap_time_, &snap_step_, &snap_offset_, &snap_count_, &dis_id_,
+                         &dis_time_, &dis_outlet_, &dis_mass_})
+    *g = h5::Growing();
+  series_group_.close();
+  snapshot_group_.close();
+  discharge_group_.close();
+  file_.close();
+}
+
+void RunOutput::write_xdmf() const {
+  XdmfSnapshots x;
+  x.h5_file = std::filesystem::path(h5_path_).filename().string();
+  x.times = snapshot_times_;
+  x.offsets = snapshot_offsets_;
+  x.counts = snapshot_counts_;
+  x.total_rows = rows_written_;
+  for (const auto& [name, w] : snap_widths_) x.fields.push_back({name, w});
+  write_xdmf_file(xdmf_path_, x);
+}
+
+}  // namespace screwdem

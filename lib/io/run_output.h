@@ -1,0 +1,70 @@
+// The HDF5 file of one run, and its XDMF companion for ParaView.
+//
+// Layout:
+//   /scene/source, /scene/resolved     the scene as given, and with every default
+//   /series/<name>                     scalar time series, one value per sample
+//   /snapshots/{time,step,offset,count} index of particle snapshots
+//   /snapshots/<field>                 snapshot rows of all snapshots, concatenated;
+//                                      snapshot k is rows offset[k] .. offset[k]+count[k]
+//   /discharges/{id,time,outlet,mass}  every particle that left through an outlet
+// Everything written is flushed at each snapshot, so a killed run keeps it.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/scene.h"
+#include "dem/state.h"
+#include "io/hdf5_file.h"
+
+namespace screwdem {
+
+/// One named column of the time series.
+struct SeriesColumn {
+  std::string name;
+  std::string unit;
+  std::string meaning;
+};
+
+class RunOutput {
+ public:
+  /// Create `h5_path` (and `xdmf_path` at the first snapshot) for `scene`;
+  /// `series` names the columns of the time series.
+  RunOutput(const std::string& h5_path, const std::string& xdmf_path, const Scene& scene,
+            std::vector<SeriesColumn> series);
+  ~RunOutput();
+
+  /// Append one sample; values in the order of the columns.
+  void append_series(const std::vector<double>& values);
+  /// Write every snapshot field of the particles (particle_fields.h).
+  void write_snapshot(const State& state);
+  /// Append discharge records [from, end) of state.discharges.
+  void append_discharges(const State& state);
+  /// Flush to disk (also done by write_snapshot and close).
+  void flush();
+  void close();
+
+  const std::string& h5_path() const { return h5_path_; }
+  const std::string& xdmf_path() const { return xdmf_path_; }
+  std::size_t snapshot_count() const { return snapshot_times_.size(); }
+
+ private:
+  void write_xdmf() const;
+
+  std::string h5_path_, xdmf_path_;
+  h5::Handle file_, series_group_, snapshot_group_, discharge_group_;
+  std::vector<h5::Growing> series_;
+  std::vector<SeriesColumn> columns_;
+  h5::Growing snap_time_, snap_step_, snap_offset_, snap_count_;
+  std::map<std::string, h5::Growing> snap_fields_;
+  std::map<std::string, int> snap_widths_;
+  h5::Growing dis_id_, dis_time_, dis_outlet_, dis_mass_;
+  std::size_t discharges_written_ = 0;
+  std::uint64_t rows_written_ = 0;
+  std::vector<double> snapshot_times_;
+  std::vector<std::uint64_t> snapshot_offsets_, snapshot_counts_;
+};
+
+}  // namespace screwdem

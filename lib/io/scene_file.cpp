@@ -1,0 +1,241 @@
+#include "io/scene_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/toml_reader.h"
+#include "io/wall_shapes.h"
+
+namespace screwdem {
+namespace {
+
+Aabb read_box(TomlTable& t) {
+  const Vec3 lo = t.vec3("min"), hi = t.vec3("max");
+  if (!((hi - lo).array() > 0).all()) t.fail("max", "expected max > min on every axis");
+  t.finish();
+  return Aabb::from(lo, hi);
+}
+
+int find_name(const std::vector<std::string>& names, TomlTable& t, std::string_view key,
+              const char* what) {
+  const std::string name = t.text(key);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return static_cast<int>(k);
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+  t.fail(key, std::string("no ") + what + " named \"" + name + "\"; defined: " + list);
+}
+
+void read_contact_parameters(TomlTable& t, ContactParameters& c) {
+  c.sliding_friction = t.number("sliding_friction", c.sliding_friction, Range::between(0, 10));
+  c.rolling_friction = t.number("rolling_friction", c.rolling_friction, Range::between(0, 10));
+  c.normal_damping = t.number("normal_damping", c.normal_damping, Range::between(0, 100));
+  c.tangential_damping = t.number("tangential_damping", c.tangential_damping, Range::between(0, 100));
+  c.cohesion = t.number("cohesion", c.cohesion, Range::between(0, 1e6));
+  c.cohesion_range = t.number("cohesion_range", c.cohesion_range, Range::between(0, 1));
+}
+
+Motion read_motion(TomlTable& t) {
+  Motion m;
+  const std::string type = t.text("type", "fixed", {"fixed", "rotation"});
+  if (type == "rotation") {
+    m.kind = Motion::Kind::rotation;
+    m.axis_origin = t.vec3("origin", Vec3::Zero());
+    const Vec3 axis = t.vec3("axis");
+    if (!(axis.norm() > 0)) t.fail("axis", "expected a non-zero direction");
+    m.axis_direction = axis.normalized();
+    const double rpm = t.number("rpm", Range::between(-1e5, 1e5));
+    m.speed = rpm * 2.0 * M_PI / 60.0;
+  }
+  t.finish();
+  return m;
+}
+
+Scene read_scene(toml::table& root_table, const std::string& file) {
+  Scene s;
+  TomlTable root(root_table, file, "");
+  const std::string folder = std::filesystem::path(file).parent_path().string();
+
+  TomlTable meta = root.table("scene");
+  s.name = meta.text("name", "scene");
+  s.seed = static_cast<std::uint64_t>(meta.integer("seed", 1, 0, std::int64_t{1} << 62));
+  s.threads = static_cast<int>(meta.integer("threads", 0, 0, 1024));
+  meta.finish();
+
+  TomlTable fx = root.table("effects");
+  s.effects.gravity = fx.boolean("gravity", true);
+  s.effects.damping = fx.boolean("damping", true);
+  s.effects.tangential_friction = fx.boolean("tangential_friction", true);
+  s.effects.rolling_friction = fx.boolean("rolling_friction", true);
+  s.effects.cohesion = fx.boolean("cohesion", false);
+  fx.finish();
+
+  TomlTable grav = root.table("gravity");
+  s.gravity = grav.vec3("vector", Vec3(0, 0, -9.81));
+  grav.finish();
+
+  if (root.has("domain")) {
+    TomlTable dom = root.table("domain");
+    s.domain = read_box(dom);
+  }
+
+  // materials
+  std::vector<std::string> material_names;
+  for (TomlTable& t : root.tables("materials")) {
+    Material m;
+    m.name = t.text("name");
+    m.youngs_modulus = t.number("youngs_modulus", m.youngs_modulus, Range::positive());
+    m.poisson_ratio = t.number("poisson_ratio", m.poisson_ratio, Range::between(0, 0.49));
+    m.density = t.number("density", m.density, Range::positive());
+    t.finish();
+    for (const auto& n : material_names)
+      if (n == m.name) t.fail("name", "material \"" + m.name + "\" is defined twice");
+    material_names.push_back(m.name);
+    s.materials.push_back(m);
+  }
+  if (s.materials.empty()) root.fail("materials", "at least one [[materials]] table is needed");
+
+  // contact coefficients: [contact] for all pairs, [[contact.pairs]] overrides
+  {
+    TomlTable ct = root.table("contact");
+    ContactParameters all;
+    read_contact_parameters(ct, all);
+    const std::size_t nm = s.materials.size();
+    s.contact_parameters.assign(nm * nm, all);
+    for (TomlTable& pt : ct.tables("pairs")) {
+      const std::vector<std::string> pair = pt.strings("materials");
+      if (pair.size() != 2) pt.fail("materials", "expected two material names");
+      int idx[2];
+      for (int k = 0; k < 2; ++k) {
+        idx[k] = -1;
+        for (std::size_t m = 0; m < nm; ++m)
+          if (material_names[m] == pair[k]) idx[k] = static_cast<int>(m);
+        if (idx[k] < 0) pt.fail("materials", "no material named \"" + pair[k] + "\"");
+      }
+      ContactParameters c = all;
+      read_contact_parameters(pt, c);
+      pt.finish();
+      s.contact_parameters[idx[0] * nm + idx[1]] = c;
+      s.contact_parameters[idx[1] * nm + idx[0]] = c;
+    }
+    ct.finish();
+  }
+
+  // particle types
+  std::vector<std::string> type_names;
+  for (TomlTable& t : root.tables("particle_types")) {
+    ParticleType p;
+    p.name = t.text("name");
+    p.material = find_name(material_names, t, "material", "material");
+    p.radius = 0.5 * t.number("diameter", Range::positive());
+    t.finish();
+    type_names.push_back(p.name);
+    s.particle_types.push_back(p);
+  }
+  if (s.particle_types.empty()) root.fail("particle_types", "at least one [[particle_types]] table is needed");
+
+  // walls
+  for (TomlTable& t : root.tables("walls")) {
+    Body b;
+    b.name = t.text("name");
+    b.material = find_name(material_names, t, "material", "material");
+    b.parts = read_wall_shape(t, folder, b.part_names);
+    if (t.has("motion")) {
+      TomlTable mt = t.table("motion");
+      b.motion = read_motion(mt);
+    }
+    t.finish();
+    s.bodies.push_back(std::move(b));
+  }
+
+  // fills
+  for (TomlTable& t : root.tables("fill")) {
+    FillSpec f;
+    f.name = t.text("name", "fill");
+    f.type = find_name(type_names, t, "type", "particle type");
+    const std::string method = t.text("method", "random", {"random", "pour"});
+    f.method = method == "pour" ? FillSpec::Method::pour : FillSpec::Method::random;
+    TomlTable region = t.table("region");
+    f.region = read_box(region);
+    f.count = static_cast<std::uint64_t>(t.integer("count", 0, 0, std::int64_t{1} << 31));
+    if (f.method == FillSpec::Method::pour) {
+      f.rate = t.number("rate", Range::positive());
+      f.interval = t.number("interval", f.interval, Range::positive());
+    }
+    f.velocity = t.vec3("velocity", Vec3::Zero());
+    f.start_time = t.number("start_time", 0.0, Range::non_negative());
+    t.finish();
+    s.fills.push_back(f);
+  }
+
+  // outlets
+  for (TomlTable& t : root.tables("outlets")) {
+    Outlet o;
+    o.name = t.text("name", "outlet");
+    TomlTable region = t.table("region");
+    o.region = read_box(region);
+    t.finish();
+    s.outlets.push_back(o);
+  }
+
+  TomlTable ts = root.table("time_step");
+  s.time_step.rayleigh_fraction =
+      ts.number("rayleigh_fraction", s.time_step.rayleigh_fraction, Range{0, 10, true});
+  s.time_step.value = ts.number("value", 0.0, Range::non_negative());
+  s.time_step.force = ts.boolean("force", false);
+  ts.finish();
+
+  TomlTable nb = root.table("neighbours");
+  s.skin = nb.number("skin", s.skin, Range::positive());
+  nb.finish();
+
+  TomlTable st = root.table("settle");
+  s.settle_enabled = st.boolean("enabled", true);
+  s.settle.min_time = st.number("min_time", s.settle.min_time, Range::non_negative());
+  s.settle.max_time = st.number("max_time", s.settle.max_time, Range::non_negative());
+  s.settle.kinetic_energy_per_particle =
+      st.number("kinetic_energy_per_particle", s.settle.kinetic_energy_per_particle, Range::positive());
+  st.finish();
+
+  TomlTable run = root.table("run");
+  s.run_duration = run.number("duration", 0.0, Range::non_negative());
+  run.finish();
+
+  TomlTable out = root.table("output");
+  s.output.snapshot_interval = out.number("snapshot_interval", s.output.snapshot_interval, Range::non_negative());
+  s.output.series_interval = out.number("series_interval", s.output.series_interval, Range::positive());
+  out.finish();
+
+  root.finish();
+  try {
+    finalize_scene(s);
+  } catch (const Error& e) {
+    throw Error(file + ": " + e.what());
+  }
+  return s;
+}
+
+}  // namespace
+
+Scene read_scene_text(std::string_view text, const std::string& file) {
+  toml::table table = parse_toml(text, file);
+  Scene s = read_scene(table, file);
+  s.source_file = file;
+  s.source_text = std::string(text);
+  s.resolved_text = to_toml_text(table);
+  return s;
+}
+
+Scene read_scene_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_scene_text(text.str(), path);
+}
+
+}  // namespace screwdem

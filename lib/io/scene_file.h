@@ -1,0 +1,23 @@
+// Scene files (TOML, SI units) to Scene. Every key is checked; every
+// default is written back into Scene::resolved_text.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "dem/scene.h"
+
+namespace screwdem {
+
+/// Read and check a scene file. Throws Error naming the file, line and key
+/// for unknown keys, wrong types and out-of-range values.
+Scene read_scene_file(const std::string& path);
+
+/// The same from text; `file` is the name used in messages and to resolve
+/// relative paths (its folder).
+Scene read_scene_text(std::string_view text, const std::string& file);
+
+/// The built-in default scene (data/scenes/default.toml compiled in).
+std::string_view builtin_scene_text();
+
+}  // namespace screwdem

@@ -1,0 +1,40 @@
+// `screwdem run [SCENE] [--out DIR]`: the main job.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "io/run_job.h"
+#include "io/scene_file.h"
+#include "tools/commands.h"
+
+namespace screwdem::cli {
+
+void add_run_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "Run a scene (default: the built-in scene) and write its results");
+  auto scene_path = std::make_shared<std::string>();
+  auto options = std::make_shared<RunOptions>();
+  auto quiet = std::make_shared<bool>(false);
+  cmd->add_option("scene", *scene_path, "Scene file (TOML); omitted: the built-in default scene");
+  cmd->add_option("-o,--out", options->out_dir, "Output folder (created if missing)")
+      ->capture_default_str();
+  cmd->add_option("-t,--threads", options->threads, "Threads (0: the scene's setting, all cores)");
+  cmd->add_flag("-q,--quiet", *quiet, "No progress line");
+  cmd->callback([=]() {
+    const Scene scene = scene_path->empty() ? read_scene_text(builtin_scene_text(), "<built-in default scene>")
+                                            : read_scene_file(*scene_path);
+    options->progress = !*quiet;
+    std::printf("screwdem run: scene '%s' (%s), dt = %.3g s, writing to %s\n", scene.name.c_str(),
+                scene.source_file.c_str(), scene.dt, options->out_dir.c_str());
+    std::fflush(stdout);
+    const RunSummary r = run_job(scene, *options);
+    std::printf("screwdem run: %s after %.4f s simulated in %.1f s wall (%.3g particle-steps/s, %d threads)\n",
+                r.status.c_str(), r.simulated_time, r.wall_time, r.particle_steps_per_second, r.threads);
+    std::printf("  particles %llu in the domain, %llu inserted, %llu discharged, %llu lost\n",
+                static_cast<unsigned long long>(r.particles), static_cast<unsigned long long>(r.inserted),
+                static_cast<unsigned long long>(r.discharged), static_cast<unsigned long long>(r.lost));
+    std::printf("outputs:\n  %s   (HDF5: series, snapshots, scene)\n  %s   (XDMF: open in ParaView)\n  %s\n",
+                r.h5_path.c_str(), r.xdmf_path.c_str(), r.summary_path.c_str());
+  });
+}
+
+}  // namespace screwdem::cli

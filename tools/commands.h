@@ -1,0 +1,11 @@
+// Subcommands of the `screwdem` tool; each file adds one to the app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace screwdem::cli {
+
+void add_run_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+}  // namespace screwdem::cli
