@@ -35,6 +35,7 @@ endif()
 add_subdirectory(tools)
 if(SCREWDEM_BUILD_TESTS)
   enable_testing()
+  find_package(Catch2 2.13 REQUIRED)
   add_subdirectory(tests)
 endif()
 

@@ -1,1 +1,20 @@
-
+# One Catch2 executable with every test file; ctest runs each TEST_CASE on
+# its own (catch_discover_tests), so `ctest -j` spreads them over cores.
+# Test files are named after the library header they test: test_<header>.cpp.
+list(APPEND CMAKE_MODULE_PATH ${Catch2_DIR})
+include(Catch)
+file(GLOB SCREWDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(screwdem_tests test_main.cpp ${SCREWDEM_TEST_SOURCES})
+target_include_directories(screwdem_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(screwdem_tests PRIVATE screwdem screwdem_flags Catch2::Catch2)
+if(TARGET screwdem_screws)
+  target_link_libraries(screwdem_tests PRIVATE screwdem_screws)
+endif()
+target_compile_definitions(screwdem_tests PRIVATE
+  SCREWDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SCREWDEM_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  SCREWDEM_CLI="$<TARGET_FILE:screwdem_cli>")
+add_dependencies(screwdem_tests screwdem_cli)
+catch_discover_tests(screwdem_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES TIMEOUT 600)

@@ -46,9 +46,17 @@ Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
   advance_phase();
 }
 
-void Simulation::state_restored() {
+void Simulation::add_particle(int type, const Vec3& position, const Vec3& velocity,
+                              const Vec3& angular_velocity) {
+  detach_contacts(scene_, state_);
+  screwdem::add_particle(scene_, state_, type, position, velocity);
+  state_.particles.angular_velocity.back() = angular_velocity;
+}
+
+void Simulation::refresh() {
   state_.rebuild_needed = true;
-  state_.detached = true;
+  update_neighbours(scene_, state_, grid_, threads_);
+  forces_(scene_, state_, workspace_, threads_);
 }
 
 // One time step: a flat list of named stages.
@@ -83,7 +91,7 @@ void Simulation::step() {
 }
 
 void Simulation::run_until(double time) {
-  while (!done() && state_.time < time - 0.5 * scene_.dt) step();
+  while (state_.time < time - 0.5 * scene_.dt) step();
 }
 
 void Simulation::start_phase(Phase phase) {

@@ -18,7 +18,8 @@ class Simulation {
 
   /// Advance one time step (see step() in simulation.cpp for the stages).
   void step();
-  /// Step until the run is done or `time` (s) is reached.
+  /// Step until `time` (s), whatever the phase (tests and tools; a job
+  /// steps until done()).
   void run_until(double time);
 
   bool done() const { return state_.phase == Phase::done; }
@@ -29,8 +30,13 @@ class Simulation {
   /// Mean kinetic energy per particle at the last settle check, J.
   double last_kinetic_energy_per_particle() const { return last_ke_; }
 
-  /// After state() was replaced (a restart): rebuild derived structures.
-  void state_restored();
+  /// Add a particle now (tests, restarts, tools); call refresh() after the
+  /// last one so that the next step starts from forces of the new state.
+  void add_particle(int type, const Vec3& position, const Vec3& velocity,
+                    const Vec3& angular_velocity = Vec3::Zero());
+  /// Rebuild neighbour lists and forces for the state as it is now (after
+  /// particles or the state were edited from outside).
+  void refresh();
 
  private:
   void start_phase(Phase phase);

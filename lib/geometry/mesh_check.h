@@ -1,0 +1,40 @@
+// Validation and integral properties of a triangle mesh.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/aabb.h"
+#include "geometry/triangle_mesh.h"
+
+namespace screwdem {
+
+/// What is wrong with a mesh, and its integrals. Empty problem lists mean a
+/// closed, consistently and outward oriented, clean mesh.
+struct MeshReport {
+  std::size_t triangles = 0, vertices = 0;
+  std::size_t boundary_edges = 0;      ///< edges used by one triangle (not watertight)
+  std::size_t non_manifold_edges = 0;  ///< edges used by more than two triangles
+  std::size_t degenerate_triangles = 0;  ///< zero area or repeated vertex
+  std::size_t duplicate_triangles = 0;   ///< same three vertices as another
+  std::size_t inconsistent_edges = 0;    ///< neighbours that disagree on orientation
+  bool inward = false;                   ///< closed but oriented inside out (volume < 0)
+  double volume = 0;        ///< m^3 (signed by orientation; positive when outward)
+  double area = 0;          ///< m^2
+  Aabb bounds;              ///< m
+  /// One line per problem, each with a count and the location (vertex
+  /// coordinates or triangle index) of the first case, for error messages.
+  std::vector<std::string> problems;
+  bool ok() const { return problems.empty(); }
+};
+
+/// Check a mesh: watertightness, manifoldness, degenerate and duplicate
+/// triangles, orientation; compute volume, area and bounds.
+MeshReport check_mesh(const TriangleMesh& mesh);
+
+/// A problem line if the mesh does not surround the axis through `origin`
+/// along unit `direction` (as a screw's shaft does) over its length; empty if it does.
+std::string check_encloses_axis(const TriangleMesh& mesh, const Vec3& origin, const Vec3& direction);
+
+}  // namespace screwdem

@@ -1,0 +1,111 @@
+// Contact laws against closed forms: Hertz collisions, restitution, static
+// overlap, sliding and rolling deceleration, cohesion balance.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "dem/contact_law.h"
+#include "dem/simulation.h"
+#include "dem/time_step.h"
+#include "support.h"
+
+using namespace screwdem;
+using test::TestEffects;
+
+namespace {
+
+constexpr double kR = 0.002;  // m, the study's particle radius
+const double kE = 1e8, kNu = 0.3, kRho = 2500;
+const double kMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+const double kEstar = kE / (2 * (1 - kNu * kNu));
+
+struct Collision {
+  double restitution;  // |v_rel after| / |v_rel before|
+  double duration;     // s, from interpolated first touch to interpolated release
+};
+
+// two equal spheres approaching head-on at relative speed v (m/s)
+Collision head_on(double v, bool damping, double fraction = 0.02) {
+  TestEffects fx;
+  fx.damping = damping;
+  const Scene scene = test::make_scene(
+      fx, "[domain]\nmin = [-0.02, -0.02, -0.02]\nmax = [0.02, 0.02, 0.02]\n[time_step]\nrayleigh_fraction = " +
+              std::to_string(fraction) + "\n");
+  Simulation sim(scene, 1);
+  const double gap = 0.5 * v * 20 * scene.dt;  // touch after about 10 steps
+  sim.add_particle(0, Vec3(-kR - gap, 0, 0), Vec3(0.5 * v, 0, 0));
+  sim.add_particle(0, Vec3(kR + gap, 0, 0), Vec3(-0.5 * v, 0, 0));
+  sim.refresh();
+  auto overlap = [&]() {
+    const auto& p = sim.state().particles.position;
+    return 2 * kR - (p[1] - p[0]).norm();
+  };
+  double t_in = -1, t_out = -1, prev = overlap(), prev_t = 0;
+  while (t_out < 0 && sim.state().time < 0.01) {
+    sim.step();
+    const double o = overlap(), t = sim.state().time;
+    if (t_in < 0 && o > 0) t_in = prev_t + (t - prev_t) * (-prev) / (o - prev);
+    if (t_in >= 0 && o <= 0 && prev > 0) t_out = prev_t + (t - prev_t) * prev / (prev - o);
+    prev = o;
+    prev_t = t;
+  }
+  for (int k = 0; k < 5; ++k) sim.step();  // leave the contact fully
+  const auto& vel = sim.state().particles.velocity;
+  return {(vel[1] - vel[0]).norm() / v, t_out - t_in};
+}
+
+}  // namespace
+
+TEST_CASE("head-on Hertz collision without damping: restitution 1 and Hertz duration",
+          "[contact_law]") {
+  for (double v : {0.1, 1.0}) {
+    const Collision c = head_on(v, false);
+    const double expected = hertz_contact_time(kEstar, kR / 2, kMass / 2, v);
+    INFO("impact speed " << v << " m/s");
+    CHECK(c.restitution == Approx(1.0).epsilon(0.005));
+    CHECK(c.duration == Approx(expected).epsilon(0.02));
+  }
+}
+
+TEST_CASE("restitution with damping does not depend on impact speed", "[contact_law]") {
+  std::vector<double> e;
+  for (double v : {0.1, 0.3, 1.0, 2.0}) e.push_back(head_on(v, true).restitution);
+  const double mean = (e[0] + e[1] + e[2] + e[3]) / 4;
+  for (double x : e) CHECK(x == Approx(mean).epsilon(0.01));
+  CHECK(mean < 0.95);  // damping really acts
+  CHECK(mean > 0.3);
+}
+
+TEST_CASE("rotate_history keeps the magnitude and removes the normal part", "[contact_law]") {
+  Vec3 h(1e-6, 2e-6, -0.5e-6);
+  const double before = h.norm();
+  const Vec3 n = Vec3(0.3, -0.2, 0.9).normalized();
+  rotate_history(h, n);
+  CHECK(h.norm() == Approx(before).epsilon(1e-12));
+  CHECK(std::abs(h.dot(n)) < 1e-18);
+  Vec3 zero = Vec3::Zero();
+  rotate_history(zero, n);
+  CHECK(zero.isZero(0));
+}
+
+TEST_CASE("the Mindlin force reaches the Coulomb limit continuously", "[contact_law]") {
+  PairCoefficients c;
+  c.e_star = kEstar;
+  c.sliding = 0.3;
+  c.mindlin = (2 - kNu) / (2 * (1 - kNu));
+  ContactGeometry g{Vec3::UnitZ(), 1e-5, kR, kMass, kR, 0, 1.0};
+  // displace tangentially in small steps; force grows monotonically to mu |f_en|
+  Vec3 h = Vec3::Zero();
+  double last = 0;
+  const double limit_disp = c.sliding * g.overlap * c.mindlin;
+  ContactResult r;
+  for (int k = 1; k <= 200; ++k) {
+    contact_law<EffectSet<2>>(c, g, Vec3(limit_disp / 100 / 1e-5, 0, 0), Vec3::Zero(), Vec3::Zero(),
+                              Vec3::Zero(), 1e-5, h, r);
+    const double ft = std::abs(r.force_i.x());
+    CHECK(ft >= last - 1e-15);
+    CHECK(ft <= c.sliding * r.normal_elastic * (1 + 1e-12));
+    last = ft;
+  }
+  CHECK(last == Approx(c.sliding * r.normal_elastic).epsilon(1e-9));
+  CHECK(h.norm() == Approx(limit_disp).epsilon(1e-9));  // history stays at the limit
+}

@@ -1,0 +1,194 @@
+// Whole-step physics against closed forms: static overlap, sliding and
+// rolling deceleration, cohesion balance, energy conservation, and
+// reproducibility.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+
+#include "dem/diagnostics.h"
+#include "dem/simulation.h"
+#include "support.h"
+
+using namespace screwdem;
+using test::TestEffects;
+
+namespace {
+
+constexpr double kR = 0.002, kG = 9.81;
+const double kMass = 2500 * 4.0 / 3.0 * M_PI * kR * kR * kR;
+const double kEstar = 1e8 / (2 * (1 - 0.09));
+
+// a floor plane z = 0 and a domain around it
+const std::string kFloor =
+    "[domain]\nmin = [-0.5, -0.5, -0.01]\nmax = [0.5, 0.5, 0.05]\n"
+    "[[walls]]\nname = \"floor\"\nmaterial = \"glass\"\nshape = \"plane\"\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\n";
+
+double static_overlap() {
+  return std::pow(3 * kMass * kG / (4 * kEstar * std::sqrt(kR)), 2.0 / 3.0);
+}
+
+}  // namespace
+
+TEST_CASE("a sphere resting on a plane has the Hertz static overlap", "[simulation]") {
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = true;
+  const Scene scene = test::make_scene(fx, kFloor);
+  Simulation sim(scene, 1);
+  sim.add_particle(0, Vec3(0, 0, kR), Vec3::Zero());
+  sim.refresh();
+  sim.run_until(0.05);
+  const double overlap = kR - sim.state().particles.position[0].z();
+  CHECK(overlap == Approx(static_overlap()).epsilon(0.01));
+  CHECK(sim.state().particles.velocity[0].norm() < 1e-4);
+}
+
+TEST_CASE("a sphere thrown sliding decelerates at mu g until it rolls at 2 v0 / (7 mu g)",
+          "[simulation]") {
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = true;
+  const double mu = 0.3, v0 = 1.0;
+  const Scene scene = test::make_scene(fx, kFloor);
+  Simulation sim(scene, 1);
+  sim.add_particle(0, Vec3(-0.2, 0, kR - static_overlap()), Vec3(v0, 0, 0));
+  sim.refresh();
+  const auto slip = [&]() {
+    const auto& p = sim.state().particles;
+    // contact point velocity: v + w x (-R z)
+    return (p.velocity[0] + p.angular_velocity[0].cross(Vec3(0, 0, -kR))).x();
+  };
+  const double t_roll = 2 * v0 / (7 * mu * kG);
+  // deceleration over the middle of the sliding phase
+  sim.run_until(0.2 * t_roll);
+  const double v1 = sim.state().particles.velocity[0].x(), t1 = sim.state().time;
+  sim.run_until(0.6 * t_roll);
+  const double v2 = sim.state().particles.velocity[0].x(), t2 = sim.state().time;
+  CHECK((v1 - v2) / (t2 - t1) == Approx(mu * kG).epsilon(0.02));
+  // the slip velocity falls linearly to zero: find the crossing
+  double prev = slip(), prev_t = sim.state().time, t_stick = -1;
+  while (t_stick < 0 && sim.state().time < 2 * t_roll) {
+    sim.step();
+    const double s = slip(), t = sim.state().time;
+    if (s <= 1e-3 * v0) t_stick = prev_t + (t - prev_t) * (prev - 1e-3 * v0) / (prev - s);
+    prev = s;
+    prev_t = t;
+  }
+  CHECK(t_stick == Approx(t_roll).epsilon(0.02));
+  // then it rolls at 5/7 v0
+  sim.run_until(1.5 * t_roll);
+  CHECK(sim.state().particles.velocity[0].x() == Approx(5.0 / 7.0 * v0).epsilon(0.02));
+}
+
+TEST_CASE("rolling friction stops a rolling sphere at the predicted distance, never reversing",
+          "[simulation]") {
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = fx.rolling = true;
+  const double mu_r = 0.05, v0 = 0.1;
+  const Scene scene = test::make_scene(fx, kFloor + "[contact]\nrolling_friction = 0.05\n");
+  Simulation sim(scene, 1);
+  const double z = kR - static_overlap();
+  sim.add_particle(0, Vec3(0, 0, z), Vec3(v0, 0, 0), Vec3(0, v0 / z, 0));
+  sim.refresh();
+  // torque mu_r R |f_n| with rolling: a = 5/7 mu_r g, distance v0^2 / (2 a)
+  const double decel = 5.0 / 7.0 * mu_r * kG;
+  const double expected = v0 * v0 / (2 * decel);
+  const double t_stop = v0 / decel;
+  double min_w = 1e9;
+  while (sim.state().time < 1.5 * t_stop) {
+    sim.step();
+    min_w = std::min(min_w, sim.state().particles.angular_velocity[0].y());
+  }
+  const auto& p = sim.state().particles;
+  CHECK(p.position[0].x() == Approx(expected).epsilon(0.02));
+  // the tangential spring gives back its small elastic store when the sphere
+  // stops; that recoil is tiny next to the initial spin
+  CHECK(min_w > -1e-4 * v0 / kR);
+  CHECK(std::abs(p.velocity[0].x()) < 1e-3 * v0);
+}
+
+TEST_CASE("rolling friction brings a spinning sphere to rest and never reverses it",
+          "[simulation]") {
+  // no tangential friction: only the rolling torque acts on the spin
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.rolling = true;
+  const double mu_r = 0.05, w0 = 20.0;
+  const Scene scene = test::make_scene(fx, kFloor + "[contact]\nrolling_friction = 0.05\n");
+  Simulation sim(scene, 1);
+  sim.add_particle(0, Vec3(0, 0, kR - static_overlap()), Vec3::Zero(), Vec3(0, w0, 0));
+  sim.refresh();
+  // I dw/dt = -mu_r R m g: w falls linearly to zero at t = w0 I / (mu_r R m g)
+  const double t_stop = w0 * 0.4 * kR / (mu_r * kG);
+  sim.run_until(0.5 * t_stop);
+  CHECK(sim.state().particles.angular_velocity[0].y() == Approx(0.5 * w0).epsilon(0.01));
+  double min_w = 1e9;
+  while (sim.state().time < 2 * t_stop) {
+    sim.step();
+    min_w = std::min(min_w, sim.state().particles.angular_velocity[0].y());
+  }
+  CHECK(min_w >= 0.0);
+  CHECK(sim.state().particles.angular_velocity[0].norm() == 0.0);
+}
+
+TEST_CASE("cohesion holds a particle under a ceiling for k > 1 and lets it fall for k < 1",
+          "[simulation]") {
+  const std::string ceiling =
+      "[domain]\nmin = [-0.05, -0.05, -0.2]\nmax = [0.05, 0.05, 0.01]\n"
+      "[[walls]]\nname = \"ceiling\"\nmaterial = \"glass\"\nshape = \"plane\"\npoint = [0, 0, 0]\nnormal = [0, 0, -1]\n";
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = fx.cohesion = true;
+  for (double k : {1.5, 0.5}) {
+    const Scene scene = test::make_scene(fx, ceiling + "[contact]\ncohesion = " + std::to_string(k) + "\n");
+    Simulation sim(scene, 1);
+    sim.add_particle(0, Vec3(0, 0, -kR), Vec3::Zero());
+    sim.refresh();
+    sim.run_until(0.2);
+    const double z = sim.state().particles.position[0].z();
+    INFO("k = " << k);
+    if (k > 1) CHECK(z > -kR - 1e-5);
+    else CHECK(z < -kR - 0.1);  // 0.5 g for 0.2 s: about 0.1 m
+  }
+}
+
+TEST_CASE("1000 particles in a closed box without damping or friction conserve energy",
+          "[simulation][slow]") {
+  TestEffects fx;
+  fx.gravity = true;
+  const Scene scene = test::make_scene(
+      fx,
+      "[[walls]]\nname = \"box\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\n"
+      "max = [0.05, 0.05, 0.08]\nopen_top = false\n"
+      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.048, 0.048, 0.078] }\n"
+      "count = 1000\nvelocity = [0.3, -0.2, 0.0]\n");
+  Simulation sim(scene, 2);
+  REQUIRE(sim.state().particles.size() == 1000);
+  const double e0 = contact_census(scene, sim.state()).energies.total();
+  double worst = 0;
+  for (int chunk = 0; chunk < 100; ++chunk) {
+    for (int k = 0; k < 1000; ++k) sim.step();
+    const double e = contact_census(scene, sim.state()).energies.total();
+    worst = std::max(worst, std::abs(e - e0) / e0);
+  }
+  INFO("largest relative energy change " << worst);
+  CHECK(worst < 1e-3);
+  CHECK(sim.state().ledger.lost == 0);
+}
+
+TEST_CASE("two runs with the same thread count are bitwise equal", "[simulation]") {
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
+  const Scene scene = test::make_scene(
+      fx,
+      "[contact]\ncohesion = 5\n"
+      "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.03, 0.03, 0.1]\n"
+      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.028, 0.028, 0.098] }\n"
+      "count = 600\n");
+  auto run = [&]() {
+    Simulation sim(scene, 2);
+    for (int k = 0; k < 3000; ++k) sim.step();
+    return sim.state().particles;
+  };
+  const Particles a = run(), b = run();
+  REQUIRE(a.size() == b.size());
+  CHECK(std::memcmp(a.position.data(), b.position.data(), a.size() * sizeof(Vec3)) == 0);
+  CHECK(std::memcmp(a.velocity.data(), b.velocity.data(), a.size() * sizeof(Vec3)) == 0);
+  CHECK(std::memcmp(a.angular_velocity.data(), b.angular_velocity.data(), a.size() * sizeof(Vec3)) == 0);
+}
