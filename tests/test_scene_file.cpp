@@ -1,0 +1,83 @@
+// Scene files: defaults, and errors that name the file, line and key.
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "io/scene_file.h"
+#include "support.h"
+
+using namespace screwdem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const std::string kBase = test::scene_text({}, "[domain]\nmin = [0, 0, 0]\nmax = [0.1, 0.1, 0.1]\n");
+
+std::string error_of(const std::string& text) {
+  try {
+    read_scene_text(text, "bad.toml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("the built-in scene reads and records every default", "[scene_file]") {
+  const Scene s = read_scene_text(builtin_scene_text(), "default.toml");
+  CHECK(s.particle_types.size() == 1);
+  CHECK(s.particle_types[0].radius == Approx(0.002));
+  CHECK(s.dt == Approx(0.2 * s.rayleigh_time));
+  CHECK(s.rayleigh_time == Approx(5.47e-5).epsilon(0.01));  // paper-model.md: about 5.5e-5 s
+  // the resolved text holds defaults that the file did not give
+  CHECK_THAT(s.resolved_text, Contains("value = 0.0"));
+  CHECK_THAT(s.resolved_text, Contains("cohesion_range"));
+  // and reads back to the same scene
+  const Scene again = read_scene_text(s.resolved_text, "resolved.toml");
+  CHECK(again.dt == s.dt);
+}
+
+TEST_CASE("an unknown key is refused with file, line and the keys expected", "[scene_file]") {
+  const std::string e = error_of(kBase + "[contact]\nsliding_frction = 0.3\n");
+  CHECK_THAT(e, Contains("bad.toml:"));
+  CHECK_THAT(e, Contains("unknown key 'contact.sliding_frction'"));
+  CHECK_THAT(e, Contains("sliding_friction"));
+}
+
+TEST_CASE("a wrong type is refused with file, line and key", "[scene_file]") {
+  const std::string e = error_of(kBase + "[neighbours]\nskin = \"small\"\n");
+  CHECK_THAT(e, Contains("bad.toml:"));
+  CHECK_THAT(e, Contains("neighbours.skin"));
+  CHECK_THAT(e, Contains("expected a number"));
+}
+
+TEST_CASE("an out-of-range value is refused with the range", "[scene_file]") {
+  const std::string e = error_of(kBase + "[contact]\nsliding_friction = -0.1\n");
+  CHECK_THAT(e, Contains("contact.sliding_friction"));
+  CHECK_THAT(e, Contains("[0, 10]"));
+  const std::string line = error_of(kBase + "[contact]\nsliding_friction = -0.1\n");
+  // the line number is that of the key: count the lines of kBase
+  const auto lines = std::count(kBase.begin(), kBase.end(), '\n');
+  CHECK_THAT(line, Contains("bad.toml:" + std::to_string(lines + 2) + ":"));
+}
+
+TEST_CASE("unknown names and syntax errors are refused clearly", "[scene_file]") {
+  CHECK_THAT(error_of(kBase + "[[walls]]\nname = \"w\"\nmaterial = \"steel\"\nshape = \"plane\"\npoint = [0,0,0]\nnormal = [0,0,1]\n"),
+             Contains("no material named \"steel\""));
+  CHECK_THAT(error_of(kBase + "[[walls]]\nname = \"w\"\nmaterial = \"glass\"\nshape = \"cone\"\n"),
+             Contains("expected one of"));
+  CHECK_THAT(error_of(kBase + "[contact\n"), Contains("TOML syntax error"));
+  CHECK_THAT(error_of(kBase + "[gravity]\nvector = [0, 0]\n"), Contains("expected 3 numbers"));
+  CHECK_THAT(error_of(kBase + "[gravity]\nvector = [0, 0, nan]\n"), Contains("finite"));
+}
+
+TEST_CASE("a time step just below the stable limit runs, just above it is refused",
+          "[scene_file]") {
+  const Scene ok = read_scene_text(kBase + "[time_step]\nrayleigh_fraction = 0.499\n", "ok.toml");
+  CHECK(ok.dt < 0.5 * ok.rayleigh_time);
+  const std::string e = error_of(kBase + "[time_step]\nrayleigh_fraction = 0.501\n");
+  CHECK_THAT(e, Contains("above the stable limit"));
+  CHECK_THAT(e, Contains("time_step.force"));
+  const Scene forced = read_scene_text(kBase + "[time_step]\nrayleigh_fraction = 0.6\nforce = true\n", "f.toml");
+  CHECK(forced.dt > 0.5 * forced.rayleigh_time);
+}
