@@ -1,0 +1,141 @@
+// The main job end to end: HDF5 series and snapshots, XDMF, summary, and a
+// run stopped by SIGTERM or killed by SIGKILL keeps what it wrote.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "io/hdf5_file.h"
+#include "io/run_job.h"
+#include "support.h"
+
+using namespace screwdem;
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const std::string kBin =
+    "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.03, 0.03, 0.06]\n"
+    "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.01], max = [0.028, 0.028, 0.05] }\ncount = 200\n"
+    "[output]\nsnapshot_interval = 0.005\nseries_interval = 0.001\n";
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(SCREWDEM_BINARY_DIR) / "test-output" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("a run writes series, snapshots, scene, XDMF and summary", "[run_job]") {
+  test::TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = true;
+  const Scene scene = test::make_scene(fx, kBin + "[run]\nduration = 0.02\n");
+  RunOptions o;
+  o.out_dir = fresh_dir("run_job").string();
+  o.progress = false;
+  const RunSummary r = run_job(scene, o);
+  CHECK(r.status == "completed");
+  CHECK(r.particles == 200);
+  CHECK(r.simulated_time == Approx(0.02).margin(2 * scene.dt));
+
+  h5::Handle f = h5::open_file(r.h5_path);
+  const auto time = h5::read_doubles(f.id(), "/series/time");
+  const auto particles = h5::read_doubles(f.id(), "/series/particles");
+  CHECK(time.size() == particles.size());
+  CHECK(time.size() >= 20);
+  CHECK(time.back() == Approx(r.simulated_time));
+  CHECK(particles.back() == 200);
+  const auto snap_t = h5::read_doubles(f.id(), "/snapshots/time");
+  const auto offset = h5::read_u64(f.id(), "/snapshots/offset");
+  const auto count = h5::read_u64(f.id(), "/snapshots/count");
+  REQUIRE(snap_t.size() == 5);  // 0, 0.005, ..., 0.02
+  std::vector<std::size_t> shape;
+  const auto pos = h5::read_doubles(f.id(), "/snapshots/position", &shape);
+  REQUIRE(shape.size() == 2);
+  CHECK(shape[1] == 3);
+  CHECK(shape[0] == offset.back() + count.back());
+  CHECK(h5::read_string(f.id(), "/scene/source") == scene.source_text);
+  CHECK_THAT(h5::read_string(f.id(), "/scene/resolved"), Contains("rayleigh_fraction"));
+
+  const std::string xmf = slurp(r.xdmf_path);
+  CHECK_THAT(xmf, Contains("Polyvertex"));
+  CHECK_THAT(xmf, Contains("run_job/test.h5") || Contains("test.h5:/snapshots/position"));
+  CHECK_THAT(slurp(r.summary_path), Contains("\"status\": \"completed\""));
+}
+
+namespace {
+
+// start `screwdem run` on a long scene; return its pid
+pid_t start_cli(const fs::path& dir) {
+  test::TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = true;
+  // snapshots far apart in wall time, so the kill lands between writes, as a
+  // real kill mostly does (a kill inside a write is not what this tests)
+  std::string scene = kBin + "[run]\nduration = 100.0\n";
+  scene.replace(scene.find("snapshot_interval = 0.005"), 25, "snapshot_interval = 0.050");
+  std::ofstream(dir / "long.toml") << test::scene_text(fx, scene);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string scene_file = (dir / "long.toml").string(), out = (dir / "out").string();
+    execl(SCREWDEM_CLI, "screwdem", "run", scene_file.c_str(), "--out", out.c_str(), "--threads", "1",
+          "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// wait until the run has written a few snapshots (the .xmf is rewritten at each)
+void wait_for_snapshots(const fs::path& xmf, int snapshots) {
+  for (int k = 0; k < 6000; ++k) {
+    if (fs::exists(xmf)) {
+      const std::string s = slurp(xmf.string());
+      std::size_t n = 0, at = 0;
+      while ((at = s.find("<Time ", at)) != std::string::npos) ++n, ++at;
+      if (n >= static_cast<std::size_t>(snapshots)) return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  FAIL("the run wrote no snapshots in 60 s");
+}
+
+}  // namespace
+
+TEST_CASE("SIGTERM stops a run cleanly and SIGKILL loses nothing flushed", "[run_job]") {
+  for (int sig : {SIGTERM, SIGKILL}) {
+    const fs::path dir = fresh_dir(sig == SIGTERM ? "sigterm" : "sigkill");
+    const pid_t pid = start_cli(dir);
+    wait_for_snapshots(dir / "out" / "test.xmf", 3);
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    INFO("signal " << sig);
+    // the file opens and every snapshot it lists is readable
+    h5::Handle f = h5::open_file((dir / "out" / "test.h5").string());
+    const auto offset = h5::read_u64(f.id(), "/snapshots/offset");
+    const auto count = h5::read_u64(f.id(), "/snapshots/count");
+    std::vector<std::size_t> shape;
+    const auto pos = h5::read_doubles(f.id(), "/snapshots/position", &shape);
+    CHECK(offset.size() >= 3);
+    CHECK(shape[0] >= offset.back() + count.back());
+    if (sig == SIGTERM) {
+      CHECK(WIFEXITED(status));
+      CHECK_THAT(slurp((dir / "out" / "summary.json").string()), Contains("\"status\": \"interrupted\""));
+    }
+  }
+}
