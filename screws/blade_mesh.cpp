@@ -57,10 +57,14 @@ enum class Hint { axial_minus, axial_plus, radial_out, radial_in };
 
 Vec3 hint_vector(const Builder& b, Hint h, const Vec3& at) {
   switch (h) {
-    case Hint::axial_minus: return -b.design.axis;
-    case Hint::axial_plus: return b.design.axis;
-    case Hint::radial_out: return b.radial(at);
-    case Hint::radial_in: return -b.radial(at);
+    case Hint::axial_minus:
+      return -b.design.axis;
+    case Hint::axial_plus:
+      return b.design.axis;
+    case Hint::radial_out:
+      return b.radial(at);
+    case Hint::radial_in:
+      return -b.radial(at);
   }
   return b.design.axis;
 }
@@ -68,8 +72,8 @@ Vec3 hint_vector(const Builder& b, Hint h, const Vec3& at) {
 // triangulate the band between polylines p and q (same direction, joined at
 // both ends), advancing along whichever has the nearer next vertex in its own
 // normalised parameter
-void zipper(Builder& b, std::span<const Index> p, std::span<const double> tp, std::span<const Index> q,
-            std::span<const double> tq, Hint hint) {
+void zipper(Builder& b, std::span<const Index> p, std::span<const double> tp,
+            std::span<const Index> q, std::span<const double> tq, Hint hint) {
   const std::size_t n = p.size(), m = q.size();
   auto norm = [](std::span<const double> t, std::size_t i) {
     const double span = t.back() - t.front();
@@ -127,7 +131,8 @@ Section make_section(Builder& b, double theta, double s, double radius, int radi
 // the thickness) whose boundary vertices are given; returns the grid
 std::vector<std::vector<Index>> grid_face(Builder& b, double theta, double s, double r0, double r1,
                                           int cols, int rows, const std::vector<Index>& bottom,
-                                          const std::vector<Index>& top, const std::vector<Index>& left,
+                                          const std::vector<Index>& top,
+                                          const std::vector<Index>& left,
                                           const std::vector<Index>& right, const Vec3& outward) {
   const double t = b.design.blade_thickness;
   std::vector<std::vector<Index>> g(static_cast<std::size_t>(cols) + 1,
@@ -135,11 +140,16 @@ std::vector<std::vector<Index>> grid_face(Builder& b, double theta, double s, do
   for (int a = 0; a <= cols; ++a) {
     for (int k = 0; k <= rows; ++k) {
       Index& v = g[a][k];
-      if (k == 0) v = bottom[a];
-      else if (k == rows) v = top[a];
-      else if (a == 0) v = left[k];
-      else if (a == cols) v = right[k];
-      else v = b.vertex(r0 + (r1 - r0) * a / cols, theta, s - 0.5 * t + t * k / rows);
+      if (k == 0)
+        v = bottom[a];
+      else if (k == rows)
+        v = top[a];
+      else if (a == 0)
+        v = left[k];
+      else if (a == cols)
+        v = right[k];
+      else
+        v = b.vertex(r0 + (r1 - r0) * a / cols, theta, s - 0.5 * t + t * k / rows);
     }
   }
   for (int a = 0; a < cols; ++a) {
@@ -155,9 +165,9 @@ std::vector<std::vector<Index>> grid_face(Builder& b, double theta, double s, do
 struct Sample {
   double phi = 0;
   std::size_t line = 0;
-  double s = 0;                 // m, mid-surface
-  Section before, after;        // equal unless a sharp step
-  Polyline root;                // on the shaft, lower to upper (parameter: axial)
+  double s = 0;           // m, mid-surface
+  Section before, after;  // equal unless a sharp step
+  Polyline root;          // on the shaft, lower to upper (parameter: axial)
 };
 
 // body angles (turn fractions in [0, 1)) of the shaft edges: a uniform grid
@@ -212,13 +222,15 @@ std::vector<Sample> blade_samples(const BladeProfile& p, const std::vector<doubl
   }
   std::sort(out.begin(), out.end(), [](const Sample& a, const Sample& c) { return a.phi < c.phi; });
   if (out.empty() || out.front().phi != 0.0 || out.back().phi != p.total_angle)
-    throw Error("internal error: blade samples miss the blade ends (flight " + std::to_string(p.flight) + ")");
+    throw Error("internal error: blade samples miss the blade ends (flight " +
+                std::to_string(p.flight) + ")");
   // consecutive samples must lie on neighbouring lines, in the blade's sense
   const std::size_t nl = lines.size();
   for (std::size_t j = 0; j + 1 < out.size(); ++j) {
     const std::size_t expect = h > 0 ? (out[j].line + 1) % nl : (out[j].line + nl - 1) % nl;
     if (out[j + 1].line != expect || !(out[j + 1].phi > out[j].phi))
-      throw Error("internal error: blade samples out of order (flight " + std::to_string(p.flight) + ")");
+      throw Error("internal error: blade samples out of order (flight " + std::to_string(p.flight) +
+                  ")");
   }
   return out;
 }
@@ -261,7 +273,8 @@ void sweep_blade(Builder& b, const BladeProfile& p, std::vector<Sample>& samples
       longer.rim.add(longer.up.ids.back(), sm.s + 0.5 * t);
       // the step face looks toward the shorter side
       const Vec3 outward = (rb < ra ? -h : h) * b.tangential(theta);
-      grid_face(b, theta, sm.s, lo, hi, K, T, bottom, top, shorter.rim.ids, longer.rim.ids, outward);
+      grid_face(b, theta, sm.s, lo, hi, K, T, bottom, top, shorter.rim.ids, longer.rim.ids,
+                outward);
       sm.before = rb < ra ? shorter : longer;
       sm.after = rb < ra ? longer : shorter;
     }
@@ -273,8 +286,8 @@ void sweep_blade(Builder& b, const BladeProfile& p, std::vector<Sample>& samples
       for (int k = 1; k < T; ++k) left.push_back(b.vertex(rs, theta, sm.s - 0.5 * t + t * k / T));
       left.push_back(sec.up.ids.front());
       const Vec3 outward = (j == 0 ? -h : h) * b.tangential(theta);
-      grid_face(b, theta, sm.s, rs, sec.low.at.back(), M, T, sec.low.ids, sec.up.ids, left, sec.rim.ids,
-                outward);
+      grid_face(b, theta, sm.s, rs, sec.low.at.back(), M, T, sec.low.ids, sec.up.ids, left,
+                sec.rim.ids, outward);
       for (int k = 0; k <= T; ++k) sm.root.add(left[k], sm.s - 0.5 * t + t * k / T);
     } else {
       sm.root.add(sec.low.ids.front(), sm.s - 0.5 * t);
@@ -300,8 +313,8 @@ struct Crossing {
 };
 
 // the shaft between and around the blade roots, and its end caps
-void stitch_shaft(Builder& b, const std::vector<std::vector<Sample>>& blades, const std::vector<double>& lines,
-                  const MeshResolution& res) {
+void stitch_shaft(Builder& b, const std::vector<std::vector<Sample>>& blades,
+                  const std::vector<double>& lines, const MeshResolution& res) {
   const double rs = b.design.shaft_radius(), s0 = b.design.start, s1 = b.design.end();
   const std::size_t nl = lines.size();
   const int h = b.design.handedness == Handedness::right ? 1 : -1;
@@ -311,7 +324,8 @@ void stitch_shaft(Builder& b, const std::vector<std::vector<Sample>>& blades, co
   for (std::size_t k = 0; k < blades.size(); ++k)
     for (std::size_t j = 0; j < blades[k].size(); ++j)
       on_line[blades[k][j].line].push_back({k, j, blades[k][j].s, 0, 0});
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> position;  // (flight, sample) -> index on its line
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t>
+      position;  // (flight, sample) -> index on its line
   for (auto& cs : on_line) {
     std::sort(cs.begin(), cs.end(), [](const Crossing& x, const Crossing& y) { return x.s < y.s; });
     for (std::size_t i = 0; i < cs.size(); ++i) position[{cs[i].flight, cs[i].sample}] = i;
@@ -320,8 +334,9 @@ void stitch_shaft(Builder& b, const std::vector<std::vector<Sample>>& blades, co
   // each line's vertex sequence from the start cap to the end cap
   std::vector<Polyline> seq(nl);
   auto gap = [&](Polyline& pl, double theta, double from, double to) {
-    const int n = res.shaft_spacing > 0 ? std::max(1, static_cast<int>(std::ceil((to - from) / res.shaft_spacing)))
-                                        : 1;
+    const int n = res.shaft_spacing > 0
+                      ? std::max(1, static_cast<int>(std::ceil((to - from) / res.shaft_spacing)))
+                      : 1;
     for (int i = 1; i < n; ++i) {
       const double s = from + (to - from) * i / n;
       pl.add(b.vertex(rs, theta, s), s);
@@ -334,7 +349,8 @@ void stitch_shaft(Builder& b, const std::vector<std::vector<Sample>>& blades, co
     for (Crossing& c : on_line[l]) {
       const Polyline& root = blades[c.flight][c.sample].root;
       if (!(root.at.front() > pl.at.back()))
-        throw Error("internal error: blade roots overlap on the shaft of design '" + b.design.name + "'");
+        throw Error("internal error: blade roots overlap on the shaft of design '" + b.design.name +
+                    "'");
       gap(pl, theta, pl.at.back(), root.at.front());
       c.first = pl.ids.size();
       for (std::size_t i = 0; i < root.ids.size(); ++i) pl.add(root.ids[i], root.at[i]);
@@ -345,10 +361,11 @@ void stitch_shaft(Builder& b, const std::vector<std::vector<Sample>>& blades, co
   }
 
   // panels between neighbouring lines, cut at the roots that continue across
-  auto panel = [&](const Polyline& p, std::size_t pa, std::size_t pb, const Polyline& q, std::size_t qa,
-                   std::size_t qb) {
+  auto panel = [&](const Polyline& p, std::size_t pa, std::size_t pb, const Polyline& q,
+                   std::size_t qa, std::size_t qb) {
     zipper(b, std::span(p.ids).subspan(pa, pb - pa + 1), std::span(p.at).subspan(pa, pb - pa + 1),
-           std::span(q.ids).subspan(qa, qb - qa + 1), std::span(q.at).subspan(qa, qb - qa + 1), Hint::radial_out);
+           std::span(q.ids).subspan(qa, qb - qa + 1), std::span(q.at).subspan(qa, qb - qa + 1),
+           Hint::radial_out);
   };
   for (std::size_t l = 0; l < nl; ++l) {
     const std::size_t r = (l + 1) % nl;
@@ -360,7 +377,8 @@ void stitch_shaft(Builder& b, const std::vector<std::vector<Sample>>& blades, co
       const Sample& ps = blades[c.flight][static_cast<std::size_t>(partner)];
       if (ps.line != r) throw Error("internal error: blade samples skip a shaft edge");
       const std::size_t pi = position.at({c.flight, static_cast<std::size_t>(partner)});
-      if (any && pi <= last_partner) throw Error("internal error: blade roots cross between shaft edges");
+      if (any && pi <= last_partner)
+        throw Error("internal error: blade roots cross between shaft edges");
       const Crossing& d = on_line[r][pi];
       panel(seq[l], pl, c.first, seq[r], pr, d.first);
       pl = c.last;
@@ -385,9 +403,11 @@ void stitch_shaft(Builder& b, const std::vector<std::vector<Sample>>& blades, co
 
 void check_resolution(const MeshResolution& r) {
   if (r.facets_per_turn < 8 || r.facets_per_turn > 100000)
-    throw Error("mesh resolution: facets_per_turn must be in [8, 100000], got " + std::to_string(r.facets_per_turn));
+    throw Error("mesh resolution: facets_per_turn must be in [8, 100000], got " +
+                std::to_string(r.facets_per_turn));
   if (r.radial_divisions < 1 || r.radial_divisions > 1000)
-    throw Error("mesh resolution: radial_divisions must be in [1, 1000], got " + std::to_string(r.radial_divisions));
+    throw Error("mesh resolution: radial_divisions must be in [1, 1000], got " +
+                std::to_string(r.radial_divisions));
   if (r.thickness_divisions < 1 || r.thickness_divisions > 1000)
     throw Error("mesh resolution: thickness_divisions must be in [1, 1000], got " +
                 std::to_string(r.thickness_divisions));
@@ -412,8 +432,8 @@ ScrewMesh generate(const ScrewDesign& design, const MeshResolution& res, bool wi
     // close each blade at its root, on the shaft prism's facets
     for (const auto& samples : blades)
       for (std::size_t j = 0; j + 1 < samples.size(); ++j)
-        zipper(b, samples[j].root.ids, samples[j].root.at, samples[j + 1].root.ids, samples[j + 1].root.at,
-               Hint::radial_in);
+        zipper(b, samples[j].root.ids, samples[j].root.at, samples[j + 1].root.ids,
+               samples[j + 1].root.at, Hint::radial_in);
   }
 
   ScrewMesh out;
@@ -422,7 +442,8 @@ ScrewMesh generate(const ScrewDesign& design, const MeshResolution& res, bool wi
   for (std::size_t l = 0; l < lines.size(); ++l) {
     out.shaft_angles.push_back(kTwoPi * lines[l]);
     const double next = l + 1 < lines.size() ? lines[l + 1] : lines[0] + 1.0;
-    polygon += 0.5 * design.shaft_radius() * design.shaft_radius() * std::sin(kTwoPi * (next - lines[l]));
+    polygon +=
+        0.5 * design.shaft_radius() * design.shaft_radius() * std::sin(kTwoPi * (next - lines[l]));
   }
   out.shaft_volume = with_shaft ? polygon * design.length : 0.0;
   for (const auto& samples : blades) out.blade_samples += samples.size();

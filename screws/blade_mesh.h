@@ -29,8 +29,8 @@ struct MeshResolution {
 struct ScrewMesh {
   TriangleMesh mesh;                 ///< m, counter-clockwise seen from outside
   std::vector<double> shaft_angles;  ///< radians: body angles of the shaft prism's edges, in order
-  double shaft_volume = 0;           ///< m^3 of the polygonal shaft prism as meshed (blades excluded)
-  std::size_t blade_samples = 0;     ///< cross-sections along all blades
+  double shaft_volume = 0;        ///< m^3 of the polygonal shaft prism as meshed (blades excluded)
+  std::size_t blade_samples = 0;  ///< cross-sections along all blades
 };
 
 /// Shaft plus blade(s) as one closed surface: every edge is shared by exactly

@@ -94,8 +94,10 @@ BladeProfile build_profile(const ScrewDesign& design, int flight) {
       const double phi1 = std::min(b.total_angle, kTwoPi * (n + vb));
       if (phi1 - phi0 <= 0) continue;
       // merge with the previous stretch when the radius does not change
-      if (!b.pieces.empty() && b.pieces.back().radius == r) b.pieces.back().phi1 = phi1;
-      else b.pieces.push_back({phi0, phi1, r});
+      if (!b.pieces.empty() && b.pieces.back().radius == r)
+        b.pieces.back().phi1 = phi1;
+      else
+        b.pieces.push_back({phi0, phi1, r});
     }
   }
   b.pieces.front().phi0 = 0;
@@ -124,7 +126,8 @@ void radius_and_slope(const BladeProfile& b, double phi, double& r, double& slop
   slope = 0;
   if (b.half_blend <= 0) return;
   const double w = b.half_blend;
-  if (i > 0 && phi - p.phi0 < w) blend(b.pieces[i - 1].radius, p.radius, p.phi0, w, phi, r, slope);
+  if (i > 0 && phi - p.phi0 < w)
+    blend(b.pieces[i - 1].radius, p.radius, p.phi0, w, phi, r, slope);
   else if (i + 1 < b.pieces.size() && p.phi1 - phi < w)
     blend(p.radius, b.pieces[i + 1].radius, p.phi1, w, phi, r, slope);
 }
@@ -212,9 +215,9 @@ std::vector<double> BladeProfile::knots() const {
     }
   }
   std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end(),
-                        [](double a, double c) { return c - a < kPhiTolerance; }),
-            out.end());
+  out.erase(
+      std::unique(out.begin(), out.end(), [](double a, double c) { return c - a < kPhiTolerance; }),
+      out.end());
   out.back() = total_angle;
   return out;
 }

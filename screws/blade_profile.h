@@ -80,10 +80,10 @@ std::vector<BladeProfile> blade_profiles(const ScrewDesign& design);
 
 /// A place where a blade passes a given body angle.
 struct BladeCrossing {
-  int flight = -1;   ///< -1: no blade passes that angle
-  double phi = 0;    ///< radians, turn angle along that flight
-  double axial = 0;  ///< m, the blade's mid-surface there
-  double radius = 0; ///< m, the blade's tip radius there
+  int flight = -1;    ///< -1: no blade passes that angle
+  double phi = 0;     ///< radians, turn angle along that flight
+  double axial = 0;   ///< m, the blade's mid-surface there
+  double radius = 0;  ///< m, the blade's tip radius there
 };
 
 /// The blade crossing at body angle theta (radians) whose mid-surface is

@@ -1,7 +1,7 @@
 #include "screws/design.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -47,18 +47,22 @@ void check_patterns(const ScrewDesign& d, std::vector<Problem>& out) {
       const RadiusSegment& s = segs[j];
       const std::string key = indexed(base + ".segments", j);
       if (j == 0 && std::abs(s.from) > 1e-9)
-        out.push_back({key + ".from", "the first segment must start at 0 (turn fraction), got " + str(s.from)});
+        out.push_back({key + ".from",
+                       "the first segment must start at 0 (turn fraction), got " + str(s.from)});
       if (j > 0 && std::abs(s.from - segs[j - 1].to) > 1e-9)
-        out.push_back({key + ".from", "must equal the previous segment's 'to' (" + str(segs[j - 1].to) +
+        out.push_back({key + ".from", "must equal the previous segment's 'to' (" +
+                                          str(segs[j - 1].to) +
                                           "): segments cover the turn in order, without gaps"});
       if (!(s.to > s.from))
-        out.push_back({key + ".to", "must be greater than 'from' (" + str(s.from) + "), got " + str(s.to)});
+        out.push_back(
+            {key + ".to", "must be greater than 'from' (" + str(s.from) + "), got " + str(s.to)});
       if (j + 1 == segs.size() && std::abs(s.to - 1) > 1e-9)
-        out.push_back({key + ".to", "the last segment must end at 1 (a whole turn), got " + str(s.to)});
+        out.push_back(
+            {key + ".to", "the last segment must end at 1 (a whole turn), got " + str(s.to)});
       if (!(s.radius > d.shaft_radius()))
-        out.push_back({key + ".radius", str(s.radius) + " m is not above the shaft radius " +
-                                            str(d.shaft_radius()) +
-                                            " m (shaft_diameter / 2): the blade tip must reach past the shaft"});
+        out.push_back({key + ".radius",
+                       str(s.radius) + " m is not above the shaft radius " + str(d.shaft_radius()) +
+                           " m (shaft_diameter / 2): the blade tip must reach past the shaft"});
     }
   }
 }
@@ -66,22 +70,28 @@ void check_patterns(const ScrewDesign& d, std::vector<Problem>& out) {
 std::vector<Problem> design_problems(const ScrewDesign& d) {
   std::vector<Problem> out;
   // the frame
-  if (std::abs(d.axis.norm() - 1) > 1e-9) out.push_back({"axis.direction", "must be a unit vector"});
+  if (std::abs(d.axis.norm() - 1) > 1e-9)
+    out.push_back({"axis.direction", "must be a unit vector"});
   if (std::abs(d.zero_direction.norm() - 1) > 1e-9 || std::abs(d.zero_direction.dot(d.axis)) > 1e-9)
     out.push_back({"axis.zero_direction", "must be a unit vector normal to the axis"});
   // the shaft
   if (!(d.length > 0)) out.push_back({"length", "must be positive, got " + str(d.length)});
-  if (!(d.shaft_diameter > 0)) out.push_back({"shaft_diameter", "must be positive, got " + str(d.shaft_diameter)});
-  if (d.flights < 1 || d.flights > 2) out.push_back({"flights", "must be 1 or 2, got " + std::to_string(d.flights)});
+  if (!(d.shaft_diameter > 0))
+    out.push_back({"shaft_diameter", "must be positive, got " + str(d.shaft_diameter)});
+  if (d.flights < 1 || d.flights > 2)
+    out.push_back({"flights", "must be 1 or 2, got " + std::to_string(d.flights)});
   // the pitch profile
   if (d.pitch.empty()) out.push_back({"pitch.value", "missing: give a pitch"});
   double min_pitch = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < d.pitch.size(); ++i) {
-    const std::string key = d.pitch.size() == 1 ? "pitch.value" : indexed("pitch.profile", i) + ".pitch";
-    if (!(d.pitch[i].pitch > 0)) out.push_back({key, "must be positive, got " + str(d.pitch[i].pitch)});
+    const std::string key =
+        d.pitch.size() == 1 ? "pitch.value" : indexed("pitch.profile", i) + ".pitch";
+    if (!(d.pitch[i].pitch > 0))
+      out.push_back({key, "must be positive, got " + str(d.pitch[i].pitch)});
     if (i > 0 && !(d.pitch[i].at > d.pitch[i - 1].at))
-      out.push_back({indexed("pitch.profile", i) + ".at",
-                     "must increase along the profile (previous point at " + str(d.pitch[i - 1].at) + ")"});
+      out.push_back(
+          {indexed("pitch.profile", i) + ".at",
+           "must increase along the profile (previous point at " + str(d.pitch[i - 1].at) + ")"});
     min_pitch = std::min(min_pitch, d.pitch[i].pitch);
   }
   check_patterns(d, out);
@@ -89,15 +99,19 @@ std::vector<Problem> design_problems(const ScrewDesign& d) {
 
   // the blade against the pitch and the shaft
   const double t = d.blade_thickness;
-  if (!(t > 0)) out.push_back({"blade.thickness", "must be positive, got " + str(t)});
+  if (!(t > 0))
+    out.push_back({"blade.thickness", "must be positive, got " + str(t)});
   else if (!(t < min_pitch / d.flights))
-    out.push_back({"blade.thickness", str(t) + " m is not less than the smallest pitch / flights (" +
+    out.push_back({"blade.thickness", str(t) +
+                                          " m is not less than the smallest pitch / flights (" +
                                           str(min_pitch / d.flights) +
                                           " m): neighbouring turns of the blade would overlap"});
-  if (!(d.blade_turns > 0)) out.push_back({"blade.turns", "must be positive, got " + str(d.blade_turns)});
+  if (!(d.blade_turns > 0))
+    out.push_back({"blade.turns", "must be positive, got " + str(d.blade_turns)});
   if (d.blade_start < d.start + kEndClearance)
-    out.push_back({"blade.start", str(d.blade_start) + " m: the blade must start at least " + str(kEndClearance) +
-                                      " m inside the shaft, which starts at " + str(d.start) + " m"});
+    out.push_back({"blade.start", str(d.blade_start) + " m: the blade must start at least " +
+                                      str(kEndClearance) + " m inside the shaft, which starts at " +
+                                      str(d.start) + " m"});
   if (!out.empty()) return out;
   const double end = axial_after_turns(d, d.blade_start + 0.5 * t, d.blade_turns) + 0.5 * t;
   if (end > d.end() - kEndClearance)
@@ -118,7 +132,8 @@ Vec3 default_zero_direction(const Vec3& axis) {
 }
 
 // report a problem at the line of its key, trying where the file could have set it
-[[noreturn]] void fail_at(const std::vector<TomlTable>& tables, const Problem& p, const std::string& file) {
+[[noreturn]] void fail_at(const std::vector<TomlTable>& tables, const Problem& p,
+                          const std::string& file) {
   std::vector<std::string> candidates{p.key};
   const std::string seg0 = ".segments[0].radius";
   if (p.key.size() > seg0.size() && p.key.ends_with(seg0))
@@ -155,14 +170,15 @@ void read_blade(TomlTable& bl, ScrewDesign& d, std::vector<TomlTable>& seen) {
   d.blade_start = bl.number("start", d.start + 0.001);
   d.transition = bl.number("transition", 0.0, Range::between(0, 0.5));
   const double t = d.blade_thickness;
-  if (bl.has("turns") && bl.has("end")) bl.fail("end", "give either blade.turns or blade.end, not both");
+  if (bl.has("turns") && bl.has("end"))
+    bl.fail("end", "give either blade.turns or blade.end, not both");
   if (bl.has("turns")) {
     d.blade_turns = bl.number("turns", Range::positive());
   } else {
     const double end = bl.number("end", d.end() - 0.001);
     if (!(end - d.blade_start > t))
-      bl.fail("end", "must lie more than the blade thickness (" + str(t) + " m) past blade.start (" +
-                         str(d.blade_start) + " m)");
+      bl.fail("end", "must lie more than the blade thickness (" + str(t) +
+                         " m) past blade.start (" + str(d.blade_start) + " m)");
     d.blade_turns = turns_between(d, d.blade_start + 0.5 * t, end - 0.5 * t);
   }
 
@@ -170,7 +186,8 @@ void read_blade(TomlTable& bl, ScrewDesign& d, std::vector<TomlTable>& seen) {
   d.patterns.clear();
   std::vector<TomlTable> pitches = bl.tables("pitches");
   if (pitches.empty())
-    bl.fail("pitches", "missing; give at least one [[blade.pitches]] with radius = R or segments = [...]");
+    bl.fail("pitches",
+            "missing; give at least one [[blade.pitches]] with radius = R or segments = [...]");
   for (TomlTable& p : pitches) {
     PitchPattern pat;
     if (p.has("radius") && p.has("segments"))
@@ -179,7 +196,8 @@ void read_blade(TomlTable& bl, ScrewDesign& d, std::vector<TomlTable>& seen) {
       pat.segments = {{0.0, 1.0, p.number("radius", Range::positive())}};
     } else {
       for (TomlTable& s : p.tables("segments")) {
-        pat.segments.push_back({s.number("from", Range::between(0, 1)), s.number("to", Range::between(0, 1)),
+        pat.segments.push_back({s.number("from", Range::between(0, 1)),
+                                s.number("to", Range::between(0, 1)),
                                 s.number("radius", Range::positive())});
         s.finish();
         seen.push_back(s);
@@ -216,7 +234,8 @@ ScrewDesign read_design(TomlTable& t) {
   const Vec3 z = ax.vec3("zero_direction", default_zero_direction(d.axis));
   const Vec3 zn = z - z.dot(d.axis) * d.axis;
   if (!(zn.norm() > 1e-6 * z.norm()))
-    ax.fail("zero_direction", "is parallel to the axis; give a direction normal to it (body angle 0)");
+    ax.fail("zero_direction",
+            "is parallel to the axis; give a direction normal to it (body angle 0)");
   d.zero_direction = zn.normalized();
   ax.finish();
   seen.push_back(ax);

@@ -49,8 +49,8 @@ struct ScrewDesign {
   std::string source_file;  ///< where it was read from, for messages
 
   // the axis frame
-  Vec3 origin{0, 0, 0};       ///< m, a point of the axis
-  Vec3 axis{1, 0, 0};         ///< unit direction of the axis
+  Vec3 origin{0, 0, 0};          ///< m, a point of the axis
+  Vec3 axis{1, 0, 0};            ///< unit direction of the axis
   Vec3 zero_direction{0, 1, 0};  ///< unit, normal to the axis: body angle theta = 0
 
   // the shaft: a cylinder from axial `start` to `start + length`
@@ -60,8 +60,8 @@ struct ScrewDesign {
 
   // the blade(s)
   std::vector<PitchPoint> pitch{{0.0, 0.036}};  ///< m; one point = constant pitch (study: 36 mm)
-  double blade_thickness = 0.002;  ///< m, measured along the axis (study: open)
-  int flights = 1;                 ///< 1 or 2 blades, the second turned by half a turn
+  double blade_thickness = 0.002;               ///< m, measured along the axis (study: open)
+  int flights = 1;                              ///< 1 or 2 blades, the second turned by half a turn
   Handedness handedness = Handedness::right;
   double blade_start = -0.149;  ///< m, axial position of the blade's first face
   double blade_turns = 8;       ///< turns of the blade's mid-surface (need not be whole)
@@ -80,7 +80,8 @@ struct ScrewDesign {
   double hand() const { return handedness == Handedness::right ? 1.0 : -1.0; }
   /// The point at radius r (m), body angle theta (radians) and axial position s (m).
   Vec3 point(double r, double theta, double s) const {
-    return origin + s * axis + r * (std::cos(theta) * zero_direction + std::sin(theta) * quarter_direction());
+    return origin + s * axis +
+           r * (std::cos(theta) * zero_direction + std::sin(theta) * quarter_direction());
   }
 };
 

@@ -62,7 +62,10 @@ std::vector<Curve> sections_at(const std::vector<BladeProfile>& blades, double t
     for (double phi = base; phi <= b.total_angle; phi += kTwoPi) {
       const double s = b.axial(phi), r = b.radius(phi);
       const double s0 = (s - 0.5 * t) * kMm, s1 = (s + 0.5 * t) * kMm;
-      out.push_back({{s0, sign * rs * kMm}, {s1, sign * rs * kMm}, {s1, sign * r * kMm}, {s0, sign * r * kMm},
+      out.push_back({{s0, sign * rs * kMm},
+                     {s1, sign * rs * kMm},
+                     {s1, sign * r * kMm},
+                     {s0, sign * r * kMm},
                      {s0, sign * rs * kMm}});
     }
   }
@@ -118,10 +121,13 @@ std::string summary(const ScrewDesign& d) {
   s << "\npitch ";
   double lo = d.pitch.front().pitch, hi = lo;
   for (const PitchPoint& p : d.pitch) lo = std::min(lo, p.pitch), hi = std::max(hi, p.pitch);
-  if (hi > lo) s << lo * kMm << " to " << hi * kMm << " mm";
-  else s << lo * kMm << " mm";
-  s << ", shaft " << d.shaft_diameter * kMm << " mm, blade " << d.blade_thickness * kMm << " mm thick, "
-    << d.blade_turns << " turns, " << d.flights << (d.flights == 1 ? " flight, " : " flights, ")
+  if (hi > lo)
+    s << lo * kMm << " to " << hi * kMm << " mm";
+  else
+    s << lo * kMm << " mm";
+  s << ", shaft " << d.shaft_diameter * kMm << " mm, blade " << d.blade_thickness * kMm
+    << " mm thick, " << d.blade_turns << " turns, " << d.flights
+    << (d.flights == 1 ? " flight, " : " flights, ")
     << (d.handedness == Handedness::right ? "right" : "left") << "-handed, blade area per pitch "
     << blade_area_per_pitch(d) * kMm * kMm << " mm²";
   return s.str();
@@ -129,11 +135,13 @@ std::string summary(const ScrewDesign& d) {
 
 }  // namespace
 
-void write_preview_png(const ScrewDesign& design, const std::string& path, const PreviewOptions& options) {
+void write_preview_png(const ScrewDesign& design, const std::string& path,
+                       const PreviewOptions& options) {
   validate_design(design);
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
-    throw Error("the screw preview is drawn with gnuplot, which is not installed; install it "
-                "(Debian/Ubuntu: sudo apt-get install gnuplot-nox) and run again");
+    throw Error(
+        "the screw preview is drawn with gnuplot, which is not installed; install it "
+        "(Debian/Ubuntu: sudo apt-get install gnuplot-nox) and run again");
   const std::vector<BladeProfile> blades = blade_profiles(design);
   const double rs = design.shaft_radius();
 
@@ -152,16 +160,20 @@ void write_preview_png(const ScrewDesign& design, const std::string& path, const
     for (std::size_t j : shown) seen = seen || same_pattern(design.patterns[j], design.patterns[n]);
     if (seen) continue;
     shown.push_back(n);
-    turns.push_back({"pitch pattern " + std::to_string(n + 1) + " (turn " + std::to_string(n + 1) + ")",
-                     turn_curve(blades[0], static_cast<int>(n))});
+    turns.push_back(
+        {"pitch pattern " + std::to_string(n + 1) + " (turn " + std::to_string(n + 1) + ")",
+         turn_curve(blades[0], static_cast<int>(n))});
   }
   Curve circle;
   for (int i = 0; i <= 360; ++i)
-    circle.push_back({rs * kMm * std::cos(kTwoPi * i / 360), rs * kMm * std::sin(kTwoPi * i / 360)});
+    circle.push_back(
+        {rs * kMm * std::cos(kTwoPi * i / 360), rs * kMm * std::sin(kTwoPi * i / 360)});
 
   // a private folder for the data and the script
   std::string tmpl = (fs::temp_directory_path() / "screwdem-preview-XXXXXX").string();
-  if (!mkdtemp(tmpl.data())) throw Error("cannot create a temporary folder for the preview in " + fs::temp_directory_path().string());
+  if (!mkdtemp(tmpl.data()))
+    throw Error("cannot create a temporary folder for the preview in " +
+                fs::temp_directory_path().string());
   const fs::path dir = tmpl;
   const fs::path data = dir / "preview.dat", script = dir / "preview.gp", log = dir / "gnuplot.log";
   {
@@ -180,28 +192,35 @@ void write_preview_png(const ScrewDesign& design, const std::string& path, const
   const double ylim = 1.2 * rmax * kMm;
   const std::string df = quoted(data.string());
   std::ostringstream gp;
-  gp << "set terminal pngcairo size " << options.width << "," << options.height << " noenhanced font 'Sans,11'\n"
+  gp << "set terminal pngcairo size " << options.width << "," << options.height
+     << " noenhanced font 'Sans,11'\n"
      << "set output " << quoted(path) << "\n"
      << "set multiplot title " << quoted(summary(design)) << "\n"
      << "set grid\nset key tmargin center horizontal\n"
      << "set origin 0,0\nset size noratio 0.66,0.9\n"
-     << "set title " << quoted("side view at rotation 0: section through the axis, blade tips above (+) and below (-)")
+     << "set title "
+     << quoted(
+            "side view at rotation 0: section through the axis, blade tips above (+) and below (-)")
      << "\n"
      << "set xlabel " << quoted(label("along the axis", design.axis)) << "\n"
      << "set ylabel " << quoted(label("height across the axis", design.quarter_direction())) << "\n"
      << "set xrange [" << design.start * kMm - 5 << ":" << design.end() * kMm + 5 << "]\n"
      << "set yrange [" << -ylim << ":" << ylim << "]\n"
      << "plot " << df << " index 0 with filledcurves closed fc rgb '#b0b0b0' title 'shaft'";
-  if (!above.empty()) gp << ", '' index 1 with filledcurves closed fc rgb '#1f77b4' title 'blade above the axis'";
-  if (!below.empty()) gp << ", '' index 2 with filledcurves closed fc rgb '#d62728' title 'blade below the axis'";
+  if (!above.empty())
+    gp << ", '' index 1 with filledcurves closed fc rgb '#1f77b4' title 'blade above the axis'";
+  if (!below.empty())
+    gp << ", '' index 2 with filledcurves closed fc rgb '#d62728' title 'blade below the axis'";
   gp << "\n"
      << "set origin 0.66,0\nset size ratio -1 0.34,0.9\n"
-     << "set title " << quoted("cross-section seen from +axis: blade tip radius round the turn") << "\n"
+     << "set title " << quoted("cross-section seen from +axis: blade tip radius round the turn")
+     << "\n"
      << "set xlabel " << quoted(label("theta = 0", design.zero_direction)) << "\n"
      << "set ylabel " << quoted(label("theta = 90 deg", design.quarter_direction())) << "\n"
      << "set xrange [" << -ylim << ":" << ylim << "]\n"
      << "set key bmargin center vertical\n"
-     << "plot " << df << " index " << 3 + turns.size() << " with filledcurves closed fc rgb '#b0b0b0' title 'shaft'";
+     << "plot " << df << " index " << 3 + turns.size()
+     << " with filledcurves closed fc rgb '#b0b0b0' title 'shaft'";
   for (std::size_t i = 0; i < turns.size(); ++i)
     gp << ", '' index " << 3 + i << " with lines lw 2 title " << quoted(turns[i].first);
   gp << "\nunset multiplot\nset output\n";
@@ -210,15 +229,18 @@ void write_preview_png(const ScrewDesign& design, const std::string& path, const
   // run gnuplot and check what it wrote
   std::error_code ec;
   fs::remove(path, ec);
-  const std::string cmd = "gnuplot " + quoted(script.string()) + " > " + quoted(log.string()) + " 2>&1";
+  const std::string cmd =
+      "gnuplot " + quoted(script.string()) + " > " + quoted(log.string()) + " 2>&1";
   const int rc = std::system(cmd.c_str());
   std::ostringstream log_text;
   log_text << std::ifstream(log).rdbuf();
   const bool written = fs::exists(path, ec) && fs::file_size(path, ec) > 8;
   fs::remove_all(dir, ec);
   if (rc != 0 || !written)
-    throw Error("gnuplot could not draw the preview '" + path + "' (is the folder writable, and does gnuplot have "
-                "the pngcairo terminal?): " + log_text.str());
+    throw Error("gnuplot could not draw the preview '" + path +
+                "' (is the folder writable, and does gnuplot have "
+                "the pngcairo terminal?): " +
+                log_text.str());
 }
 
 }  // namespace screwdem

@@ -25,6 +25,7 @@ struct PreviewOptions {
 /// Needs gnuplot with the pngcairo terminal (Debian: apt-get install
 /// gnuplot-nox); throws Error saying so when it is missing, and when gnuplot
 /// fails or the file cannot be written.
-void write_preview_png(const ScrewDesign& design, const std::string& path, const PreviewOptions& options = {});
+void write_preview_png(const ScrewDesign& design, const std::string& path,
+                       const PreviewOptions& options = {});
 
 }  // namespace screwdem

@@ -34,10 +34,10 @@ std::vector<double> breaks(const BladeProfile& b) {
 // 4-point Gauss-Legendre on [a, b], in pieces no longer than a 256th of a turn
 template <class F>
 double integrate(const std::vector<double>& cuts, F&& f) {
-  static constexpr std::array<double, 4> x{-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
-                                           0.8611363115940526};
-  static constexpr std::array<double, 4> w{0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
-                                           0.3478548451374538};
+  static constexpr std::array<double, 4> x{-0.8611363115940526, -0.3399810435848563,
+                                           0.3399810435848563, 0.8611363115940526};
+  static constexpr std::array<double, 4> w{0.3478548451374538, 0.6521451548625461,
+                                           0.6521451548625461, 0.3478548451374538};
   double sum = 0;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double a = cuts[i], b = cuts[i + 1];
@@ -65,11 +65,14 @@ BladeIntegrals blade_integrals(const ScrewDesign& design) {
       return 0.5 * (r * r - rs * rs);
     });
     out.face_area += 2 * integrate(cuts, [&](double phi) {
-      const double c = b.axial_rate(phi);
-      return helicoid_primitive(b.radius(phi), c) - helicoid_primitive(rs, c);
-    });
-    out.rim_area += t * integrate(cuts, [&](double phi) { return std::hypot(b.radius(phi), b.radius_slope(phi)); });
-    for (double phi : b.steps()) out.step_area += t * std::abs(b.radius_after(phi) - b.radius_before(phi));
+                       const double c = b.axial_rate(phi);
+                       return helicoid_primitive(b.radius(phi), c) - helicoid_primitive(rs, c);
+                     });
+    out.rim_area += t * integrate(cuts, [&](double phi) {
+                      return std::hypot(b.radius(phi), b.radius_slope(phi));
+                    });
+    for (double phi : b.steps())
+      out.step_area += t * std::abs(b.radius_after(phi) - b.radius_before(phi));
     out.end_area += t * (b.radius(0) - rs) + t * (b.radius(b.total_angle) - rs);
     out.root_area += t * rs * b.total_angle;
   }
@@ -78,7 +81,9 @@ BladeIntegrals blade_integrals(const ScrewDesign& design) {
   return out;
 }
 
-double blade_area_per_pitch(const ScrewDesign& design) { return blade_integrals(design).area_per_pitch; }
+double blade_area_per_pitch(const ScrewDesign& design) {
+  return blade_integrals(design).area_per_pitch;
+}
 
 ScrewIntegrals screw_integrals(const ScrewDesign& design) {
   const BladeIntegrals b = blade_integrals(design);

@@ -17,10 +17,10 @@
 namespace screwdem::test {
 
 struct EdgeReport {
-  std::size_t edges = 0;        // undirected edges
-  std::size_t bad_edges = 0;    // not exactly one use in each direction
-  std::size_t degenerate = 0;   // triangles of zero area or with a repeated vertex
-  std::string first_problem;    // where, for the failure message
+  std::size_t edges = 0;       // undirected edges
+  std::size_t bad_edges = 0;   // not exactly one use in each direction
+  std::size_t degenerate = 0;  // triangles of zero area or with a repeated vertex
+  std::string first_problem;   // where, for the failure message
   bool closed() const { return bad_edges == 0 && degenerate == 0; }
 };
 
@@ -29,7 +29,8 @@ inline EdgeReport check_edges(const TriangleMesh& mesh) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;  // directed edge -> count
   for (std::size_t t = 0; t < mesh.size(); ++t) {
     const auto& tri = mesh.triangles[t];
-    const Vec3 n = (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0));
+    const Vec3 n =
+        (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0));
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] || !(n.norm() > 0)) {
       if (r.first_problem.empty()) r.first_problem = "degenerate triangle " + std::to_string(t);
       ++r.degenerate;
@@ -44,10 +45,11 @@ inline EdgeReport check_edges(const TriangleMesh& mesh) {
       ++r.bad_edges;
       if (r.first_problem.empty()) {
         const Vec3& p = mesh.vertices[e.first];
-        r.first_problem = "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + " used " +
-                          std::to_string(n) + " times forward, " +
-                          std::to_string(back == uses.end() ? 0 : back->second) + " backward, near (" +
-                          std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")";
+        r.first_problem = "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
+                          " used " + std::to_string(n) + " times forward, " +
+                          std::to_string(back == uses.end() ? 0 : back->second) +
+                          " backward, near (" + std::to_string(p.x()) + ", " +
+                          std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")";
       }
     }
   }
@@ -55,7 +57,8 @@ inline EdgeReport check_edges(const TriangleMesh& mesh) {
 }
 
 // does the open segment p-q pass through the interior of triangle abc?
-inline bool segment_hits_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+inline bool segment_hits_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
+                                  const Vec3& c) {
   const Vec3 n = (b - a).cross(c - a);
   const double dp = n.dot(p - a), dq = n.dot(q - a);
   const double scale = n.norm() * (q - p).norm();
@@ -87,10 +90,10 @@ inline std::size_t count_crossings(const TriangleMesh& mesh) {
       if (shared) continue;
       bool hit = false;
       for (int k = 0; k < 3 && !hit; ++k) {
-        hit = segment_hits_triangle(mesh.corner(i, k), mesh.corner(i, (k + 1) % 3), mesh.corner(j, 0),
-                                    mesh.corner(j, 1), mesh.corner(j, 2)) ||
-              segment_hits_triangle(mesh.corner(j, k), mesh.corner(j, (k + 1) % 3), mesh.corner(i, 0),
-                                    mesh.corner(i, 1), mesh.corner(i, 2));
+        hit = segment_hits_triangle(mesh.corner(i, k), mesh.corner(i, (k + 1) % 3),
+                                    mesh.corner(j, 0), mesh.corner(j, 1), mesh.corner(j, 2)) ||
+              segment_hits_triangle(mesh.corner(j, k), mesh.corner(j, (k + 1) % 3),
+                                    mesh.corner(i, 0), mesh.corner(i, 1), mesh.corner(i, 2));
       }
       if (hit) ++crossings;
     }

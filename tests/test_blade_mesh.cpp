@@ -8,8 +8,10 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 
+#include "core/error.h"
 #include "mesh_edges.h"
 #include "screws/blade_mesh.h"
 #include "screws/blade_profile.h"
@@ -77,8 +79,9 @@ Cyl cylindrical(const ScrewDesign& d, const Vec3& p) {
 }  // namespace
 
 TEST_CASE("screw meshes of A, B, C, D and variants are closed and outward", "[screws]") {
-  for (const char* name : {"A", "B", "C", "D", "B two flights left", "C blended", "B fractional turns, tilted axis",
-                           "D two flights", "three steps, thick rim"}) {
+  for (const char* name :
+       {"A", "B", "C", "D", "B two flights left", "C blended", "B fractional turns, tilted axis",
+        "D two flights", "three steps, thick rim"}) {
     INFO("design " << name);
     const ScrewDesign d = variant(name);
     MeshResolution res;
@@ -88,7 +91,8 @@ TEST_CASE("screw meshes of A, B, C, D and variants are closed and outward", "[sc
     }
     const auto t0 = std::chrono::steady_clock::now();
     const ScrewMesh m = generate_screw_mesh(d, res);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     WARN(name << ": " << m.mesh.size() << " triangles, " << m.mesh.vertices.size() << " vertices, "
               << ms << " ms");
     const test::EdgeReport e = test::check_edges(m.mesh);
@@ -97,7 +101,8 @@ TEST_CASE("screw meshes of A, B, C, D and variants are closed and outward", "[sc
     CHECK(e.degenerate == 0);
     // Euler characteristic of a sphere-like closed surface: V - E + F = 2
     CHECK(static_cast<long>(m.mesh.vertices.size()) - static_cast<long>(e.edges) +
-              static_cast<long>(m.mesh.size()) == 2);
+              static_cast<long>(m.mesh.size()) ==
+          2);
     CHECK(mesh_integrals(m.mesh).volume > 0);
 
     // rim triangles (all corners at the tip radius, off the shaft) face away from the axis
@@ -114,13 +119,72 @@ TEST_CASE("screw meshes of A, B, C, D and variants are closed and outward", "[sc
       }
       if (!on_rim) continue;
       ++rim;
-      const Vec3 n = (m.mesh.corner(t, 1) - m.mesh.corner(t, 0)).cross(m.mesh.corner(t, 2) - m.mesh.corner(t, 0));
+      const Vec3 n = (m.mesh.corner(t, 1) - m.mesh.corner(t, 0))
+                         .cross(m.mesh.corner(t, 2) - m.mesh.corner(t, 0));
       const Vec3 q = c - d.origin;
       if (n.dot(q - q.dot(d.axis) * d.axis) <= 0) ++inward;
     }
     CHECK(rim > 100);
     CHECK(inward == 0);
   }
+}
+
+TEST_CASE("random designs mesh closed and outward", "[screws]") {
+  std::mt19937 rng(20190845);
+  auto uniform = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto pick = [&rng](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+  int meshed = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    ScrewDesign d;
+    d.name = "random " + std::to_string(trial);
+    d.flights = pick(1, 2);
+    d.handedness = pick(0, 1) ? Handedness::right : Handedness::left;
+    d.shaft_diameter = uniform(0.008, 0.016);
+    d.pitch.clear();
+    const int points = pick(1, 3);
+    for (int i = 0; i < points; ++i) d.pitch.push_back({-0.15 + 0.3 * i / points, uniform(0.02, 0.05)});
+    double min_pitch = 1;
+    for (const PitchPoint& p : d.pitch) min_pitch = std::min(min_pitch, p.pitch);
+    d.blade_thickness = uniform(0.1, 0.8) * min_pitch / d.flights;
+    d.transition = pick(0, 1) ? 0.0 : uniform(0.005, 0.05);
+    d.patterns.clear();
+    for (int n = pick(1, 3); n > 0; --n) {
+      PitchPattern pat;
+      const int segs = pick(1, 4);
+      double from = 0;
+      for (int k = 0; k < segs; ++k) {
+        const double to = k + 1 == segs ? 1.0 : from + uniform(0.1, (1.0 - from) / (segs - k));
+        pat.segments.push_back({from, to, uniform(d.shaft_radius() + 0.0005, 0.025)});
+        from = to;
+      }
+      d.patterns.push_back(pat);
+    }
+    d.blade_start = d.start + uniform(0.0002, 0.01);
+    const double room = turns_between(d, d.blade_start + 0.5 * d.blade_thickness,
+                                      d.end() - 0.0002 - 0.5 * d.blade_thickness);
+    d.blade_turns = uniform(0.05, 1.0) * room;
+    try {
+      validate_design(d);
+    } catch (const Error&) {
+      continue;  // e.g. a transition wider than a stretch that a pitch boundary cut short
+    }
+    MeshResolution res;
+    res.facets_per_turn = pick(8, 61);
+    res.radial_divisions = pick(1, 4);
+    res.thickness_divisions = pick(1, 3);
+    res.shaft_spacing = pick(0, 1) ? 0.0 : uniform(0.002, 0.02);
+    INFO(d.name << ", " << res.facets_per_turn << " facets per turn");
+    const ScrewMesh m = generate_screw_mesh(d, res);
+    const test::EdgeReport e = test::check_edges(m.mesh);
+    INFO(e.first_problem);
+    CHECK(e.closed());
+    CHECK(static_cast<long>(m.mesh.vertices.size()) - static_cast<long>(e.edges) +
+              static_cast<long>(m.mesh.size()) ==
+          2);
+    CHECK(mesh_integrals(m.mesh).volume - m.shaft_volume > 0);
+    ++meshed;
+  }
+  CHECK(meshed >= 40);
 }
 
 TEST_CASE("a coarse screw mesh does not intersect itself", "[screws]") {
@@ -141,15 +205,19 @@ TEST_CASE("a coarse screw mesh does not intersect itself", "[screws]") {
 TEST_CASE("blade volume and area match the helicoid integrals within 0.5 %", "[screws]") {
   // closed forms for constant radius R and pitch p over one turn, r_s the shaft radius:
   //   volume = t pi (R^2 - r_s^2)
-  //   face   = 2 pi [F(R) - F(r_s)], F(r) = (r sqrt(r^2 + c^2) + c^2 ln(r + sqrt(r^2 + c^2))) / 2, c = p / 2 pi
+  //   face   = 2 pi [F(R) - F(r_s)], F(r) = (r sqrt(r^2 + c^2) + c^2 ln(r + sqrt(r^2 + c^2))) / 2,
+  //   c = p / 2 pi
   const double rs = 0.006, R = 0.019, t = 0.002, c = 0.036 / (2 * kPi);
-  auto F = [c](double r) { return 0.5 * (r * std::sqrt(r * r + c * c) + c * c * std::log(r + std::sqrt(r * r + c * c))); };
+  auto F = [c](double r) {
+    return 0.5 * (r * std::sqrt(r * r + c * c) + c * c * std::log(r + std::sqrt(r * r + c * c)));
+  };
   const BladeIntegrals a = blade_integrals(study("A"));
   CHECK(a.volume == Approx(8 * t * kPi * (R * R - rs * rs)).epsilon(1e-10));
   CHECK(a.face_area == Approx(2 * 8 * 2 * kPi * (F(R) - F(rs))).epsilon(1e-10));
   CHECK(a.rim_area == Approx(t * R * 16 * kPi).epsilon(1e-10));
 
-  for (const char* name : {"A", "B", "C", "D", "B two flights left", "C blended", "D two flights"}) {
+  for (const char* name :
+       {"A", "B", "C", "D", "B two flights left", "C blended", "D two flights"}) {
     INFO("design " << name);
     const ScrewDesign d = variant(name);
     const BladeIntegrals exact = blade_integrals(d);
@@ -195,10 +263,12 @@ TEST_CASE("the meshed blade tip radius equals the design at 100 angles", "[screw
       for (const Cyl& q : verts) {
         double dtheta = std::abs(q.theta - theta);
         dtheta = std::min(dtheta, 2 * kPi - dtheta);
-        if (dtheta <= 0.5 * facet + 1e-12 && std::abs(q.s - s) < 0.5 * d.blade_thickness + 0.001) rmax = std::max(rmax, q.r);
+        if (dtheta <= 0.5 * facet + 1e-12 && std::abs(q.s - s) < 0.5 * d.blade_thickness + 0.001)
+          rmax = std::max(rmax, q.r);
       }
       // the design's radius there, allowing for its change over half a facet
-      const double tol = 1e-9 + 0.5 * facet * std::abs(p.radius_slope(phi)) * 1.5 + (d.transition > 0 ? 2e-5 : 0);
+      const double tol =
+          1e-9 + 0.5 * facet * std::abs(p.radius_slope(phi)) * 1.5 + (d.transition > 0 ? 2e-5 : 0);
       CHECK(rmax == Approx(p.radius(phi)).margin(tol));
       ++compared;
     }
@@ -206,7 +276,8 @@ TEST_CASE("the meshed blade tip radius equals the design at 100 angles", "[screw
   }
 }
 
-TEST_CASE("handedness of the mesh: a right-handed blade advances +x as theta grows about +x", "[screws]") {
+TEST_CASE("handedness of the mesh: a right-handed blade advances +x as theta grows about +x",
+          "[screws]") {
   for (Handedness hand : {Handedness::right, Handedness::left}) {
     ScrewDesign d = study("A");
     d.handedness = hand;
@@ -217,10 +288,13 @@ TEST_CASE("handedness of the mesh: a right-handed blade advances +x as theta gro
       const Cyl q = cylindrical(d, v);
       if (std::abs(q.r - 0.019) > 1e-9 || q.s > d.blade_start + 0.030) continue;
       const double lower = q.s - (d.blade_start);  // 0 or the thickness at theta = 0
-      const double turn = hand == Handedness::right ? q.theta / (2 * kPi) : 1.0 - q.theta / (2 * kPi);
+      const double turn =
+          hand == Handedness::right ? q.theta / (2 * kPi) : 1.0 - q.theta / (2 * kPi);
       const double expect = std::fmod(turn, 1.0) * 0.036;
-      const bool on_lower = std::abs(lower - expect) < 1e-9 || std::abs(lower - expect - 0.036) < 1e-9;
-      const bool on_upper = std::abs(lower - 0.002 - expect) < 1e-9 || std::abs(lower - 0.002 - expect - 0.036) < 1e-9;
+      const bool on_lower =
+          std::abs(lower - expect) < 1e-9 || std::abs(lower - expect - 0.036) < 1e-9;
+      const bool on_upper = std::abs(lower - 0.002 - expect) < 1e-9 ||
+                            std::abs(lower - 0.002 - expect - 0.036) < 1e-9;
       CHECK((on_lower || on_upper));
       ++checked;
     }

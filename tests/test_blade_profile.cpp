@@ -55,7 +55,8 @@ TEST_CASE("a pitch profile is integrated exactly and inverted", "[screws]") {
   }
   CHECK(turns_between(d, -0.17, 0.13) == Approx(n).epsilon(1e-9));
   for (double s0 : {-0.3, -0.149, -0.05, 0.02})
-    for (double turns : {-2.0, 0.3, 1.0, 5.5}) CHECK(turns_between(d, s0, axial_after_turns(d, s0, turns)) == Approx(turns));
+    for (double turns : {-2.0, 0.3, 1.0, 5.5})
+      CHECK(turns_between(d, s0, axial_after_turns(d, s0, turns)) == Approx(turns));
   // the blade's rate follows the local pitch
   const BladeProfile b = blade_profiles(d).front();
   CHECK(b.axial_rate(0) == Approx(pitch_at(d, b.mid_start) / (2 * kPi)));
@@ -163,9 +164,9 @@ TEST_CASE("transitions blend the radius smoothly over the given fraction of a tu
   const double w = 0.1 * kPi;  // half width in radians
   CHECK(b.half_blend == Approx(w));
   CHECK(b.steps().empty());
-  CHECK(b.radius(kPi) == Approx(0.014));              // half way at the step
-  CHECK(b.radius(kPi - w) == Approx(0.019));          // starts at the long radius
-  CHECK(b.radius(kPi + w) == Approx(0.009));          // ends at the short radius
+  CHECK(b.radius(kPi) == Approx(0.014));      // half way at the step
+  CHECK(b.radius(kPi - w) == Approx(0.019));  // starts at the long radius
+  CHECK(b.radius(kPi + w) == Approx(0.009));  // ends at the short radius
   CHECK(b.radius(kPi - 1.01 * w) == Approx(0.019));
   CHECK(b.radius_slope(kPi) == Approx(-0.010 * kPi / (4 * w)));
   // continuous and monotone through the blend

@@ -93,18 +93,21 @@ TEST_CASE("design defaults are the study's values and the documented choices", "
 }
 
 TEST_CASE("a tilted axis gets a zero direction normal to it", "[screws]") {
-  const ScrewDesign d = read_design_text(std::string(kMinimal) + "[axis]\ndirection = [0, 2, 0]\n", "m.toml");
+  const ScrewDesign d =
+      read_design_text(std::string(kMinimal) + "[axis]\ndirection = [0, 2, 0]\n", "m.toml");
   CHECK(d.axis.isApprox(Vec3(0, 1, 0)));
   CHECK(std::abs(d.zero_direction.dot(d.axis)) < 1e-12);
   CHECK(d.zero_direction.isApprox(Vec3(0, 0, 1)));
-  const std::string e = error_of(std::string(kMinimal) + "[axis]\ndirection = [0, 0, 1]\nzero_direction = [0, 0, 3]\n");
+  const std::string e = error_of(std::string(kMinimal) +
+                                 "[axis]\ndirection = [0, 0, 1]\nzero_direction = [0, 0, 3]\n");
   CHECK_THAT(e, Catch::Contains("bad.toml:7") && Catch::Contains("axis.zero_direction") &&
                     Catch::Contains("parallel"));
 }
 
 TEST_CASE("bad design files give errors naming file, line and key", "[screws]") {
   SECTION("unknown key") {
-    const std::string e = error_of("name = \"x\"\ncolour = \"red\"\n[blade]\n[[blade.pitches]]\nradius = 0.019\n");
+    const std::string e =
+        error_of("name = \"x\"\ncolour = \"red\"\n[blade]\n[[blade.pitches]]\nradius = 0.019\n");
     CHECK_THAT(e, Catch::Contains("bad.toml:2") && Catch::Contains("unknown key 'colour'"));
   }
   SECTION("unknown key inside a segment") {
@@ -114,7 +117,8 @@ TEST_CASE("bad design files give errors naming file, line and key", "[screws]") 
 segments = [{ from = 0.0, to = 0.5, radius = 0.019 },
             { from = 0.5, to = 1.0, radius = 0.009, colour = 1 }]
 )");
-    CHECK_THAT(e, Catch::Contains("bad.toml:5") && Catch::Contains("blade.pitches[0].segments[1].colour"));
+    CHECK_THAT(
+        e, Catch::Contains("bad.toml:5") && Catch::Contains("blade.pitches[0].segments[1].colour"));
   }
   SECTION("radius below the shaft") {
     const std::string e = error_of(R"(name = "x"
@@ -126,7 +130,8 @@ radius = 0.019
 segments = [{ from = 0.0, to = 0.5, radius = 0.019 },
             { from = 0.5, to = 1.0, radius = 0.005 }]
 )");
-    CHECK_THAT(e, Catch::Contains("bad.toml:8") && Catch::Contains("blade.pitches[1].segments[1].radius") &&
+    CHECK_THAT(e, Catch::Contains("bad.toml:8") &&
+                      Catch::Contains("blade.pitches[1].segments[1].radius") &&
                       Catch::Contains("shaft radius"));
   }
   SECTION("radius below the shaft, all-round form") {
@@ -135,31 +140,43 @@ segments = [{ from = 0.0, to = 0.5, radius = 0.019 },
   }
   SECTION("negative pitch") {
     const std::string e = error_of(std::string(kMinimal) + "[pitch]\nvalue = -0.036\n");
-    CHECK_THAT(e, Catch::Contains("bad.toml:6") && Catch::Contains("pitch.value") && Catch::Contains("(0, inf)"));
+    CHECK_THAT(e, Catch::Contains("bad.toml:6") && Catch::Contains("pitch.value") &&
+                      Catch::Contains("(0, inf)"));
   }
   SECTION("negative pitch in a profile") {
-    const std::string e = error_of(std::string(kMinimal) +
-                                   "[pitch]\nprofile = [{ at = 0.0, pitch = 0.03 },\n { at = 0.1, pitch = -0.03 }]\n");
+    const std::string e = error_of(
+        std::string(kMinimal) +
+        "[pitch]\nprofile = [{ at = 0.0, pitch = 0.03 },\n { at = 0.1, pitch = -0.03 }]\n");
     CHECK_THAT(e, Catch::Contains("bad.toml:7") && Catch::Contains("pitch.profile[1].pitch"));
   }
   SECTION("flights = 3") {
-    const std::string e = error_of("name = \"x\"\nflights = 3\n[blade]\n[[blade.pitches]]\nradius = 0.019\n");
-    CHECK_THAT(e, Catch::Contains("bad.toml:2") && Catch::Contains("flights") && Catch::Contains("[1, 2]"));
+    const std::string e =
+        error_of("name = \"x\"\nflights = 3\n[blade]\n[[blade.pitches]]\nradius = 0.019\n");
+    CHECK_THAT(e, Catch::Contains("bad.toml:2") && Catch::Contains("flights") &&
+                      Catch::Contains("[1, 2]"));
   }
   SECTION("handedness") {
-    const std::string e = error_of("name = \"x\"\nhandedness = \"up\"\n[blade]\n[[blade.pitches]]\nradius = 0.019\n");
-    CHECK_THAT(e, Catch::Contains("bad.toml:2") && Catch::Contains("handedness") && Catch::Contains("\"left\""));
+    const std::string e =
+        error_of("name = \"x\"\nhandedness = \"up\"\n[blade]\n[[blade.pitches]]\nradius = 0.019\n");
+    CHECK_THAT(e, Catch::Contains("bad.toml:2") && Catch::Contains("handedness") &&
+                      Catch::Contains("\"left\""));
   }
   SECTION("a blade too thick for its pitch") {
-    const std::string e = error_of("name = \"x\"\nflights = 2\n[blade]\nthickness = 0.02\n[[blade.pitches]]\nradius = 0.019\n");
-    CHECK_THAT(e, Catch::Contains("bad.toml:4") && Catch::Contains("blade.thickness") && Catch::Contains("overlap"));
+    const std::string e = error_of(
+        "name = \"x\"\nflights = 2\n[blade]\nthickness = 0.02\n[[blade.pitches]]\nradius = "
+        "0.019\n");
+    CHECK_THAT(e, Catch::Contains("bad.toml:4") && Catch::Contains("blade.thickness") &&
+                      Catch::Contains("overlap"));
   }
   SECTION("a blade longer than the shaft") {
-    const std::string e = error_of("name = \"x\"\n[blade]\nturns = 9\n[[blade.pitches]]\nradius = 0.019\n");
-    CHECK_THAT(e, Catch::Contains("bad.toml:3") && Catch::Contains("blade.turns") && Catch::Contains("shaft end"));
+    const std::string e =
+        error_of("name = \"x\"\n[blade]\nturns = 9\n[[blade.pitches]]\nradius = 0.019\n");
+    CHECK_THAT(e, Catch::Contains("bad.toml:3") && Catch::Contains("blade.turns") &&
+                      Catch::Contains("shaft end"));
   }
   SECTION("a blade starting on the shaft end") {
-    const std::string e = error_of("name = \"x\"\n[blade]\nstart = -0.150\n[[blade.pitches]]\nradius = 0.019\n");
+    const std::string e =
+        error_of("name = \"x\"\n[blade]\nstart = -0.150\n[[blade.pitches]]\nradius = 0.019\n");
     CHECK_THAT(e, Catch::Contains("bad.toml:3") && Catch::Contains("blade.start"));
   }
   SECTION("segments with a gap") {
@@ -168,7 +185,8 @@ segments = [{ from = 0.0, to = 0.5, radius = 0.019 },
 [[blade.pitches]]
 segments = [{ from = 0.0, to = 0.4, radius = 0.019 }, { from = 0.5, to = 1.0, radius = 0.009 }]
 )");
-    CHECK_THAT(e, Catch::Contains("bad.toml:4") && Catch::Contains("blade.pitches[0].segments[1].from"));
+    CHECK_THAT(
+        e, Catch::Contains("bad.toml:4") && Catch::Contains("blade.pitches[0].segments[1].from"));
   }
   SECTION("segments short of a whole turn") {
     const std::string e = error_of(R"(name = "x"
@@ -176,7 +194,8 @@ segments = [{ from = 0.0, to = 0.4, radius = 0.019 }, { from = 0.5, to = 1.0, ra
 [[blade.pitches]]
 segments = [{ from = 0.0, to = 0.5, radius = 0.019 }, { from = 0.5, to = 0.9, radius = 0.009 }]
 )");
-    CHECK_THAT(e, Catch::Contains("blade.pitches[0].segments[1].to") && Catch::Contains("end at 1"));
+    CHECK_THAT(e,
+               Catch::Contains("blade.pitches[0].segments[1].to") && Catch::Contains("end at 1"));
   }
   SECTION("a transition wider than a segment") {
     const std::string e = error_of(R"(name = "x"
@@ -188,7 +207,8 @@ segments = [{ from = 0.0, to = 0.2, radius = 0.019 }, { from = 0.2, to = 1.0, ra
     CHECK_THAT(e, Catch::Contains("bad.toml:3") && Catch::Contains("blade.transition"));
   }
   SECTION("both turns and end") {
-    const std::string e = error_of("name = \"x\"\n[blade]\nturns = 2\nend = 0.1\n[[blade.pitches]]\nradius = 0.019\n");
+    const std::string e = error_of(
+        "name = \"x\"\n[blade]\nturns = 2\nend = 0.1\n[[blade.pitches]]\nradius = 0.019\n");
     CHECK_THAT(e, Catch::Contains("bad.toml:4") && Catch::Contains("blade.end"));
   }
   SECTION("no pitches") {
@@ -204,7 +224,8 @@ segments = [{ from = 0.0, to = 0.2, radius = 0.019 }, { from = 0.2, to = 1.0, ra
 }
 
 TEST_CASE("a missing design file is an error naming it", "[screws]") {
-  CHECK_THROWS_WITH(read_design_file("/nonexistent/screw.toml"), Catch::Contains("/nonexistent/screw.toml"));
+  CHECK_THROWS_WITH(read_design_file("/nonexistent/screw.toml"),
+                    Catch::Contains("/nonexistent/screw.toml"));
 }
 
 TEST_CASE("designs built in code are validated too", "[screws]") {

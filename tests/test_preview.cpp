@@ -15,7 +15,8 @@ TEST_CASE("the preview of a design is a PNG file", "[screws]") {
   const std::string dir = std::string(SCREWDEM_BINARY_DIR) + "/test_output";
   std::filesystem::create_directories(dir);
   for (const char* name : {"B", "D"}) {
-    const ScrewDesign d = read_design_file(std::string(SCREWDEM_SOURCE_DIR) + "/screws/designs/" + name + ".toml");
+    const ScrewDesign d =
+        read_design_file(std::string(SCREWDEM_SOURCE_DIR) + "/screws/designs/" + name + ".toml");
     const std::string png = dir + "/preview_" + name + ".png";
     if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
       CHECK_THROWS_WITH(write_preview_png(d, png), Catch::Contains("apt-get install gnuplot-nox"));
@@ -32,6 +33,8 @@ TEST_CASE("the preview of a design is a PNG file", "[screws]") {
 
 TEST_CASE("a preview into a missing folder is an error naming the file", "[screws]") {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return;
-  const ScrewDesign d = read_design_file(std::string(SCREWDEM_SOURCE_DIR) + "/screws/designs/A.toml");
-  CHECK_THROWS_WITH(write_preview_png(d, "/nonexistent/folder/a.png"), Catch::Contains("/nonexistent/folder/a.png"));
+  const ScrewDesign d =
+      read_design_file(std::string(SCREWDEM_SOURCE_DIR) + "/screws/designs/A.toml");
+  CHECK_THROWS_WITH(write_preview_png(d, "/nonexistent/folder/a.png"),
+                    Catch::Contains("/nonexistent/folder/a.png"));
 }

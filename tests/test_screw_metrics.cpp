@@ -23,9 +23,9 @@ ScrewDesign study(const std::string& name) {
 TEST_CASE("blade area per pitch: A > C > B with the expected values", "[screws]") {
   // projected on a plane normal to the axis, per turn: integral of (R^2 - r_s^2) / 2 dtheta
   const double rs2 = 0.006 * 0.006, l2 = 0.019 * 0.019, s2 = 0.009 * 0.009;
-  const double a_expect = kPi * (l2 - rs2);                         // 1021.0 mm^2
+  const double a_expect = kPi * (l2 - rs2);                                 // 1021.0 mm^2
   const double b_expect = 0.5 * kPi * (l2 - rs2) + 0.5 * kPi * (s2 - rs2);  // 581.2 mm^2
-  const double c_expect = 0.5 * (a_expect + b_expect);              // 801.1 mm^2 (8 turns: 4 of each)
+  const double c_expect = 0.5 * (a_expect + b_expect);  // 801.1 mm^2 (8 turns: 4 of each)
   const double a = blade_area_per_pitch(study("A"));
   const double b = blade_area_per_pitch(study("B"));
   const double c = blade_area_per_pitch(study("C"));
@@ -37,8 +37,8 @@ TEST_CASE("blade area per pitch: A > C > B with the expected values", "[screws]"
   CHECK(c * 1e6 == Approx(801.1).margin(0.05));
   CHECK(a > c);
   CHECK(c > b);
-  WARN("blade area per pitch (mm^2): A " << a * 1e6 << ", B " << b * 1e6 << ", C " << c * 1e6 << ", D "
-                                         << blade_area_per_pitch(study("D")) * 1e6);
+  WARN("blade area per pitch (mm^2): A " << a * 1e6 << ", B " << b * 1e6 << ", C " << c * 1e6
+                                         << ", D " << blade_area_per_pitch(study("D")) * 1e6);
 }
 
 TEST_CASE("blade integrals of screw B", "[screws]") {
@@ -91,5 +91,6 @@ TEST_CASE("screw integrals add the shaft cylinder to the blade", "[screws]") {
   const BladeIntegrals b = blade_integrals(a);
   const ScrewIntegrals s = screw_integrals(a);
   CHECK(s.volume == Approx(kPi * 0.006 * 0.006 * 0.300 + b.volume));
-  CHECK(s.area == Approx(2 * kPi * 0.006 * 0.006 + 2 * kPi * 0.006 * 0.300 - b.root_area + b.exposed_area()));
+  CHECK(s.area ==
+        Approx(2 * kPi * 0.006 * 0.006 + 2 * kPi * 0.006 * 0.300 - b.root_area + b.exposed_area()));
 }
