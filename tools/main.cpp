@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   screwdem::cli::add_run_command(app);
   screwdem::cli::add_bench_command(app);
+  screwdem::cli::add_screw_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
