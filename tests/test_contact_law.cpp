@@ -88,22 +88,27 @@ TEST_CASE("rotate_history keeps the magnitude and removes the normal part", "[co
 }
 
 TEST_CASE("the Mindlin force reaches the Coulomb limit continuously", "[contact_law]") {
-  PairCoefficients c;
-  c.e_star = kEstar;
-  c.sliding = 0.3;
-  c.mindlin = (2 - kNu) / (2 * (1 - kNu));
-  ContactGeometry g{Vec3::UnitZ(), 1e-5, kR, kMass, kR, 0, 1.0};
+  const Material glass{"glass", kE, kNu, kRho};
+  ContactParameters params;
+  params.sliding_friction = 0.3;
+  const PairCoefficients c =
+      pair_coefficients(glass, glass, params, kR, kMass, 0.0, 0.0, false, 0.0, 0.0, 1e-5);
+  const double overlap = 1e-5, dt = 1e-5;
   // displace tangentially in small steps; force grows monotonically to mu |f_en|
   Vec3 h = Vec3::Zero();
   double last = 0;
-  const double limit_disp = c.sliding * g.overlap * c.mindlin;
+  const double limit_disp = c.sliding * overlap * c.mindlin;
   ContactResult r;
+  const Vec3 v(limit_disp / 100 / dt, 0, 0);
   for (int k = 1; k <= 200; ++k) {
-    contact_law<EffectSet<2>>(c, g, Vec3(limit_disp / 100 / 1e-5, 0, 0), Vec3::Zero(), Vec3::Zero(),
-                              Vec3::Zero(), 1e-5, h, r);
+    contact_law<EffectSet<2>>(c, Vec3::UnitZ(), overlap, kR, 0.0, v, Vec3::Zero(), Vec3::Zero(),
+                              Vec3::Zero(), dt, h, r);
     const double ft = std::abs(r.force_i.x());
     CHECK(ft >= last - 1e-15);
     CHECK(ft <= c.sliding * r.normal_elastic * (1 + 1e-12));
+    // the closed form while sticking: mu |f_en| (1 - (1 - x)^(3/2)), x = delta_t / delta_t,max
+    const double x = std::min(1.0, k / 100.0);
+    CHECK(ft == Approx(c.sliding * r.normal_elastic * (1 - std::pow(1 - x, 1.5))).epsilon(1e-9));
     last = ft;
   }
   CHECK(last == Approx(c.sliding * r.normal_elastic).epsilon(1e-9));

@@ -8,12 +8,15 @@
 #include <cmath>
 
 #include "core/vec3.h"
+#include "dem/material.h"
 
 namespace screwdem {
 
-/// Coefficients of one pair of particle types, or of a particle type and a
-/// wall, derived once when the scene loads.
+/// Everything the laws need about one pair of particle types, or a particle
+/// type and a wall, derived once when the scene loads. Particle types are
+/// mono-sized, so effective radius and mass are per pair of types too.
 struct PairCoefficients {
+  // the user's coefficients
   double e_star = 0;          ///< effective Young's modulus E*, Pa
   double sliding = 0;         ///< mu_s, -
   double mindlin = 0;         ///< (2 - nu) / (2 (1 - nu)), -
@@ -22,18 +25,28 @@ struct PairCoefficients {
   double damping_t = 0;       ///< c_t, -
   double cohesion_force = 0;  ///< F_c = k |m g|, N
   double cohesion_range = 0;  ///< largest surface gap with cohesion, m
+  // the pair's geometry
+  double r_star = 0;           ///< R*, m (walls: R_i)
+  double m_star = 0;           ///< m*, kg (walls: m_i)
+  double radius_sum = 0;       ///< R_i + R_j, m (walls: R_i)
+  double reach2 = 0;           ///< (R_i + R_j + cohesion range)^2, m^2: beyond it nothing acts
+  double arm_i = 0, arm_j = 0; ///< R_i / (R_i + R_j), R_j / (R_i + R_j) (walls: 1, 0)
+  // products of the above that the kernel would otherwise recompute per contact
+  double hertz = 0;           ///< 4/3 E*, Pa
+  double damping_base = 0;    ///< 6 m* E*, kg Pa
+  double damping_t_factor = 0;  ///< c_t sqrt(8 / (6 mindlin)): tangential over normal damping base
+  double slip_factor = 0;     ///< mu_s mindlin: delta_t,max / delta_n
+  double rolling_factor = 0;  ///< mu_r R*, m
+  double spin_cap = 0;        ///< 1 / (dt (1/I_i + 1/I_j)), N m s: largest torque / |w_rel|
 };
 
-/// Geometry and kinematics of one contact, filled by the caller.
-struct ContactGeometry {
-  Vec3 n;                  ///< unit normal from i toward j
-  double overlap;          ///< delta_n = R_i + R_j - |r_j - r_i| (walls: R_i - distance), m
-  double r_star;           ///< R*, m
-  double m_star;           ///< m*, kg
-  double arm_i;            ///< centre of i to contact point, m
-  double arm_j;            ///< centre of j to contact point, m (0 for walls)
-  double inv_inertia_sum;  ///< 1/I_i + 1/I_j, 1/(kg m^2) (walls: 1/I_i)
-};
+/// The coefficients of one pair. `radius_j` = 0 and `mass_j` = 0 mean a wall
+/// (infinite radius and mass). `weight` (N) is the |mg| that k multiplies,
+/// `diameter` (m) the d_p that cohesion_range multiplies, `dt` the step (s).
+PairCoefficients pair_coefficients(const Material& a, const Material& b,
+                                   const ContactParameters& p, double radius_i, double mass_i,
+                                   double radius_j, double mass_j, bool cohesion, double weight,
+                                   double diameter, double dt);
 
 /// What one contact does to its two partners.
 struct ContactResult {
@@ -48,9 +61,12 @@ inline double hertz_energy(double e_star, double r_star, double overlap) {
   return overlap > 0 ? 8.0 / 15.0 * e_star * std::sqrt(r_star * overlap) * overlap * overlap : 0.0;
 }
 
+/// Inlined into the force loops: these run once per contact per step.
+#define SCREWDEM_HOT [[gnu::always_inline]] inline
+
 /// Rotate the tangential history `h` into the plane normal to `n`, keeping
 /// its length (the contact frame turns; the stored displacement does not shrink).
-inline void rotate_history(Vec3& h, const Vec3& n) {
+SCREWDEM_HOT void rotate_history(Vec3& h, const Vec3& n) {
   const double before = h.squaredNorm();
   if (before == 0.0) return;
   h -= h.dot(n) * n;
@@ -58,81 +74,94 @@ inline void rotate_history(Vec3& h, const Vec3& n) {
   if (after > 0.0) h *= std::sqrt(before / after);
 }
 
-/// One contact's forces and torques. `v_i`, `v_j`: centre velocities (for a
-/// wall, v_j is the wall's velocity at the contact point and arm_j = 0);
-/// `w_i`, `w_j`: angular velocities, rad/s; `history`: accumulated
-/// tangential displacement of i relative to j, m, updated in place; `dt`: s.
+/// Zero a history slot, writing memory only when it is not zero already
+/// (most list entries are not in contact, most of the time).
+SCREWDEM_HOT void clear_history(Vec3& h) {
+  if (h.x() != 0.0 || h.y() != 0.0 || h.z() != 0.0) h.setZero();
+}
+
+/// One contact's forces and torques, for the effects in `Fx` (an EffectSet).
+/// `n`: unit normal from i to j; `overlap`: delta_n, m (negative: a gap);
+/// `arm_i`, `arm_j`: centre to contact point, m (walls: arm_j = 0); `v_i`,
+/// `v_j`: centre velocities, m/s (walls: the wall's velocity at the contact
+/// point); `w_i`, `w_j`: angular velocities, rad/s; `dt`: s; `history`: the
+/// tangential displacement of i relative to j, m, updated in place.
 template <class Fx>
-inline void contact_law(const PairCoefficients& c, const ContactGeometry& g, const Vec3& v_i,
-                        const Vec3& v_j, const Vec3& w_i, const Vec3& w_j, double dt,
-                        [[maybe_unused]] Vec3& history, ContactResult& out) {
+SCREWDEM_HOT void contact_law(const PairCoefficients& c, const Vec3& n, double overlap,
+                              double arm_i, double arm_j, const Vec3& v_i, const Vec3& v_j,
+                              const Vec3& w_i, const Vec3& w_j, double dt,
+                              [[maybe_unused]] Vec3& history, ContactResult& out) {
   out = ContactResult{};
-  if (g.overlap > 0.0) {
+  if (overlap > 0.0) {
     // hertz: |f_en| = 4/3 E* sqrt(R*) delta^(3/2)
-    const double sqrt_rd = std::sqrt(g.r_star * g.overlap);
-    const double f_en = 4.0 / 3.0 * c.e_star * sqrt_rd * g.overlap;
+    const double sqrt_rd = std::sqrt(c.r_star * overlap);
+    const double f_en = c.hertz * sqrt_rd * overlap;
     out.normal_elastic = f_en;
 
     // relative velocity of i's contact point with respect to j's
-    const Vec3 v_rel = v_i - v_j + (g.arm_i * w_i + g.arm_j * w_j).cross(g.n);
-    const double v_n = v_rel.dot(g.n);  // > 0 while approaching
+    const Vec3 v_rel = v_i - v_j + (arm_i * w_i + arm_j * w_j).cross(n);
+    const double v_n = v_rel.dot(n);  // > 0 while approaching
 
     // normal damping: c_n sqrt(6 m* E* sqrt(R* delta)) v_n, adds to repulsion on approach
     double f_normal = f_en;
-    if constexpr (Fx::damping)
-      f_normal += c.damping_n * std::sqrt(6.0 * g.m_star * c.e_star * sqrt_rd) * v_n;
-    out.force_i = -f_normal * g.n;
+    [[maybe_unused]] double damping = 0;
+    if constexpr (Fx::damping) {
+      damping = std::sqrt(c.damping_base * sqrt_rd);
+      f_normal += c.damping_n * damping * v_n;
+    }
+    out.force_i = -f_normal * n;
 
     if constexpr (Fx::friction) {
       // mindlin-deresiewicz: history in the tangent plane, grows with v_t dt
-      const Vec3 v_t = v_rel - v_n * g.n;
-      rotate_history(history, g.n);
+      const Vec3 v_t = v_rel - v_n * n;
+      rotate_history(history, n);
       history += v_t * dt;
-      const double slip_limit = c.sliding * g.overlap * c.mindlin;  // delta_t,max
-      const double slip = history.norm();
+      const double slip_limit = c.slip_factor * overlap;  // delta_t,max
+      const double slip2 = history.squaredNorm();
       Vec3 f_t = Vec3::Zero();
-      if (slip >= slip_limit) {
-        // coulomb sliding; the history stays at the limit
-        if (slip > 0.0) {
-          const Vec3 t_hat = history / slip;
-          history = slip_limit * t_hat;
-          f_t = -c.sliding * f_en * t_hat;
+      if (slip2 >= slip_limit * slip_limit) {
+        // coulomb sliding: -mu_s |f_en| t_hat; the history stays at the limit
+        if (slip2 > 0.0) {
+          const double inv_slip = 1.0 / std::sqrt(slip2);
+          f_t = (-c.sliding * f_en * inv_slip) * history;
+          history *= slip_limit * inv_slip;
         }
       } else {
+        const double slip = std::sqrt(slip2);
         const double s = 1.0 - slip / slip_limit;  // 1 - delta_t / delta_t,max, in (0, 1]
-        if (slip > 0.0) f_t = -c.sliding * f_en * (1.0 - s * std::sqrt(s)) / slip * history;
-        // tangential damping: 6 mu_s m* |f_en| sqrt(s) / delta_t,max simplifies to
-        // 8 m* E* sqrt(R* delta) sqrt(s) / mindlin, which stays finite as delta -> 0
-        if constexpr (Fx::damping)
-          f_t -= c.damping_t *
-                 std::sqrt(8.0 * g.m_star * c.e_star * sqrt_rd * std::sqrt(s) / c.mindlin) * v_t;
+        const double sqrt_s = std::sqrt(s);
+        if (slip > 0.0) f_t = (-c.sliding * f_en * (1.0 - s * sqrt_s) / slip) * history;
+        // tangential damping: 6 mu_s m* |f_en| sqrt(s) / delta_t,max equals
+        // 8 m* E* sqrt(R* delta) sqrt(s) / mindlin, finite as delta -> 0
+        if constexpr (Fx::damping) f_t -= (c.damping_t_factor * damping * std::sqrt(sqrt_s)) * v_t;
       }
       out.force_i += f_t;
       // torque of the tangential force about each centre
-      out.torque_i = g.arm_i * g.n.cross(f_t);
-      out.torque_j = g.arm_j * g.n.cross(f_t);
+      const Vec3 arm_cross = n.cross(f_t);
+      out.torque_i = arm_i * arm_cross;
+      out.torque_j = arm_j * arm_cross;
     }
 
     if constexpr (Fx::rolling) {
       // rolling friction mu_r R* |f_en| against the relative spin, capped so
       // that this torque alone cannot reverse the relative spin in one step
       const Vec3 w_rel = w_i - w_j;
-      const double spin = w_rel.norm();
-      if (spin > 0.0) {
-        const double cap = spin / (dt * g.inv_inertia_sum);
-        const double t_r = std::min(c.rolling * g.r_star * f_en, cap);
+      const double spin2 = w_rel.squaredNorm();
+      if (spin2 > 0.0) {
+        const double spin = std::sqrt(spin2);
+        const double t_r = std::min(c.rolling_factor * f_en, c.spin_cap * spin);
         const Vec3 torque = (-t_r / spin) * w_rel;
         out.torque_i += torque;
         out.torque_j -= torque;
       }
     }
   } else {
-    if constexpr (Fx::friction) history.setZero();  // contact lost: history ends
+    if constexpr (Fx::friction) clear_history(history);  // contact lost: history ends
   }
 
   if constexpr (Fx::cohesion) {
     // constant attraction k|mg| toward j while the gap is below the range
-    if (-g.overlap < c.cohesion_range) out.force_i += c.cohesion_force * g.n;
+    if (-overlap < c.cohesion_range) out.force_i += c.cohesion_force * n;
   }
 }
 

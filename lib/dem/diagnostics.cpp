@@ -28,8 +28,7 @@ ContactCensus contact_census(const Scene& scene, const State& state) {
       if (overlap <= 0) continue;
       ++c.particle_contacts;
       const PairCoefficients& pc = scene.particle_pairs[p.type[i] * nt + p.type[j]];
-      const double r_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-      c.energies.elastic += hertz_energy(pc.e_star, r_star, overlap);
+      c.energies.elastic += hertz_energy(pc.e_star, pc.r_star, overlap);
     }
     for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k) {
       const WallPart& wp = scene.wall_parts[state.walls.part[k]];

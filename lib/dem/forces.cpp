@@ -46,41 +46,30 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       const Vec3 xi = p.position[i];
       const Vec3 vi = p.velocity[i];
       const Vec3 wi = p.angular_velocity[i];
-      const double ri = p.radius[i];
-      const double inv_mi = p.inv_mass[i];
-      const double inv_ii = p.inv_inertia[i];
       const std::size_t ti = p.type[i];
+      const PairCoefficients* row = &scene.particle_pairs[ti * n_types];
       Vec3 fi = Vec3::Zero(), tqi = Vec3::Zero();
+      ContactResult r;
 
       // particle-particle contacts (half list: j > i)
       for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
         const std::uint32_t j = pairs.partner[k];
         const Vec3 d = p.position[j] - xi;
-        const double rj = p.radius[j];
         const double dist2 = d.squaredNorm();
-        const PairCoefficients& c = scene.particle_pairs[ti * n_types + p.type[j]];
-        double reach = ri + rj;
-        if constexpr (Fx::cohesion) reach += c.cohesion_range;
-        if (dist2 >= reach * reach) {
-          if constexpr (Fx::friction) pair_history[k].setZero();
-          continue;
-        }
-        const double dist = std::sqrt(dist2);
-        const double inv_sum = 1.0 / (ri + rj);
-        ContactGeometry g;
-        g.n = d / dist;
-        g.overlap = ri + rj - dist;
-        g.r_star = ri * rj * inv_sum;
-        g.m_star = 1.0 / (inv_mi + p.inv_mass[j]);
-        g.arm_i = ri * dist * inv_sum;
-        g.arm_j = rj * dist * inv_sum;
-        g.inv_inertia_sum = inv_ii + p.inv_inertia[j];
-        ContactResult r;
+        const PairCoefficients& c = row[p.type[j]];
         Vec3& h = [&]() -> Vec3& {
           if constexpr (Fx::friction) return pair_history[k];
           else return dummy_history;
         }();
-        contact_law<Fx>(c, g, vi, p.velocity[j], wi, p.angular_velocity[j], dt, h, r);
+        const double reach2 = Fx::cohesion ? c.reach2 : c.radius_sum * c.radius_sum;
+        if (dist2 >= reach2) {
+          if constexpr (Fx::friction) clear_history(h);
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        const Vec3 normal = d * (1.0 / dist);
+        contact_law<Fx>(c, normal, c.radius_sum - dist, c.arm_i * dist, c.arm_j * dist, vi,
+                        p.velocity[j], wi, p.angular_velocity[j], dt, h, r);
         fi += r.force_i;
         tqi += r.torque_i;
         force[j] -= r.force_i;
@@ -88,6 +77,7 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       }
 
       // particle-wall contacts
+      const double ri = p.radius[i];
       for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k) {
         const WallPart& wp = scene.wall_parts[walls.part[k]];
         const Body& body = scene.bodies[wp.body];
@@ -101,20 +91,12 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
           else return dummy_history;
         }();
         if (!query_wall(body, pose, *body.parts[wp.part], xi, reach, s) || s.distance >= reach) {
-          if constexpr (Fx::friction) h.setZero();
+          if constexpr (Fx::friction) clear_history(h);
           continue;
         }
-        // a wall is a partner of infinite mass and radius
-        ContactGeometry g;
-        g.n = -s.normal;
-        g.overlap = ri - s.distance;
-        g.r_star = ri;
-        g.m_star = 1.0 / inv_mi;
-        g.arm_i = ri;
-        g.arm_j = 0;
-        g.inv_inertia_sum = inv_ii;
-        ContactResult r;
-        contact_law<Fx>(c, g, vi, s.velocity, wi, pose.angular_velocity, dt, h, r);
+        // a wall is a partner of infinite mass and radius; the arm is R_i
+        contact_law<Fx>(c, -s.normal, ri - s.distance, ri, 0.0, vi, s.velocity, wi,
+                        pose.angular_velocity, dt, h, r);
         fi += r.force_i;
         tqi += r.torque_i;
         // load on the body: -force at the contact point, about its axis origin

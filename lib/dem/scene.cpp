@@ -8,25 +8,6 @@
 #include "dem/time_step.h"
 
 namespace screwdem {
-namespace {
-
-PairCoefficients coefficients(const Scene& s, const Material& ma, const Material& mb,
-                              const ContactParameters& cp, double weight, double diameter) {
-  PairCoefficients c;
-  c.e_star = effective_modulus(ma, mb);
-  c.mindlin = mindlin_factor(ma, mb);
-  c.sliding = cp.sliding_friction;
-  c.rolling = cp.rolling_friction;
-  c.damping_n = cp.normal_damping;
-  c.damping_t = cp.tangential_damping;
-  if (s.effects.cohesion) {
-    c.cohesion_force = cp.cohesion * weight;
-    c.cohesion_range = cp.cohesion_range * diameter;
-  }
-  return c;
-}
-
-}  // namespace
 
 void finalize_scene(Scene& s) {
   if (s.materials.empty()) throw Error("scene: no materials");
@@ -72,9 +53,10 @@ void finalize_scene(Scene& s) {
     const ParticleType& ta = s.particle_types[a];
     for (std::size_t b = 0; b < nt; ++b) {
       const ParticleType& tb = s.particle_types[b];
-      const PairCoefficients c = coefficients(
-          s, s.materials[ta.material], s.materials[tb.material], s.parameters(ta.material, tb.material),
-          g * std::min(ta.mass, tb.mass), 2.0 * std::min(ta.radius, tb.radius));
+      const PairCoefficients c = pair_coefficients(
+          s.materials[ta.material], s.materials[tb.material], s.parameters(ta.material, tb.material),
+          ta.radius, ta.mass, tb.radius, tb.mass, s.effects.cohesion,
+          g * std::min(ta.mass, tb.mass), 2.0 * std::min(ta.radius, tb.radius), s.dt);
       s.particle_pairs[a * nt + b] = c;
       s.max_cohesion_range = std::max(s.max_cohesion_range, c.cohesion_range);
     }
@@ -82,9 +64,10 @@ void finalize_scene(Scene& s) {
       const Body& body = s.bodies[b];
       if (body.material < 0 || static_cast<std::size_t>(body.material) >= nm)
         throw Error("wall '" + body.name + "': unknown material");
-      const PairCoefficients c =
-          coefficients(s, s.materials[ta.material], s.materials[body.material],
-                       s.parameters(ta.material, body.material), g * ta.mass, 2.0 * ta.radius);
+      const PairCoefficients c = pair_coefficients(
+          s.materials[ta.material], s.materials[body.material],
+          s.parameters(ta.material, body.material), ta.radius, ta.mass, 0.0, 0.0,
+          s.effects.cohesion, g * ta.mass, 2.0 * ta.radius, s.dt);
       s.wall_pairs[a * nb + b] = c;
       s.max_cohesion_range = std::max(s.max_cohesion_range, c.cohesion_range);
     }
