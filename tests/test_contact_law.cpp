@@ -24,12 +24,12 @@ struct Collision {
 };
 
 // two equal spheres approaching head-on at relative speed v (m/s)
-Collision head_on(double v, bool damping, double fraction = 0.02) {
+Collision head_on(double v, bool damping, const std::string& contact = "") {
   TestEffects fx;
   fx.damping = damping;
   const Scene scene = test::make_scene(
-      fx, "[domain]\nmin = [-0.02, -0.02, -0.02]\nmax = [0.02, 0.02, 0.02]\n[time_step]\nrayleigh_fraction = " +
-              std::to_string(fraction) + "\n");
+      fx, "[domain]\nmin = [-0.02, -0.02, -0.02]\nmax = [0.02, 0.02, 0.02]\n"
+          "[time_step]\nrayleigh_fraction = 0.02\n[contact]\n" + contact);
   Simulation sim(scene, 1);
   const double gap = 0.5 * v * 20 * scene.dt;  // touch after about 10 steps
   sim.add_particle(0, Vec3(-kR - gap, 0, 0), Vec3(0.5 * v, 0, 0));
@@ -71,8 +71,18 @@ TEST_CASE("restitution with damping does not depend on impact speed", "[contact_
   for (double v : {0.1, 0.3, 1.0, 2.0}) e.push_back(head_on(v, true).restitution);
   const double mean = (e[0] + e[1] + e[2] + e[3]) / 4;
   for (double x : e) CHECK(x == Approx(mean).epsilon(0.01));
-  CHECK(mean < 0.95);  // damping really acts
-  CHECK(mean > 0.3);
+  // and it is the restitution the damping law predicts (c_n = 0.3 by default)
+  CHECK(mean == Approx(restitution_of_damping(0.3)).epsilon(0.01));
+}
+
+TEST_CASE("a scene may give the restitution instead of the normal damping", "[contact_law]") {
+  for (double e : {0.2, 0.5, 0.9}) {
+    INFO("restitution " << e);
+    CHECK(head_on(1.0, true, "restitution = " + std::to_string(e) + "\n").restitution ==
+          Approx(e).epsilon(0.01));
+  }
+  CHECK(damping_for_restitution(1.0) == 0.0);
+  CHECK(restitution_of_damping(0.0) == Approx(1.0).epsilon(1e-6));
 }
 
 TEST_CASE("rotate_history keeps the magnitude and removes the normal part", "[contact_law]") {

@@ -38,3 +38,50 @@ PairCoefficients pair_coefficients(const Material& a, const Material& b,
 }
 
 }  // namespace screwdem
+
+namespace screwdem {
+namespace {
+
+// the collision in units where the impact speed, the largest-overlap scale and
+// the Hertz time are 1: x'' = -x^(3/2) - a x^(1/4) x', x(0) = 0, x'(0) = 1,
+// with a = c_n sqrt(4.5) whatever the sizes, masses and speed (Tsuji's model
+// keeps restitution independent of speed); returns the rebound speed
+double dimensionless_restitution(double c_n) {
+  const double a = c_n * std::sqrt(4.5);
+  auto accel = [a](double x, double v) {
+    const double xp = std::max(x, 0.0);
+    return -xp * std::sqrt(xp) - a * std::sqrt(std::sqrt(xp)) * v;
+  };
+  double x = 0, v = 1;
+  const double h = 1e-4;
+  for (int k = 0; k < 200000; ++k) {
+    // classical Runge-Kutta on (x, v)
+    const double k1x = v, k1v = accel(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = accel(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = accel(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = accel(x + h * k3x, v + h * k3v);
+    const double nx = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double nv = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if (nx <= 0 && k > 0) return -(v + (nv - v) * x / (x - nx));  // interpolate the release
+    x = nx;
+    v = nv;
+  }
+  return 0.0;  // the overdamped contact never releases
+}
+
+}  // namespace
+
+double restitution_of_damping(double c_n) { return dimensionless_restitution(c_n); }
+
+double damping_for_restitution(double e) {
+  if (e >= 1.0) return 0.0;
+  // restitution falls monotonically with c_n: bisect
+  double lo = 0.0, hi = 2.0;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (dimensionless_restitution(mid) > e ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace screwdem

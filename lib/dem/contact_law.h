@@ -48,6 +48,13 @@ PairCoefficients pair_coefficients(const Material& a, const Material& b,
                                    double radius_j, double mass_j, bool cohesion, double weight,
                                    double diameter, double dt);
 
+/// Coefficient of restitution of the normal law with damping c_n (-). With
+/// this damping form it depends on c_n only, not on speed, size or material
+/// (c_n = 0.3 gives 0.39).
+double restitution_of_damping(double c_n);
+/// The c_n that gives restitution `e` in (0, 1].
+double damping_for_restitution(double e);
+
 /// What one contact does to its two partners.
 struct ContactResult {
   Vec3 force_i = Vec3::Zero();   ///< force on i, N (on j it is -force_i)

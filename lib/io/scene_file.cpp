@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "dem/contact_law.h"
 #include "io/toml_reader.h"
 #include "io/wall_shapes.h"
 
@@ -33,7 +34,13 @@ int find_name(const std::vector<std::string>& names, TomlTable& t, std::string_v
 void read_contact_parameters(TomlTable& t, ContactParameters& c) {
   c.sliding_friction = t.number("sliding_friction", c.sliding_friction, Range::between(0, 10));
   c.rolling_friction = t.number("rolling_friction", c.rolling_friction, Range::between(0, 10));
-  c.normal_damping = t.number("normal_damping", c.normal_damping, Range::between(0, 100));
+  // the normal damping, or the restitution it gives (EDEM and LIGGGHTS users think in e)
+  if (t.has("restitution")) {
+    if (t.has("normal_damping")) t.fail("restitution", "give restitution or normal_damping, not both");
+    c.normal_damping = damping_for_restitution(t.number("restitution", Range{0.0, 1.0, true}));
+  } else {
+    c.normal_damping = t.number("normal_damping", c.normal_damping, Range::between(0, 100));
+  }
   c.tangential_damping = t.number("tangential_damping", c.tangential_damping, Range::between(0, 100));
   c.cohesion = t.number("cohesion", c.cohesion, Range::between(0, 1e6));
   c.cohesion_range = t.number("cohesion_range", c.cohesion_range, Range::between(0, 1));
