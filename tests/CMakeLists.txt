@@ -18,3 +18,9 @@ add_dependencies(screwdem_tests screwdem_cli)
 catch_discover_tests(screwdem_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES TIMEOUT 600)
+
+# the installed package works from another project (find_package(screwdem))
+add_test(NAME install_and_find_package
+  COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600 LABELS install)
