@@ -8,5 +8,6 @@ namespace screwdem::cli {
 void add_run_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_screw_command(CLI::App& app);
+void add_bench_core_command(CLI::App& bench);
 
 }  // namespace screwdem::cli
