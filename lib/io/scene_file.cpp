@@ -35,6 +35,7 @@ void read_contact_parameters(TomlTable& t, ContactParameters& c) {
   c.sliding_friction = t.number("sliding_friction", c.sliding_friction, Range::between(0, 10));
   c.rolling_friction = t.number("rolling_friction", c.rolling_friction, Range::between(0, 10));
   // the normal damping, or the restitution it gives (EDEM and LIGGGHTS users think in e)
+  t.allow("restitution");
   if (t.has("restitution")) {
     if (t.has("normal_damping")) t.fail("restitution", "give restitution or normal_damping, not both");
     c.normal_damping = damping_for_restitution(t.number("restitution", Range{0.0, 1.0, true}));

@@ -38,6 +38,8 @@ class TomlTable {
   TomlTable(toml::table& table, std::string file, std::string path);
 
   bool has(std::string_view key) const;
+  /// Count `key` as a known key even if it is not read (an alternative to another).
+  void allow(std::string_view key) { used_->emplace_back(key); }
   double number(std::string_view key, double fallback, Range range = Range::any());
   double number(std::string_view key, Range range = Range::any());  // required
   std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t lo,
