@@ -2,10 +2,12 @@
 // triangles with a different point-triangle formula, the exact signed
 // distance of a box, and inside/outside of convex solids near their
 // vertices and edges (where face normals alone give wrong signs).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 #include "core/error.h"
 #include "core/random.h"
@@ -247,9 +249,11 @@ TEST_CASE("MeshDistance speed on a 50k-triangle sphere", "[.][benchmark]") {
   const MeshDistance distance(sphere);
   const double build =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("MeshDistance: %zu triangles, build %.3f s\n", sphere.size(), build);
   Random rng(1);
   for (const double band : {0.002, 0.02}) {
-    // points within `band` (m) of the surface, and in the box around it
+    // points within `band` (m) of the sphere of 0.02 m, in random order and
+    // then sorted into 2 mm cells (the order a grid of voxels would ask in)
     std::vector<Vec3> points(1000000);
     for (auto& p : points) {
       Vec3 dir;
@@ -257,15 +261,22 @@ TEST_CASE("MeshDistance speed on a 50k-triangle sphere", "[.][benchmark]") {
       while (dir.norm() > 1 || dir.norm() < 1e-3);
       p = (0.02 + rng.uniform(-band, band)) * dir.normalized();
     }
-    start = std::chrono::steady_clock::now();
-    double sum = 0;
-    for (const auto& p : points) sum += distance.closest(p).distance;
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf(
-        "MeshDistance: %zu triangles, build %.3f s; band %.3f m: %.0f queries/s (one thread), "
-        "checksum %.6g\n",
-        sphere.size(), build, band, points.size() / s, sum);
+    for (const bool sorted : {false, true}) {
+      if (sorted)
+        std::sort(points.begin(), points.end(), [](const Vec3& a, const Vec3& b) {
+          const auto cell = [](const Vec3& v) {
+            return std::tuple(std::floor(v.z() / 0.002), std::floor(v.y() / 0.002), v.x());
+          };
+          return cell(a) < cell(b);
+        });
+      start = std::chrono::steady_clock::now();
+      double sum = 0;
+      for (const auto& p : points) sum += distance.closest(p).distance;
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::printf("  band %.3f m, %s order: %.0f queries/s on one thread (checksum %.6g)\n", band,
+                  sorted ? "grid" : "random", static_cast<double>(points.size()) / s, sum);
+    }
   }
   SUCCEED();
 }

@@ -2,6 +2,7 @@
 // and one case per kind of broken file, each of which must give an Error
 // naming the file and the problem (never a crash). Bad files are made here,
 // in a scratch folder of the build tree.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -126,6 +127,58 @@ TEST_CASE("an OBJ of quads is triangulated and welded; materials are not opened"
   const MeshReport r = check_mesh(cube);
   CHECK(r.ok());
   CHECK(r.volume == Approx(1e-6).epsilon(1e-6));
+}
+
+TEST_CASE("STL quirks: several solids, CRLF, 'endsolidname', a binary header saying solid",
+          "[mesh_io]") {
+  const fs::path dir = scratch("stl_quirks");
+  const std::string facet =
+      "facet normal 0 0 1\r\n outer loop\r\n  vertex 0 0 0\r\n  vertex 1 0 0\r\n"
+      "  vertex 0 1 0\r\n endloop\r\nendfacet\r\n";
+  const std::string two = write_bytes(dir / "two.stl", "solid a\r\n" + facet + "endsolid a\r\n" +
+                                                           "solid b\r\n" + facet + "endsolidb\r\n");
+  const TriangleMesh m = read_mesh(two);
+  CHECK(m.size() == 2);
+  CHECK(m.vertices.size() == 3);  // the two solids share their corners
+  CHECK(check_mesh(m).duplicate_triangles == 1);
+
+  // many CAD tools write "solid" at the start of a binary header
+  std::string binary = binary_stl({kFacet}, 1);
+  binary.replace(0, 11, "solid part1");
+  const TriangleMesh b = read_mesh(write_bytes(dir / "solid_header.stl", binary));
+  CHECK(b.size() == 1);
+  CHECK(b.vertices[1] == Vec3(1, 0, 0));
+}
+
+TEST_CASE("binary PLY reads the same in either byte order", "[mesh_io]") {
+  const fs::path dir = scratch("ply_endian");
+  // a tetrahedron with double coordinates and uint32 indices
+  const double xyz[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const std::uint32_t faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const bool big : {false, true}) {
+    std::string s = std::string("ply\nformat ") +
+                    (big ? "binary_big_endian" : "binary_little_endian") +
+                    " 1.0\ncomment a tetrahedron\nelement vertex 4\nproperty double x\n"
+                    "property double y\nproperty double z\nelement face 4\n"
+                    "property list uchar uint vertex_indices\nend_header\n";
+    auto append = [&](const void* data, std::size_t n) {
+      std::string bytes(static_cast<const char*>(data), n);
+      if (big) std::reverse(bytes.begin(), bytes.end());
+      s += bytes;
+    };
+    for (const auto& v : xyz)
+      for (double c : v) append(&c, 8);
+    for (const auto& f : faces) {
+      s.push_back(3);
+      for (std::uint32_t i : f) append(&i, 4);
+    }
+    INFO((big ? "big endian" : "little endian"));
+    const MeshReport r =
+        check_mesh(read_mesh(write_bytes(dir / (big ? "big.ply" : "little.ply"), s)));
+    CHECK(r.ok());
+    CHECK(r.triangles == 4);
+    CHECK(r.volume == Approx(1.0 / 6.0));
+  }
 }
 
 TEST_CASE("scale and axis options map file units and axes to the world", "[mesh_io]") {

@@ -51,6 +51,8 @@ std::string read_bytes(const std::string& path) {
     fail(path, "does not exist (the working folder is '" +
                    std::filesystem::current_path(ec).string() + "')");
   if (std::filesystem::is_directory(status)) fail(path, "is a folder, not a mesh file");
+  // a pipe or device could be endless
+  if (!std::filesystem::is_regular_file(status)) fail(path, "is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot be opened for reading (permissions?)");
   std::ostringstream bytes;
