@@ -1,0 +1,49 @@
+// Benchmark of wall queries (not a test): nanoseconds per signed-distance
+// query (value + gradient) for particles streaming past a meshed cylinder,
+// with the build time and memory of its level set at several voxel sizes.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace screwdem {
+
+/// What bench_sdf measures. The body is a closed cylinder about x (the
+/// screw's outer envelope in the study); query points lie in the shell where
+/// particle centres touch it (surface distance 0.2 to 2.5 mm).
+struct SdfBenchOptions {
+  std::vector<double> voxel_sizes{4e-4, 2e-4, 1e-4};  ///< world units (m)
+  std::vector<int> threads{1, 2};                     ///< OpenMP thread counts
+  double radius = 0.019;                              ///< m
+  double length = 0.3;                                ///< m
+  int segments = 1024;                                ///< sides of the meshed prism
+  double exterior_band = 2.7e-3;  ///< m: 2 mm radius + 0.4 mm skin + 0.1 mm overlap + 2 voxels
+  double interior_band = 0.5e-3;  ///< m, at least two voxels
+  std::size_t queries = 2000000;  ///< points per pattern
+  int repeats = 5;                ///< timings per cell; the median is reported
+  std::string cache_dir;          ///< where to keep the grids; empty: always build
+};
+
+/// One timing: a voxel size (0 for the analytic cylinder), an access pattern
+/// and a thread count.
+struct SdfBenchResult {
+  double voxel_size = 0;  ///< m, 0 = analytic SolidCylinder
+  std::string pattern;    ///< "path", "sorted" or "random"
+  int threads = 1;
+  double ns_per_query = 0;   ///< median wall time / queries, ns (throughput of all threads)
+  double build_seconds = 0;  ///< conversion time, s (0 when read from the cache)
+  std::uint64_t memory_bytes = 0;
+  std::uint64_t active_voxels = 0;
+};
+
+/// Runs the benchmark, prints a table to `out` as it goes and returns the
+/// rows. Patterns: "path" walks a helix round the cylinder in 0.05 mm steps
+/// (one particle's successive positions, or a list sorted along the flow);
+/// "sorted" is uniform points in the shell ordered by 2 mm cells (particles
+/// sorted in space, as the neighbour search leaves them); "random" is the
+/// same points shuffled (no coherence at all).
+std::vector<SdfBenchResult> bench_sdf(const SdfBenchOptions& options, std::ostream& out);
+
+}  // namespace screwdem
