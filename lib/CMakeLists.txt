@@ -1,11 +1,14 @@
-# The screwdem library: core, DEM, geometry, io and analysis in one target.
+# The screwdem library: core, DEM, geometry, io and analysis, and the screw
+# design generator of the top-level screws/ folder, in one target (scene files
+# name screw designs, so io needs the generator and the generator needs core).
 # Sources are listed by folder; OpenVDB headers stay inside geometry/*.cpp.
 file(GLOB SCREWDEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dem/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
+  ${PROJECT_SOURCE_DIR}/screws/*.cpp)
 
 # the default scene is compiled in, so `screwdem run` works from any folder
 set(SCREWDEM_DEFAULT_SCENE_FILE ${PROJECT_SOURCE_DIR}/data/scenes/default.toml)
@@ -15,8 +18,10 @@ configure_file(io/builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene
 
 add_library(screwdem STATIC ${SCREWDEM_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp)
 add_library(screwdem::screwdem ALIAS screwdem)
+# "core/..." from lib/, "screws/..." from the project root
 target_include_directories(screwdem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/screwdem>)
 target_link_libraries(screwdem
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX

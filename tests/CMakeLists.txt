@@ -7,9 +7,6 @@ file(GLOB SCREWDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/te
 add_executable(screwdem_tests test_main.cpp ${SCREWDEM_TEST_SOURCES})
 target_include_directories(screwdem_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(screwdem_tests PRIVATE screwdem screwdem_flags Catch2::Catch2)
-if(TARGET screwdem_screws)
-  target_link_libraries(screwdem_tests PRIVATE screwdem_screws)
-endif()
 target_compile_definitions(screwdem_tests PRIVATE
   SCREWDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SCREWDEM_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -5,6 +5,3 @@ set_target_properties(screwdem_cli PROPERTIES OUTPUT_NAME screwdem
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_include_directories(screwdem_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(screwdem_cli PRIVATE screwdem screwdem_flags CLI11::CLI11)
-if(TARGET screwdem_screws)
-  target_link_libraries(screwdem_cli PRIVATE screwdem_screws)
-endif()

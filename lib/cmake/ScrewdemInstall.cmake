@@ -2,11 +2,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(SCREWDEM_EXPORTED screwdem)
-if(TARGET screwdem_screws)
-  list(APPEND SCREWDEM_EXPORTED screwdem_screws)
-endif()
-install(TARGETS ${SCREWDEM_EXPORTED}
+install(TARGETS screwdem
   EXPORT screwdemTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

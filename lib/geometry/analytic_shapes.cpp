@@ -74,14 +74,16 @@ std::string HalfSpace::describe() const {
 // ---- rectangle ----
 
 Rectangle::Rectangle(const Vec3& corner, const Vec3& edge_u, const Vec3& edge_v,
-                     std::optional<RectangleHole> hole)
+                     std::optional<RectangleHole> hole, std::optional<DiscHole> disc)
     : corner_(corner),
       u_(unit(edge_u, "rectangle edge")),
       v_(unit(edge_v, "rectangle edge")),
       normal_(edge_u.cross(edge_v).normalized()),
       length_u_(edge_u.norm()),
       length_v_(edge_v.norm()),
-      hole_(hole) {
+      hole_(hole),
+      disc_(disc) {
+  if (disc_ && !(disc_->radius > 0)) throw Error("rectangle disc hole: expected radius > 0");
   if (std::abs(u_.dot(v_)) > 1e-9) throw Error("rectangle: edges must be perpendicular");
   if (hole_ && !(hole_->s0 < hole_->s1 && hole_->t0 < hole_->t1))
     throw Error("rectangle hole: expected s0 < s1 and t0 < t1");
@@ -96,14 +98,30 @@ bool Rectangle::sample(const Vec3& p, double reach, SurfaceSample& out) const {
   double sc = std::clamp(s, 0.0, length_u_);
   double tc = std::clamp(t, 0.0, length_v_);
   if (hole_ && sc > hole_->s0 && sc < hole_->s1 && tc > hole_->t0 && tc < hole_->t1) {
-    // inside the hole: the nearest material is on the hole's rim
-    const double to_s0 = sc - hole_->s0, to_s1 = hole_->s1 - sc;
-    const double to_t0 = tc - hole_->t0, to_t1 = hole_->t1 - tc;
+    // inside the hole: the nearest material is on the hole's rim; a side of
+    // the hole on the rectangle's own edge has no material beyond it
+    constexpr double far = std::numeric_limits<double>::infinity();
+    const double to_s0 = hole_->s0 > 0 ? sc - hole_->s0 : far;
+    const double to_s1 = hole_->s1 < length_u_ ? hole_->s1 - sc : far;
+    const double to_t0 = hole_->t0 > 0 ? tc - hole_->t0 : far;
+    const double to_t1 = hole_->t1 < length_v_ ? hole_->t1 - tc : far;
     const double nearest = std::min(std::min(to_s0, to_s1), std::min(to_t0, to_t1));
     if (nearest == to_s0) sc = hole_->s0;
     else if (nearest == to_s1) sc = hole_->s1;
     else if (nearest == to_t0) tc = hole_->t0;
     else tc = hole_->t1;
+  }
+  if (disc_) {
+    // inside the disc: the nearest material is on its rim, radially out
+    const double ds = sc - disc_->s, dt = tc - disc_->t;
+    const double r = std::hypot(ds, dt);
+    if (r < disc_->radius) {
+      const double f = r > 0 ? disc_->radius / r : 0.0;
+      sc = r > 0 ? disc_->s + f * ds : disc_->s + disc_->radius;
+      tc = r > 0 ? disc_->t + f * dt : disc_->t;
+      sc = std::clamp(sc, 0.0, length_u_);
+      tc = std::clamp(tc, 0.0, length_v_);
+    }
   }
   sheet_sample(p, corner_ + sc * u_ + tc * v_, h >= 0 ? normal_ : Vec3(-normal_), out);
   return true;
@@ -120,7 +138,7 @@ Aabb Rectangle::bounds() const {
 
 std::string Rectangle::describe() const {
   return "rectangle at " + format_vec(corner_) + " spanning " + format_vec(length_u_ * u_) +
-         " and " + format_vec(length_v_ * v_) + (hole_ ? " with a hole" : "");
+         " and " + format_vec(length_v_ * v_) + (hole_ || disc_ ? " with a hole" : "");
 }
 
 // ---- cylindrical shell ----

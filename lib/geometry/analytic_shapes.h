@@ -24,9 +24,15 @@ class HalfSpace final : public Shape {
   Vec3 point_, normal_;
 };
 
-/// A hole in a rectangle, in the rectangle's (s, t) coordinates, m.
+/// A rectangular hole in a rectangle, in the rectangle's (s, t) coordinates, m.
 struct RectangleHole {
   double s0, s1, t0, t1;
+};
+
+/// A circular hole in a rectangle: centre (s, t) and radius, m. The centre
+/// may lie on the rectangle's edge (a half-disc opening, where a tube enters).
+struct DiscHole {
+  double s, t, radius;
 };
 
 /// A flat rectangle `corner + s u + t v`, s in [0, |edge_u|], t in [0,
@@ -35,7 +41,8 @@ struct RectangleHole {
 class Rectangle final : public Shape {
  public:
   Rectangle(const Vec3& corner, const Vec3& edge_u, const Vec3& edge_v,
-            std::optional<RectangleHole> hole = std::nullopt);
+            std::optional<RectangleHole> hole = std::nullopt,
+            std::optional<DiscHole> disc = std::nullopt);
   bool sample(const Vec3& p, double reach, SurfaceSample& out) const override;
   Aabb bounds() const override;
   std::string describe() const override;
@@ -44,6 +51,7 @@ class Rectangle final : public Shape {
   Vec3 corner_, u_, v_, normal_;
   double length_u_, length_v_;
   std::optional<RectangleHole> hole_;
+  std::optional<DiscHole> disc_;
 };
 
 /// A thin cylindrical shell of `radius` from `start` to `end`, met from
