@@ -278,7 +278,7 @@ TEST_CASE("a corrupt or mismatched cache file is rebuilt with a warning, never t
     CHECK(again.stats().warning.find("does not match") != std::string::npos);
     CHECK(again.settings().exterior_band == s.exterior_band);
   }
-  SECTION("a grid without screwdem's metadata") {
+  SECTION("a grid of another shape, without a mesh key") {
     LevelSet::sphere(Vec3::Zero(), 0.005, s).save(path);
     const LevelSet again = load_or_build(mesh, s, dir);
     CHECK(again.stats().source == LevelSetStats::Source::built);
@@ -315,4 +315,29 @@ TEST_CASE("renormalisation and the exact band are options of the conversion", "[
   }
   CHECK(differ > 0);
   CHECK(largest < kH);
+}
+
+TEST_CASE("a level set sampled from a function matches OpenVDB's sphere", "[level_set]") {
+  LevelSetSettings s;
+  s.voxel_size = 2e-4;
+  s.exterior_band = 1e-3;
+  s.interior_band = 1e-3;
+  const Vec3 c(0.0004, -0.0002, 0.0001);
+  const double radius = 0.004;
+  auto sdf = [&](const Vec3& p) { return (p - c).norm() - radius; };
+  const LevelSet sampled = LevelSet::from_function(sdf, Aabb::from(c, c).grown(radius + 1.5e-3), s);
+  const LevelSet sphere = LevelSet::sphere(c, radius, s);
+  CHECK(sampled.key().empty());
+  // the same voxels hold the same distances, to float rounding
+  const LevelSetShape a(sampled), b(sphere);
+  int hits = 0;
+  for (const Vec3& p : points_in(b.bounds(), 20000)) {
+    SurfaceSample sa, sb;
+    const bool ha = a.sample(p, 1.0, sa), hb = b.sample(p, 1.0, sb);
+    if (!ha || !hb) continue;
+    ++hits;
+    CHECK(sa.distance == Approx(sb.distance).margin(1e-8));
+  }
+  CHECK(hits > 2000);
+  CHECK_THROWS_AS(LevelSet::from_function(sdf, Aabb{}, s), Error);
 }

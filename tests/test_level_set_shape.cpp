@@ -256,7 +256,7 @@ TEST_CASE("concurrent queries from several threads equal serial ones bit for bit
   s.voxel_size = 2e-4;
   s.exterior_band = 1e-3;
   s.interior_band = 6e-4;
-  // ten shapes, more than a thread's cache holds, queried in turn
+  // ten shapes queried in turn, from one thread and from four
   std::vector<std::unique_ptr<LevelSetShape>> shapes;
   for (int k = 0; k < 10; ++k)
     shapes.push_back(std::make_unique<LevelSetShape>(
@@ -291,19 +291,36 @@ TEST_CASE("concurrent queries from several threads equal serial ones bit for bit
   CHECK(mismatches == 0);
 }
 
-TEST_CASE("a new shape never reads a dead shape's cached nodes", "[level_set]") {
+TEST_CASE("shapes built and dropped in turn each read their own grid", "[level_set]") {
   LevelSetSettings s;
   s.voxel_size = 2e-4;
   s.exterior_band = 1e-3;
   s.interior_band = 6e-4;
   const Vec3 p(0.0051, 0.0002, 0);
-  // each sphere is built, read at the same point, and dropped; memory is
-  // reused, the cache key (an id) is not
+  // each sphere is built, read at the same point, and dropped, so its memory
+  // is reused by the next: a lookup table must point into its own grid only
   for (int k = 0; k < 12; ++k) {
     const double radius = 0.005 + 5e-5 * k;  // p stays inside the band less the stencil
     auto shape = std::make_unique<LevelSetShape>(LevelSet::sphere(Vec3::Zero(), radius, s));
     SurfaceSample out;
     REQUIRE(shape->sample(p, 1.0, out));
     CHECK(out.distance == Approx(p.norm() - radius).margin(0.01 * s.voxel_size));
+  }
+}
+
+TEST_CASE("a grid with a translated transform is sampled in world units", "[level_set]") {
+  // a sphere off the origin, saved and read: same samples as the exact sphere
+  LevelSetSettings s;
+  s.voxel_size = 2e-4;
+  s.exterior_band = 1e-3;
+  s.interior_band = 1e-3;
+  const Vec3 c(-0.031, 0.0207, 0.5);  // far from the origin, negative coordinates too
+  const LevelSetShape shape(LevelSet::sphere(c, 0.003, s));
+  std::mt19937_64 rng(6);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec3 n = random_direction(rng);
+    SurfaceSample out;
+    REQUIRE(shape.sample(c + 0.0035 * n, 1.0, out));
+    CHECK(out.distance == Approx(0.0005).margin(0.02 * s.voxel_size));
   }
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <ostream>
 #include <random>
@@ -71,16 +72,16 @@ std::uint64_t morton(std::uint64_t i, std::uint64_t j, std::uint64_t k) {
   return spread(i) | spread(j) << 1 | spread(k) << 2;
 }
 
-// uniform in the shell, ordered by 2 mm cells
-std::vector<Vec3> sorted_points(const SdfBenchOptions& o) {
-  std::mt19937_64 rng(12345);
+// `n` points uniform in the shell, ordered by 2 mm cells (z-order)
+std::vector<Vec3> sorted_points(const SdfBenchOptions& o, std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<std::pair<std::uint64_t, Vec3>> keyed(o.queries);
+  std::vector<std::pair<std::uint64_t, Vec3>> keyed(n);
   const double cell = 2e-3, offset = o.radius + kFarthest;
+  const double r0 = o.radius + kNearest, r1 = o.radius + kFarthest;
   for (auto& [key, p] : keyed) {
-    const double x = o.length * unit(rng), a = 2 * M_PI * unit(rng);
     // uniform in volume: radius squared uniform
-    const double r0 = o.radius + kNearest, r1 = o.radius + kFarthest;
+    const double x = o.length * unit(rng), a = 2 * M_PI * unit(rng);
     const double r = std::sqrt(r0 * r0 + (r1 * r1 - r0 * r0) * unit(rng));
     p = Vec3(x, r * std::cos(a), r * std::sin(a));
     key = morton(std::uint64_t(x / cell), std::uint64_t((p.y() + offset) / cell),
@@ -93,36 +94,71 @@ std::vector<Vec3> sorted_points(const SdfBenchOptions& o) {
   return p;
 }
 
-// median wall time per query over the repeats, ns
-double time_queries(const Shape& shape, const std::vector<Vec3>& points, int threads, int repeats) {
+// a sorted bed of particles, all queried each step, turning 5 um per step about the axis
+std::vector<Vec3> bed_points(const SdfBenchOptions& o, std::size_t bed_size) {
+  const std::size_t particles = std::min(bed_size, o.queries);
+  const std::vector<Vec3> bed = sorted_points(o, particles, 54321);
+  std::vector<Vec3> p;
+  p.reserve(o.queries);
+  const double turn = 5e-6 / (o.radius + kFarthest);  // rad per step
+  for (std::size_t step = 0; p.size() < o.queries; ++step) {
+    const Eigen::AngleAxisd rot(turn * double(step), Vec3::UnitX());
+    for (std::size_t k = 0; k < particles && p.size() < o.queries; ++k) p.push_back(rot * bed[k]);
+  }
+  return p;
+}
+
+struct Timing {
+  double wall_ns, cpu_ns;  // per query, medians
+};
+
+double thread_cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// median wall and CPU time per query over the repeats, ns
+Timing time_queries(const Shape& shape, const std::vector<Vec3>& points, int threads, int repeats) {
   const double reach = kFarthest + 0.1e-3;
-  std::vector<double> ns;
+  std::vector<double> wall, cpu;
   for (int r = -1; r < repeats; ++r) {  // r = -1 warms caches and threads
-    double sink = 0;
+    double sink = 0, cpu_seconds = 0;
     const auto start = std::chrono::steady_clock::now();
     const auto n = static_cast<std::ptrdiff_t>(points.size());
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : sink)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      SurfaceSample s;
-      if (shape.sample(points[std::size_t(k)], reach, s)) sink += s.distance + s.normal.x();
+#pragma omp parallel num_threads(threads) reduction(+ : sink, cpu_seconds)
+    {
+      const double c0 = thread_cpu_seconds();
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t k = 0; k < n; ++k) {
+        SurfaceSample s;
+        if (shape.sample(points[std::size_t(k)], reach, s)) sink += s.distance + s.normal.x();
+      }
+      cpu_seconds += thread_cpu_seconds() - c0;
     }
     const double t =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (r >= 0) ns.push_back(t * 1e9 / double(points.size()));
+    if (r >= 0) {
+      wall.push_back(t * 1e9 / double(points.size()));
+      cpu.push_back(cpu_seconds * 1e9 / double(points.size()));
+    }
     // keep the loop from being optimised away
     if (sink == 12345.678) std::fputs("", stderr);
   }
-  std::sort(ns.begin(), ns.end());
-  return ns[ns.size() / 2];
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
 }  // namespace
 
 std::vector<SdfBenchResult> bench_sdf(const SdfBenchOptions& o, std::ostream& out) {
-  // the three access patterns over the same shell
+  // the access patterns, all in the same shell
   std::vector<std::pair<std::string, std::vector<Vec3>>> patterns;
   patterns.emplace_back("path", path_points(o));
-  patterns.emplace_back("sorted", sorted_points(o));
+  patterns.emplace_back("bed20k", bed_points(o, 20000));
+  patterns.emplace_back("bed2k", bed_points(o, 2000));
+  patterns.emplace_back("sorted", sorted_points(o, o.queries, 12345));
   std::vector<Vec3> shuffled = patterns.back().second;
   std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(7));
   patterns.emplace_back("random", std::move(shuffled));
@@ -136,7 +172,7 @@ std::vector<SdfBenchResult> bench_sdf(const SdfBenchOptions& o, std::ostream& ou
   out << line;
   out << "voxel mm | build s |     MiB |      voxels | pattern |";
   for (int t : o.threads) {
-    std::snprintf(line, sizeof line, " ns/query %d thr |", t);
+    std::snprintf(line, sizeof line, " %d thr: wall  cpu ns |", t);
     out << line;
   }
   out << "\n" << std::flush;
@@ -144,10 +180,12 @@ std::vector<SdfBenchResult> bench_sdf(const SdfBenchOptions& o, std::ostream& ou
   std::vector<SdfBenchResult> rows;
   auto measure = [&](const Shape& shape, SdfBenchResult base) {
     for (const auto& [name, points] : patterns) {
+      // a grid read from the cache shows its read time, marked r
+      const bool read = base.build_seconds == 0 && base.read_seconds > 0;
       if (base.voxel_size > 0)
-        std::snprintf(line, sizeof line, "%8.2f | %7.2f | %7.1f | %11llu | %-7s |",
-                      base.voxel_size * 1e3, base.build_seconds,
-                      double(base.memory_bytes) / (1 << 20),
+        std::snprintf(line, sizeof line, "%8.2f | %6.2f%c | %7.1f | %11llu | %-7s |",
+                      base.voxel_size * 1e3, read ? base.read_seconds : base.build_seconds,
+                      read ? 'r' : ' ', double(base.memory_bytes) / (1 << 20),
                       static_cast<unsigned long long>(base.active_voxels), name.c_str());
       else
         std::snprintf(line, sizeof line, "analytic |         |         |             | %-7s |",
@@ -157,9 +195,11 @@ std::vector<SdfBenchResult> bench_sdf(const SdfBenchOptions& o, std::ostream& ou
         SdfBenchResult r = base;
         r.pattern = name;
         r.threads = t;
-        r.ns_per_query = time_queries(shape, points, t, o.repeats);
+        const Timing timing = time_queries(shape, points, t, o.repeats);
+        r.ns_per_query = timing.wall_ns;
+        r.cpu_ns_per_query = timing.cpu_ns;
         rows.push_back(r);
-        std::snprintf(line, sizeof line, " %15.1f |", r.ns_per_query);
+        std::snprintf(line, sizeof line, " %10.1f %8.1f |", r.ns_per_query, r.cpu_ns_per_query);
         out << line << std::flush;
       }
       out << "\n";
@@ -180,6 +220,7 @@ std::vector<SdfBenchResult> bench_sdf(const SdfBenchOptions& o, std::ostream& ou
     SdfBenchResult base;
     base.voxel_size = h;
     base.build_seconds = ls.stats().build_seconds;
+    base.read_seconds = ls.stats().read_seconds;
     base.memory_bytes = ls.stats().memory_bytes;
     base.active_voxels = ls.stats().active_voxels;
     const LevelSetShape shape(std::move(ls), "bench cylinder");

@@ -23,27 +23,37 @@ struct SdfBenchOptions {
   double interior_band = 0.5e-3;  ///< m, at least two voxels
   std::size_t queries = 2000000;  ///< points per pattern
   int repeats = 5;                ///< timings per cell; the median is reported
-  std::string cache_dir;          ///< where to keep the grids; empty: always build
+  std::string cache_dir;          ///< where to keep the grids; empty: always build (a cached grid
+                                  ///< shows its read time, marked "r", in the build column)
 };
 
 /// One timing: a voxel size (0 for the analytic cylinder), an access pattern
 /// and a thread count.
 struct SdfBenchResult {
   double voxel_size = 0;  ///< m, 0 = analytic SolidCylinder
-  std::string pattern;    ///< "path", "sorted" or "random"
+  std::string pattern;    ///< "path", "bed20k", "bed2k", "sorted" or "random"
   int threads = 1;
-  double ns_per_query = 0;   ///< median wall time / queries, ns (throughput of all threads)
+  double ns_per_query = 0;  ///< median wall time / queries, ns (all threads together)
+  double cpu_ns_per_query =
+      0;                     ///< median CPU time of all threads / queries, ns (one thread's cost)
   double build_seconds = 0;  ///< conversion time, s (0 when read from the cache)
+  double read_seconds = 0;   ///< time to read the grid from the cache, s (0 when built)
   std::uint64_t memory_bytes = 0;
   std::uint64_t active_voxels = 0;
 };
 
 /// Runs the benchmark, prints a table to `out` as it goes and returns the
-/// rows. Patterns: "path" walks a helix round the cylinder in 0.05 mm steps
-/// (one particle's successive positions, or a list sorted along the flow);
-/// "sorted" is uniform points in the shell ordered by 2 mm cells (particles
-/// sorted in space, as the neighbour search leaves them); "random" is the
-/// same points shuffled (no coherence at all).
+/// rows. Patterns, all in the shell 0.2 to 2.5 mm off the side:
+///  - "path": one helix round the cylinder in 0.05 mm steps, never back
+///    (a stream through memory not touched before: the cold case);
+///  - "bed20k", "bed2k": 20,000 or 2,000 particles sorted by 2 mm cells, all
+///    queried each step, the bed turning 5 um per step (what a DEM step
+///    does: the same neighbourhoods step after step; 2,000 fit in cache, so
+///    that row is the cost of the arithmetic);
+///  - "sorted": `queries` uniform points ordered by 2 mm cells (dense);
+///  - "random": the same points shuffled (no coherence at all).
+/// Wall time on a shared machine counts other programs' time too: the CPU
+/// time column is the steadier measure of a query's cost.
 std::vector<SdfBenchResult> bench_sdf(const SdfBenchOptions& options, std::ostream& out);
 
 }  // namespace screwdem

@@ -2,10 +2,10 @@
 
 #include <openvdb/openvdb.h>
 
-#include <array>
-#include <atomic>
 #include <cmath>
+#include <map>
 #include <sstream>
+#include <vector>
 
 namespace screwdem {
 namespace {
@@ -14,103 +14,94 @@ using openvdb::Index;
 using Tree = openvdb::FloatTree;
 using Leaf = Tree::LeafNodeType;                                 // 8^3 voxels
 using Node1 = Tree::RootNodeType::ChildNodeType::ChildNodeType;  // 16^3 leaves, 128^3 voxels
-constexpr int kLeafMask = ~int(Leaf::DIM - 1);
-constexpr int kLocal = int(Leaf::DIM - 1);
-static_assert(Leaf::DIM == 8, "the stencil code below assumes 8^3 leaves");
-constexpr int kNode1Mask = ~int(Node1::DIM - 1);
-
-// what one thread remembers of one shape: the 2 x 2 x 2 leaves from the one
-// holding the last stencil base (a stencil crossing a leaf face reads its
-// neighbours), filled as they are needed, and the internal node above them.
-// Plain data, so the thread_local needs no constructor or guard.
-struct Slot {
-  std::uint64_t id;      // shape id, 0 = empty
-  int origin[3];         // first voxel of leaf 0
-  unsigned filled;       // bit l: leaf l looked up
-  const float* data[8];  // leaf l = 4 dx + 2 dy + dz, inactive values too; null: a tile
-  float tile[8];         // the tile's value where there is no leaf
-  int node1_origin[3];
-  const Node1* node1;
-};
-
-// a few shapes per thread; the last one used is looked at first
-struct SlotCache {
-  std::array<Slot, 8> slots;
-  unsigned last, next;
-};
-thread_local SlotCache tls_cache;
-
-std::atomic<std::uint64_t> next_shape_id{1};
-
-Slot& slot_for(std::uint64_t id) {
-  SlotCache& c = tls_cache;
-  if (c.slots[c.last].id == id) return c.slots[c.last];
-  for (unsigned k = 0; k < c.slots.size(); ++k) {
-    if (c.slots[k].id == id) {
-      c.last = k;
-      return c.slots[k];
-    }
-  }
-  // evict round robin; ids are never reused, so a stale slot is never read
-  const unsigned k = c.next;
-  c.next = (c.next + 1) % c.slots.size();
-  c.last = k;
-  Slot& s = c.slots[k];
-  s.id = id;
-  s.filled = 0;
-  s.node1 = nullptr;
-  return s;
-}
-
-// look up leaf l of the slot's block through the tree
-void fill_leaf(Slot& s, const Tree& tree, unsigned l) {
-  const int dim = int(Leaf::DIM);
-  const openvdb::Coord ijk(s.origin[0] + dim * int(l >> 2), s.origin[1] + dim * int((l >> 1) & 1),
-                           s.origin[2] + dim * int(l & 1));
-  s.filled |= 1u << l;
-  s.data[l] = nullptr;
-  if (!(s.node1 && (ijk.x() & kNode1Mask) == s.node1_origin[0] &&
-        (ijk.y() & kNode1Mask) == s.node1_origin[1] &&
-        (ijk.z() & kNode1Mask) == s.node1_origin[2])) {
-    s.node1 = tree.root().probeConstNode<Node1>(ijk);
-    if (!s.node1) {
-      s.tile[l] = tree.root().getValue(ijk);  // a tile above the node level
-      return;
-    }
-    s.node1_origin[0] = ijk.x() & kNode1Mask;
-    s.node1_origin[1] = ijk.y() & kNode1Mask;
-    s.node1_origin[2] = ijk.z() & kNode1Mask;
-  }
-  const Index n = Node1::coordToOffset(ijk);
-  if (s.node1->isChildMaskOn(n)) {
-    s.data[l] = s.node1->getTable()[n].getChild()->buffer().data();
-  } else {
-    s.tile[l] = s.node1->getTable()[n].getValue();  // a tile of leaf size
-  }
-}
+static_assert(Leaf::DIM == 8 && Node1::DIM == 128, "the lookups below assume OpenVDB's 5-4-3 tree");
+constexpr int kLocal = 7;    // voxel within a leaf
+constexpr int kBlock = 127;  // voxel within a node
 
 }  // namespace
 
+// The tree flattened for reading: a dense table over the active box, one
+// entry per 128^3 node, each a block of 16^3 pointers to leaf values.
+// Leaves that are tiles point at a constant block of the tile's value, so
+// every voxel is two table loads and one value load, with no branch.
+struct LevelSetShape::Table {
+  std::vector<const float* const*> nodes;                        // nx * ny * nz blocks
+  std::vector<std::unique_ptr<const float*[]>> blocks;           // 4096 leaf pointers each
+  std::map<float, std::unique_ptr<float[]>> tile_values;         // 512 copies of a tile value
+  std::map<float, std::unique_ptr<const float*[]>> tile_blocks;  // 4096 pointers to those
+
+  const float* tile_leaf(float value) {
+    auto& v = tile_values[value];
+    if (!v) {
+      v.reset(new float[Leaf::SIZE]);
+      std::fill(v.get(), v.get() + Leaf::SIZE, value);
+    }
+    return v.get();
+  }
+  const float* const* tile_block(float value) {
+    auto& b = tile_blocks[value];
+    if (!b) {
+      b.reset(new const float*[Node1::NUM_VALUES]);
+      std::fill(b.get(), b.get() + Node1::NUM_VALUES, tile_leaf(value));
+    }
+    return b.get();
+  }
+  std::size_t bytes() const {
+    return nodes.size() * sizeof(nodes[0]) +
+           (blocks.size() + tile_blocks.size()) * Node1::NUM_VALUES * sizeof(float*) +
+           tile_values.size() * Leaf::SIZE * sizeof(float);
+  }
+};
+
 LevelSetShape::LevelSetShape(LevelSet level_set, std::string name)
-    : level_set_(std::move(level_set)),
-      name_(std::move(name)),
-      grid_(level_set_.vdb_grid()),
-      id_(next_shape_id.fetch_add(1)) {
+    : level_set_(std::move(level_set)), name_(std::move(name)), grid_(level_set_.vdb_grid()) {
   const auto& grid = *static_cast<const openvdb::FloatGrid*>(grid_.get());
-  tree_ = &grid.tree();
+  const Tree& tree = grid.tree();
   const auto o = grid.transform().indexToWorld(openvdb::Vec3d(0, 0, 0));
   origin_ = Vec3(o.x(), o.y(), o.z());
   voxel_ = grid.transform().voxelSize()[0];
   inv_voxel_ = 1.0 / voxel_;
   exterior_ = grid.background();
+  bounds_ = level_set_.active_bounds();
+
   // a stencil based at (i, j, k) reads i..i+1: bases from lo-1 to hi touch the band
   const openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
+  auto table = std::make_unique<Table>();
   for (int a = 0; a < 3; ++a) {
     index_lo_[a] = double(box.min()[a]) - 1.0;
     index_hi_[a] = double(box.max()[a]) + 1.0;
+    table_origin_[a] = (box.min()[a] - 1) & ~kBlock;
+    table_dims_[a] = ((box.max()[a] + 1 - table_origin_[a]) >> 7) + 1;
   }
-  bounds_ = level_set_.active_bounds();
+
+  // one block per node of the tree, a constant block where a tile covers it
+  table->nodes.resize(std::size_t(table_dims_[0]) * table_dims_[1] * table_dims_[2]);
+  for (int a = 0; a < table_dims_[0]; ++a) {
+    for (int b = 0; b < table_dims_[1]; ++b) {
+      for (int c = 0; c < table_dims_[2]; ++c) {
+        const openvdb::Coord at(table_origin_[0] + 128 * a, table_origin_[1] + 128 * b,
+                                table_origin_[2] + 128 * c);
+        const Node1* node = tree.root().probeConstNode<Node1>(at);
+        const std::size_t n = (std::size_t(a) * table_dims_[1] + b) * table_dims_[2] + c;
+        if (!node) {
+          table->nodes[n] = table->tile_block(tree.getValue(at));
+          continue;
+        }
+        auto block = std::make_unique<const float*[]>(Node1::NUM_VALUES);
+        for (Index e = 0; e < Node1::NUM_VALUES; ++e) {
+          block[e] = node->isChildMaskOn(e) ? node->getTable()[e].getChild()->buffer().data()
+                                            : table->tile_leaf(node->getTable()[e].getValue());
+        }
+        table->nodes[n] = block.get();
+        table->blocks.push_back(std::move(block));
+      }
+    }
+  }
+  nodes_ = table->nodes.data();
+  table_ = std::move(table);
 }
+
+LevelSetShape::~LevelSetShape() = default;
 
 bool LevelSetShape::sample(const Vec3& p, double reach, SurfaceSample& out) const {
   // index space; outside the active box is outside the band (NaN lands here too)
@@ -121,56 +112,40 @@ bool LevelSetShape::sample(const Vec3& p, double reach, SurfaceSample& out) cons
         z >= index_lo_[2] && z < index_hi_[2]))
     return false;
   const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
-  const int i = int(fx), j = int(fy), k = int(fz);
   const double u = x - fx, v = y - fy, w = z - fz;
+  // voxel of the stencil base relative to the table, never negative
+  const int i = int(fx) - table_origin_[0], j = int(fy) - table_origin_[1];
+  const int k = int(fz) - table_origin_[2];
 
-  // the 8 corners: from one leaf when the stencil fits in it, else from
-  // its neighbours in the slot's block
-  Slot& s = slot_for(id_);
-  const Tree& tree = *static_cast<const Tree*>(tree_);
-  const int oi = i & kLeafMask, oj = j & kLeafMask, ok = k & kLeafMask;
-  if (oi != s.origin[0] || oj != s.origin[1] || ok != s.origin[2]) {
-    s.origin[0] = oi;
-    s.origin[1] = oj;
-    s.origin[2] = ok;
-    s.filled = 0;
-  }
-  const unsigned li = unsigned(i & kLocal), lj = unsigned(j & kLocal), lk = unsigned(k & kLocal);
-  constexpr unsigned dx = Leaf::DIM * Leaf::DIM, dy = Leaf::DIM;
+  // values of the leaf holding voxel (a, b, c)
+  auto leaf = [this](int a, int b, int c) {
+    const float* const* block =
+        nodes_[(std::size_t(a >> 7) * unsigned(table_dims_[1]) + unsigned(b >> 7)) *
+                   unsigned(table_dims_[2]) +
+               unsigned(c >> 7)];
+    return block[((a >> 3) & 15) << 8 | ((b >> 3) & 15) << 4 | ((c >> 3) & 15)];
+  };
+  constexpr int dx = 64, dy = 8;
+
+  // the 8 corners: one leaf when the stencil fits in it, else each from its own
   float c[2][2][2];
+  const int li = i & kLocal, lj = j & kLocal, lk = k & kLocal;
   if (li != kLocal && lj != kLocal && lk != kLocal) {
-    if (!(s.filled & 1u)) fill_leaf(s, tree, 0);
-    if (const float* d = s.data[0]) {
-      d += li * dx + lj * dy + lk;
-      c[0][0][0] = d[0];
-      c[0][0][1] = d[1];
-      c[0][1][0] = d[dy];
-      c[0][1][1] = d[dy + 1];
-      c[1][0][0] = d[dx];
-      c[1][0][1] = d[dx + 1];
-      c[1][1][0] = d[dx + dy];
-      c[1][1][1] = d[dx + dy + 1];
-    } else {
-      // a tile: flat, no leaf below
-      for (auto& plane : c)
-        for (auto& row : plane) row[0] = row[1] = s.tile[0];
-    }
+    const float* d = leaf(i, j, k) + (li * dx + lj * dy + lk);
+    c[0][0][0] = d[0];
+    c[0][0][1] = d[1];
+    c[0][1][0] = d[dy];
+    c[0][1][1] = d[dy + 1];
+    c[1][0][0] = d[dx];
+    c[1][0][1] = d[dx + 1];
+    c[1][1][0] = d[dx + dy];
+    c[1][1][1] = d[dx + dy + 1];
   } else {
-    // the leaves it crosses into, then each corner from its leaf
-    const unsigned ax = li == kLocal, ay = lj == kLocal, az = lk == kLocal;
-    for (unsigned a = 0; a <= ax; ++a)
-      for (unsigned b = 0; b <= ay; ++b)
-        for (unsigned e = 0; e <= az; ++e)
-          if (!(s.filled >> (4 * a + 2 * b + e) & 1u)) fill_leaf(s, tree, 4 * a + 2 * b + e);
-    const unsigned xo[2] = {li * dx, ((li + 1) & kLocal) * dx}, xl[2] = {0, 4 * ax};
-    const unsigned yo[2] = {lj * dy, ((lj + 1) & kLocal) * dy}, yl[2] = {0, 2 * ay};
-    const unsigned zo[2] = {lk, (lk + 1) & kLocal}, zl[2] = {0, az};
-    for (unsigned a = 0; a < 2; ++a) {
-      for (unsigned b = 0; b < 2; ++b) {
-        for (unsigned e = 0; e < 2; ++e) {
-          const unsigned l = xl[a] | yl[b] | zl[e];
-          const float* d = s.data[l];
-          c[a][b][e] = d ? d[xo[a] + yo[b] + zo[e]] : s.tile[l];
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) {
+        for (int e = 0; e < 2; ++e) {
+          const int ci = i + a, cj = j + b, ck = k + e;
+          c[a][b][e] = leaf(ci, cj, ck)[(ci & kLocal) * dx + (cj & kLocal) * dy + (ck & kLocal)];
         }
       }
     }
@@ -213,6 +188,13 @@ Aabb LevelSetShape::bounds() const { return bounds_; }
 
 double LevelSetShape::reach_limit() const { return exterior_ - 2 * voxel_; }
 
-std::string LevelSetShape::describe() const { return name_ + ": " + level_set_.describe(); }
+std::size_t LevelSetShape::table_bytes() const { return table_->bytes(); }
+
+std::string LevelSetShape::describe() const {
+  std::ostringstream o;
+  o << name_ << ": " << level_set_.describe() << ", lookup table "
+    << double(table_bytes()) / (1 << 20) << " MiB";
+  return o.str();
+}
 
 }  // namespace screwdem

@@ -1,5 +1,5 @@
 // A level set as a wall shape: trilinear distance and its gradient at any
-// point, read through a per-thread cache of the tree's nodes.
+// point, read through a flat table of the tree's leaves.
 #pragma once
 
 #include <cstdint>
@@ -13,15 +13,17 @@ namespace screwdem {
 
 /// A solid wall given by a narrow-band level set (body frame, m). sample()
 /// returns the trilinear interpolant of the voxel distances at `p` and the
-/// normalised gradient of that interpolant as the normal. Thread-safe: each
-/// thread keeps its own cache of the last leaf and internal node it read for
-/// each shape (up to 8 shapes per thread), so coherent queries (particles
-/// sorted in space) mostly read one leaf. Not copyable; share it as
+/// normalised gradient of that interpolant as the normal. The tree is read
+/// through a flat lookup table built once (a few MB: one pointer per leaf
+/// position of the active box), so a query is two table loads and the
+/// eight corner values, the same cost from every thread and with no
+/// per-thread state: const and thread-safe. Not copyable; share it as
 /// std::shared_ptr<const Shape>.
 class LevelSetShape final : public Shape {
  public:
   /// `name` goes into describe() (e.g. "screw blade").
   explicit LevelSetShape(LevelSet level_set, std::string name = "level set");
+  ~LevelSetShape() override;
   LevelSetShape(const LevelSetShape&) = delete;
   LevelSetShape& operator=(const LevelSetShape&) = delete;
 
@@ -41,16 +43,21 @@ class LevelSetShape final : public Shape {
   /// needs particle radius + skin + overlap below this.
   double reach_limit() const;
   const LevelSet& level_set() const { return level_set_; }
+  /// Memory of the lookup table, bytes (the grid's own is in level_set().stats()).
+  std::size_t table_bytes() const;
 
  private:
+  struct Table;
   LevelSet level_set_;
   std::string name_;
-  std::shared_ptr<const void> grid_;  // the openvdb::FloatGrid, kept alive
-  const void* tree_ = nullptr;        // its tree, read by the samplers
-  std::uint64_t id_ = 0;              // never reused, keys the per-thread caches
-  Vec3 origin_ = Vec3::Zero();        // world position of voxel (0, 0, 0), m
-  double voxel_ = 0, inv_voxel_ = 0;  // m, 1/m
-  double exterior_ = 0;               // value beyond the exterior band, m
+  std::shared_ptr<const void> grid_;  // the openvdb::FloatGrid, whose leaves the table points into
+  std::unique_ptr<const Table> table_;
+  const float* const* const* nodes_ = nullptr;  // the table's blocks, one per 128^3 voxels
+  int table_origin_[3] = {0, 0, 0};             // first voxel of the table, index space
+  int table_dims_[3] = {0, 0, 0};               // blocks along each axis
+  Vec3 origin_ = Vec3::Zero();                  // world position of voxel (0, 0, 0), m
+  double voxel_ = 0, inv_voxel_ = 0;            // m, 1/m
+  double exterior_ = 0;                         // value beyond the exterior band, m
   double index_lo_[3] = {0, 0, 0}, index_hi_[3] = {0, 0, 0};  // stencil bases that touch the band
   Aabb bounds_;
 };
