@@ -16,7 +16,20 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SCREWDEM_DEFAUL
 file(READ ${SCREWDEM_DEFAULT_SCENE_FILE} SCREWDEM_DEFAULT_SCENE)
 configure_file(io/builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp @ONLY)
 
-add_library(screwdem STATIC ${SCREWDEM_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp)
+# so are the shipped screw designs, by name
+file(GLOB SCREWDEM_DESIGN_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/screws/designs/*.toml)
+set(SCREWDEM_DESIGN_ENTRIES "")
+foreach(design ${SCREWDEM_DESIGN_FILES})
+  get_filename_component(design_name ${design} NAME_WE)
+  file(READ ${design} design_text)
+  string(APPEND SCREWDEM_DESIGN_ENTRIES
+    "    {\"${design_name}\", R\"screwdem_design(${design_text})screwdem_design\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${design})
+endforeach()
+configure_file(io/builtin_designs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_designs.cpp @ONLY)
+
+add_library(screwdem STATIC ${SCREWDEM_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_designs.cpp)
 add_library(screwdem::screwdem ALIAS screwdem)
 # "core/..." from lib/, "screws/..." from the project root
 target_include_directories(screwdem PUBLIC

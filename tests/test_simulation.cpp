@@ -173,17 +173,20 @@ TEST_CASE("1000 particles in a closed box without damping or friction conserve e
 }
 
 TEST_CASE("two runs with the same thread count are bitwise equal", "[simulation]") {
+  // enough particles that a step really uses two threads (kParticlesPerThread)
   TestEffects fx;
   fx.gravity = fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
   const Scene scene = test::make_scene(
       fx,
       "[contact]\ncohesion = 5\n"
-      "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.03, 0.03, 0.1]\n"
-      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.028, 0.028, 0.098] }\n"
-      "count = 600\n");
+      "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.09, 0.09, 0.09]\n"
+      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.088, 0.088, 0.088] }\n"
+      "count = 4500\nvelocity = [0.3, -0.2, 0.1]\n");
   auto run = [&]() {
     Simulation sim(scene, 2);
-    for (int k = 0; k < 3000; ++k) sim.step();
+    REQUIRE(sim.active_threads() == 2);
+    for (int k = 0; k < 2000; ++k) sim.step();
+    CHECK(contact_census(scene, sim.state()).particle_contacts > 200);
     return sim.state().particles;
   };
   const Particles a = run(), b = run();

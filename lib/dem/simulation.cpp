@@ -41,8 +41,7 @@ Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
   start_phase(Phase::fill);
   // forces at t = 0, so the first half kick has F(0)
   insert_particles(scene_, state_);
-  update_neighbours(scene_, state_, grid_, threads_);
-  forces_(scene_, state_, workspace_, threads_);
+  refresh();
   advance_phase();
 }
 
@@ -55,18 +54,25 @@ void Simulation::add_particle(int type, const Vec3& position, const Vec3& veloci
 
 void Simulation::refresh() {
   state_.rebuild_needed = true;
-  update_neighbours(scene_, state_, grid_, threads_);
-  forces_(scene_, state_, workspace_, threads_);
+  update_neighbours(scene_, state_, grid_, active_threads());
+  forces_(scene_, state_, workspace_, active_threads());
+}
+
+int Simulation::active_threads() const {
+  // a thread needs enough particles to pay for waking it at every stage
+  const auto n = static_cast<int>(std::min<std::size_t>(state_.particles.size() / kParticlesPerThread, 1 << 20));
+  return std::clamp(n, 1, threads_);
 }
 
 // One time step: a flat list of named stages.
 void Simulation::step() {
   const double dt = scene_.dt;
   const bool gravity = scene_.effects.gravity;
+  const int threads = active_threads();
 
   // 1. integrate, first half: kick with F(t), drift to x(t + dt)
   state_.max_displacement2 = std::max(
-      state_.max_displacement2, kick_drift(state_.particles, dt, scene_.gravity, gravity, threads_));
+      state_.max_displacement2, kick_drift(state_.particles, dt, scene_.gravity, gravity, threads));
   ++state_.step;
   state_.time = static_cast<double>(state_.step) * dt;
 
@@ -78,13 +84,13 @@ void Simulation::step() {
   insert_particles(scene_, state_);
 
   // 4. neighbours: rebuild the lists when the skin is used up
-  update_neighbours(scene_, state_, grid_, threads_);
+  update_neighbours(scene_, state_, grid_, threads);
 
   // 5. forces: every contact law the scene names
-  forces_(scene_, state_, workspace_, threads_);
+  forces_(scene_, state_, workspace_, threads);
 
   // 6. integrate, second half: kick with F(t + dt)
-  if (!kick(state_.particles, dt, scene_.gravity, gravity, threads_)) check_state("integrate");
+  if (!kick(state_.particles, dt, scene_.gravity, gravity, threads)) check_state("integrate");
 
   // 7. phases: fill -> settle -> run -> done
   advance_phase();

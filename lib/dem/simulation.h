@@ -26,7 +26,13 @@ class Simulation {
   const Scene& scene() const { return scene_; }
   const State& state() const { return state_; }
   State& state() { return state_; }
+  /// The threads asked for (the most a step uses).
   int threads() const { return threads_; }
+  /// The threads a step uses now: fewer for small systems, one per
+  /// kParticlesPerThread particles, so a thread is never woken for too little
+  /// work. A function of the particle count only, so runs stay reproducible.
+  int active_threads() const;
+  static constexpr std::size_t kParticlesPerThread = 2000;
   /// Mean kinetic energy per particle at the last settle check, J.
   double last_kinetic_energy_per_particle() const { return last_ke_; }
 

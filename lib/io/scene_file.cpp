@@ -8,6 +8,8 @@
 
 #include "core/error.h"
 #include "dem/contact_law.h"
+#include "geometry/mesh_check.h"
+#include "io/feeder_scene.h"
 #include "io/toml_reader.h"
 #include "io/wall_shapes.h"
 
@@ -63,8 +65,9 @@ Motion read_motion(TomlTable& t) {
   return m;
 }
 
-Scene read_scene(toml::table& root_table, const std::string& file) {
-  Scene s;
+SceneSetup read_setup(toml::table& root_table, const std::string& file) {
+  SceneSetup setup;
+  Scene& s = setup.scene;
   TomlTable root(root_table, file, "");
   const std::string folder = std::filesystem::path(file).parent_path().string();
 
@@ -146,18 +149,43 @@ Scene read_scene(toml::table& root_table, const std::string& file) {
   }
   if (s.particle_types.empty()) root.fail("particle_types", "at least one [[particle_types]] table is needed");
 
-  // walls
+  // walls: mesh walls need the particles' reach for their level-set bands
+  TomlTable nb = root.table("neighbours");
+  s.skin = nb.number("skin", s.skin, Range::positive());
+  nb.finish();
+  WallShapeContext wall_context;
+  wall_context.folder = folder;
+  wall_context.cache_dir = level_set_cache_dir();
+  for (const ParticleType& p : s.particle_types) {
+    const ContactParameters& c = s.parameters(p.material, p.material);
+    const double range = s.effects.cohesion ? c.cohesion_range * 2 * p.radius : 0.0;
+    wall_context.required_reach = std::max(wall_context.required_reach, p.radius + s.skin + range);
+  }
   for (TomlTable& t : root.tables("walls")) {
     Body b;
     b.name = t.text("name");
     b.material = find_name(material_names, t, "material", "material");
-    b.parts = read_wall_shape(t, folder, b.part_names);
+    WallShapes shapes = read_wall_shape(t, wall_context);
+    b.parts = std::move(shapes.parts);
+    b.part_names = std::move(shapes.names);
     if (t.has("motion")) {
       TomlTable mt = t.table("motion");
       b.motion = read_motion(mt);
     }
+    // a turning mesh must surround its axis, or it is not what the user meant
+    if (b.motion.kind == Motion::Kind::rotation)
+      for (const TriangleMesh& m : shapes.meshes)
+        if (const std::string why = check_encloses_axis(m, b.motion.axis_origin, b.motion.axis_direction);
+            !why.empty())
+          t.fail("motion", "the wall turns about an axis its mesh does not surround: " + why);
     t.finish();
     s.bodies.push_back(std::move(b));
+  }
+
+  // the screw feeder: bin, trough, casing, screw, fill and outlet from lengths
+  if (root.has("feeder")) {
+    TomlTable feeder = root.table("feeder");
+    setup.feeder = read_feeder(feeder, wall_context, s);
   }
 
   // fills
@@ -197,10 +225,6 @@ Scene read_scene(toml::table& root_table, const std::string& file) {
   s.time_step.force = ts.boolean("force", false);
   ts.finish();
 
-  TomlTable nb = root.table("neighbours");
-  s.skin = nb.number("skin", s.skin, Range::positive());
-  nb.finish();
-
   TomlTable st = root.table("settle");
   s.settle_enabled = st.boolean("enabled", true);
   s.settle.min_time = st.number("min_time", s.settle.min_time, Range::non_negative());
@@ -224,26 +248,32 @@ Scene read_scene(toml::table& root_table, const std::string& file) {
   } catch (const Error& e) {
     throw Error(file + ": " + e.what());
   }
-  return s;
+  return setup;
 }
 
 }  // namespace
 
-Scene read_scene_text(std::string_view text, const std::string& file) {
+SceneSetup read_setup_text(std::string_view text, const std::string& file) {
   toml::table table = parse_toml(text, file);
-  Scene s = read_scene(table, file);
-  s.source_file = file;
-  s.source_text = std::string(text);
-  s.resolved_text = to_toml_text(table);
-  return s;
+  SceneSetup setup = read_setup(table, file);
+  setup.scene.source_file = file;
+  setup.scene.source_text = std::string(text);
+  setup.scene.resolved_text = to_toml_text(table);
+  return setup;
 }
 
-Scene read_scene_file(const std::string& path) {
+SceneSetup read_setup_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the scene file");
   std::ostringstream text;
   text << in.rdbuf();
-  return read_scene_text(text.str(), path);
+  return read_setup_text(text.str(), path);
 }
+
+Scene read_scene_text(std::string_view text, const std::string& file) {
+  return read_setup_text(text, file).scene;
+}
+
+Scene read_scene_file(const std::string& path) { return read_setup_file(path).scene; }
 
 }  // namespace screwdem

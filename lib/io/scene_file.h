@@ -6,8 +6,20 @@
 #include <string_view>
 
 #include "dem/scene.h"
+#include "io/feeder_scene.h"
 
 namespace screwdem {
+
+/// A scene file read whole: the scene, and what its higher-level tables
+/// ([feeder]) resolved to, for the measurements.
+struct SceneSetup {
+  Scene scene;
+  FeederInfo feeder;
+};
+
+/// Read and check a scene file with its higher-level tables.
+SceneSetup read_setup_file(const std::string& path);
+SceneSetup read_setup_text(std::string_view text, const std::string& file);
 
 /// Read and check a scene file. Throws Error naming the file, line and key
 /// for unknown keys, wrong types and out-of-range values.

@@ -1,31 +1,83 @@
 #include "io/wall_shapes.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 #include "core/error.h"
 #include "geometry/analytic_shapes.h"
+#include "geometry/level_set.h"
+#include "geometry/level_set_shape.h"
+#include "geometry/mesh_check.h"
+#include "io/builtin_designs.h"
+#include "io/mesh_io.h"
+#include "screws/blade_mesh.h"
+#include "screws/design.h"
 
 namespace screwdem {
 namespace {
 
-std::vector<std::shared_ptr<const Shape>> one(std::shared_ptr<const Shape> s,
-                                              std::vector<std::string>& names, const char* name) {
-  names.push_back(name);
-  return {std::move(s)};
+void add(WallShapes& w, std::shared_ptr<const Shape> s, const char* name) {
+  w.parts.push_back(std::move(s));
+  w.names.push_back(name);
+}
+
+std::string resolve(const std::string& folder, const std::string& path) {
+  const std::filesystem::path p(path);
+  return p.is_absolute() || folder.empty() ? path : (std::filesystem::path(folder) / p).string();
+}
+
+// level-set settings of a mesh wall: the voxel from the scene, the exterior
+// band from the particles (radius + skin + range) plus room for overlap and
+// the interpolation stencil
+LevelSetSettings level_set_settings(TomlTable& w, const WallShapeContext& c, double fallback_voxel) {
+  LevelSetSettings s;
+  s.voxel_size = w.number("voxel_size", fallback_voxel, Range::between(1e-6, 0.1));
+  const double overlap_room = 0.1 * c.required_reach;  // the largest overlaps stay below 5 % of R
+  s.exterior_band = c.required_reach + overlap_room + 3.0 * s.voxel_size;
+  s.interior_band = w.number("interior_band", 1e-3, Range::positive());
+  return s;
+}
+
+std::shared_ptr<const Shape> level_set_part(const TriangleMesh& mesh, const LevelSetSettings& s,
+                                            const WallShapeContext& c, const std::string& name) {
+  LevelSet ls = load_or_build(mesh, s, c.cache_dir);
+  return std::make_shared<LevelSetShape>(std::move(ls), name);
+}
+
+ScrewDesign design_named(TomlTable& w, const std::string& folder) {
+  const std::string name = w.text("design");
+  if (name.size() > 5 && name.substr(name.size() - 5) == ".toml")
+    return read_design_file(resolve(folder, name));
+  std::string known;
+  for (const BuiltinDesign& d : builtin_designs()) {
+    if (d.name == name) return read_design_text(d.text, "screws/designs/" + name + ".toml");
+    known += (known.empty() ? "\"" : ", \"") + std::string(d.name) + "\"";
+  }
+  w.fail("design", "no built-in design \"" + name + "\" (built in: " + known +
+                       "); give a file name ending in .toml for your own");
 }
 
 }  // namespace
 
-std::vector<std::shared_ptr<const Shape>> read_wall_shape(TomlTable& w, const std::string& folder,
-                                                          std::vector<std::string>& names) {
-  (void)folder;
-  const std::string shape =
-      w.text("shape", {"plane", "box", "cylinder", "trough", "solid_cylinder"});
+std::string level_set_cache_dir() {
+  if (const char* d = std::getenv("SCREWDEM_CACHE"); d && *d) return d;
+  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return std::string(d) + "/screwdem";
+  if (const char* d = std::getenv("HOME"); d && *d) return std::string(d) + "/.cache/screwdem";
+  return ".screwdem-cache";
+}
+
+WallShapes read_wall_shape(TomlTable& w, const WallShapeContext& context) {
+  const std::string shape = w.text(
+      "shape", {"plane", "box", "cylinder", "trough", "solid_cylinder", "mesh", "screw"});
+  WallShapes out;
   try {
     if (shape == "plane") {
       const Vec3 point = w.vec3("point");
       const Vec3 normal = w.vec3("normal");
-      return one(std::make_shared<HalfSpace>(point, normal), names, "plane");
+      add(out, std::make_shared<HalfSpace>(point, normal), "plane");
+      return out;
     }
     if (shape == "box") {
       BoxContainerSpec b;
@@ -40,30 +92,62 @@ std::vector<std::shared_ptr<const Shape>> read_wall_shape(TomlTable& w, const st
         b.floor_hole = RectangleHole{x[0] - b.lo.x(), x[1] - b.lo.x(), y[0] - b.lo.y(), y[1] - b.lo.y()};
         slot.finish();
       }
-      auto parts = make_box_container(b);
-      const std::size_t first = names.size();
-      for (const char* n : {"floor", "side_x_min", "side_x_max", "side_y_min", "side_y_max", "lid"})
-        names.push_back(n);
-      names.resize(first + parts.size());
-      return parts;
+      const auto parts = make_box_container(b);
+      const char* names[] = {"floor", "side_x_min", "side_x_max", "side_y_min", "side_y_max", "lid"};
+      for (std::size_t k = 0; k < parts.size(); ++k) add(out, parts[k], names[k]);
+      return out;
+    }
+    if (shape == "mesh") {
+      // a closed mesh file (a custom screw, a bin), as a level set
+      const std::string file = resolve(context.folder, w.text("file"));
+      MeshImportOptions o;
+      const std::string units = w.text("units", "m", {"m", "mm"});
+      o.scale = units == "mm" ? 1e-3 : 1.0;
+      o.axis = w.text("axis", "x", {"x", "y", "z"});
+      TriangleMesh mesh = read_mesh(file, o);
+      const MeshReport report = check_mesh(mesh);
+      if (!report.ok()) {
+        std::string what = file + ": the mesh cannot become a level set:";
+        for (const std::string& p : report.problems) what += "\n  " + p;
+        throw Error(what);
+      }
+      const LevelSetSettings s = level_set_settings(w, context, 2e-4);
+      add(out, level_set_part(mesh, s, context, "mesh " + file), "mesh");
+      out.meshes.push_back(std::move(mesh));
+      return out;
+    }
+    if (shape == "screw") {
+      // a generated screw: the blade as a level set, the shaft as an exact
+      // cylinder, two parts so a sphere in their corner feels both
+      const ScrewDesign design = design_named(w, context.folder);
+      MeshResolution res;
+      res.facets_per_turn = static_cast<int>(w.integer("facets_per_turn", res.facets_per_turn, 8, 4096));
+      const LevelSetSettings s = level_set_settings(w, context, 2e-4);
+      ScrewMesh blade = generate_blade_mesh(design, res);
+      add(out, level_set_part(blade.mesh, s, context, "blade of screw " + design.name), "blade");
+      add(out,
+          std::make_shared<SolidCylinder>(design.point(0, 0, design.start), design.point(0, 0, design.end()),
+                                          design.shaft_radius()),
+          "shaft");
+      return out;  // the shaft surrounds the axis by construction: no mesh to check
     }
     const Vec3 start = w.vec3("start");
     const Vec3 end = w.vec3("end");
     const double radius = w.number("radius", Range::positive());
-    if (shape == "cylinder")
-      return one(std::make_shared<CylinderShell>(start, end, radius, Vec3::UnitZ(), M_PI), names,
-                 "tube");
-    if (shape == "trough") {
+    if (shape == "cylinder") {
+      add(out, std::make_shared<CylinderShell>(start, end, radius, Vec3::UnitZ(), M_PI), "tube");
+    } else if (shape == "trough") {
       // the shell is the half opposite the opening
       const Vec3 opening = w.vec3("opening", Vec3::UnitZ());
       const double half = w.number("half_angle", M_PI / 2, Range::between(1e-3, M_PI));
-      return one(std::make_shared<CylinderShell>(start, end, radius, Vec3(-opening), half), names,
-                 "trough");
+      add(out, std::make_shared<CylinderShell>(start, end, radius, Vec3(-opening), half), "trough");
+    } else {
+      add(out, std::make_shared<SolidCylinder>(start, end, radius), "solid");
     }
-    return one(std::make_shared<SolidCylinder>(start, end, radius), names, "solid");
+    return out;
   } catch (const Error& e) {
     const std::string what = e.what();
-    if (what.rfind(w.file(), 0) == 0) throw;  // already names the file
+    if (what.rfind(w.file(), 0) == 0) throw;  // already names the scene file
     w.fail("shape", what);
   }
 }
