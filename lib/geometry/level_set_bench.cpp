@@ -156,6 +156,12 @@ std::vector<SdfBenchResult> bench_sdf(const SdfBenchOptions& o, std::ostream& ou
   // the access patterns, all in the same shell
   std::vector<std::pair<std::string, std::vector<Vec3>>> patterns;
   patterns.emplace_back("path", path_points(o));
+  {
+    // the first 0.1 m of the path over and over: all of it stays in cache
+    std::vector<Vec3> loop = patterns.back().second;
+    for (std::size_t k = 2000; k < loop.size(); ++k) loop[k] = loop[k % 2000];
+    patterns.emplace_back("loop", std::move(loop));
+  }
   patterns.emplace_back("bed20k", bed_points(o, 20000));
   patterns.emplace_back("bed2k", bed_points(o, 2000));
   patterns.emplace_back("sorted", sorted_points(o, o.queries, 12345));

@@ -31,7 +31,7 @@ struct SdfBenchOptions {
 /// and a thread count.
 struct SdfBenchResult {
   double voxel_size = 0;  ///< m, 0 = analytic SolidCylinder
-  std::string pattern;    ///< "path", "bed20k", "bed2k", "sorted" or "random"
+  std::string pattern;    ///< "path", "loop", "bed20k", "bed2k", "sorted" or "random"
   int threads = 1;
   double ns_per_query = 0;  ///< median wall time / queries, ns (all threads together)
   double cpu_ns_per_query =
@@ -46,10 +46,11 @@ struct SdfBenchResult {
 /// rows. Patterns, all in the shell 0.2 to 2.5 mm off the side:
 ///  - "path": one helix round the cylinder in 0.05 mm steps, never back
 ///    (a stream through memory not touched before: the cold case);
+///  - "loop": the first 2,000 points (0.1 m) of that path again and again:
+///    everything in cache, the cost of the arithmetic alone;
 ///  - "bed20k", "bed2k": 20,000 or 2,000 particles sorted by 2 mm cells, all
 ///    queried each step, the bed turning 5 um per step (what a DEM step
-///    does: the same neighbourhoods step after step; 2,000 fit in cache, so
-///    that row is the cost of the arithmetic);
+///    does: the same neighbourhoods step after step);
 ///  - "sorted": `queries` uniform points ordered by 2 mm cells (dense);
 ///  - "random": the same points shuffled (no coherence at all).
 /// Wall time on a shared machine counts other programs' time too: the CPU
