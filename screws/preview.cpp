@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/gnuplot.h"
 #include "screws/blade_profile.h"
 #include "screws/screw_metrics.h"
 
@@ -22,20 +23,6 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kMm = 1e3;
 
 using Curve = std::vector<std::pair<double, double>>;
-
-// a gnuplot double-quoted string
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
 // "x", "-z", ... for a world axis direction, or "" for any other
 std::string axis_name(const Vec3& v) {
@@ -138,10 +125,6 @@ std::string summary(const ScrewDesign& d) {
 void write_preview_png(const ScrewDesign& design, const std::string& path,
                        const PreviewOptions& options) {
   validate_design(design);
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
-    throw Error(
-        "the screw preview is drawn with gnuplot, which is not installed; install it "
-        "(Debian/Ubuntu: sudo apt-get install gnuplot-nox) and run again");
   const std::vector<BladeProfile> blades = blade_profiles(design);
   const double rs = design.shaft_radius();
 
@@ -169,41 +152,33 @@ void write_preview_png(const ScrewDesign& design, const std::string& path,
     circle.push_back(
         {rs * kMm * std::cos(kTwoPi * i / 360), rs * kMm * std::sin(kTwoPi * i / 360)});
 
-  // a private folder for the data and the script
-  std::string tmpl = (fs::temp_directory_path() / "screwdem-preview-XXXXXX").string();
-  if (!mkdtemp(tmpl.data()))
-    throw Error("cannot create a temporary folder for the preview in " +
-                fs::temp_directory_path().string());
-  const fs::path dir = tmpl;
-  const fs::path data = dir / "preview.dat", script = dir / "preview.gp", log = dir / "gnuplot.log";
-  {
-    std::ofstream out(data);
-    write_block(out, shaft);
-    write_block(out, above);
-    write_block(out, below);
-    for (const auto& t : turns) write_block(out, {t.second});
-    write_block(out, {circle});
-  }
+  // the data
+  std::ostringstream data;
+  write_block(data, shaft);
+  write_block(data, above);
+  write_block(data, below);
+  for (const auto& t : turns) write_block(data, {t.second});
+  write_block(data, {circle});
 
   // the script
   double rmax = rs;
   for (const PitchPattern& p : design.patterns)
     for (const RadiusSegment& s : p.segments) rmax = std::max(rmax, s.radius);
   const double ylim = 1.2 * rmax * kMm;
-  const std::string df = quoted(data.string());
+  const std::string df = "$DATA";
   std::ostringstream gp;
   gp << "set terminal pngcairo size " << options.width << "," << options.height
      << " noenhanced font 'Sans,11'\n"
-     << "set output " << quoted(path) << "\n"
-     << "set multiplot title " << quoted(summary(design)) << "\n"
+     << "set output " << gnuplot_quoted(path) << "\n"
+     << "set multiplot title " << gnuplot_quoted(summary(design)) << "\n"
      << "set grid\nset key tmargin center horizontal\n"
      << "set origin 0,0\nset size noratio 0.66,0.9\n"
      << "set title "
-     << quoted(
+     << gnuplot_quoted(
             "side view at rotation 0: section through the axis, blade tips above (+) and below (-)")
      << "\n"
-     << "set xlabel " << quoted(label("along the axis", design.axis)) << "\n"
-     << "set ylabel " << quoted(label("height across the axis", design.quarter_direction())) << "\n"
+     << "set xlabel " << gnuplot_quoted(label("along the axis", design.axis)) << "\n"
+     << "set ylabel " << gnuplot_quoted(label("height across the axis", design.quarter_direction())) << "\n"
      << "set xrange [" << design.start * kMm - 5 << ":" << design.end() * kMm + 5 << "]\n"
      << "set yrange [" << -ylim << ":" << ylim << "]\n"
      << "plot " << df << " index 0 with filledcurves closed fc rgb '#b0b0b0' title 'shaft'";
@@ -213,34 +188,18 @@ void write_preview_png(const ScrewDesign& design, const std::string& path,
     gp << ", '' index 2 with filledcurves closed fc rgb '#d62728' title 'blade below the axis'";
   gp << "\n"
      << "set origin 0.66,0\nset size ratio -1 0.34,0.9\n"
-     << "set title " << quoted("cross-section seen from +axis: blade tip radius round the turn")
+     << "set title " << gnuplot_quoted("cross-section seen from +axis: blade tip radius round the turn")
      << "\n"
-     << "set xlabel " << quoted(label("theta = 0", design.zero_direction)) << "\n"
-     << "set ylabel " << quoted(label("theta = 90 deg", design.quarter_direction())) << "\n"
+     << "set xlabel " << gnuplot_quoted(label("theta = 0", design.zero_direction)) << "\n"
+     << "set ylabel " << gnuplot_quoted(label("theta = 90 deg", design.quarter_direction())) << "\n"
      << "set xrange [" << -ylim << ":" << ylim << "]\n"
      << "set key bmargin center vertical\n"
      << "plot " << df << " index " << 3 + turns.size()
      << " with filledcurves closed fc rgb '#b0b0b0' title 'shaft'";
   for (std::size_t i = 0; i < turns.size(); ++i)
-    gp << ", '' index " << 3 + i << " with lines lw 2 title " << quoted(turns[i].first);
+    gp << ", '' index " << 3 + i << " with lines lw 2 title " << gnuplot_quoted(turns[i].first);
   gp << "\nunset multiplot\nset output\n";
-  std::ofstream(script) << gp.str();
-
-  // run gnuplot and check what it wrote
-  std::error_code ec;
-  fs::remove(path, ec);
-  const std::string cmd =
-      "gnuplot " + quoted(script.string()) + " > " + quoted(log.string()) + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ostringstream log_text;
-  log_text << std::ifstream(log).rdbuf();
-  const bool written = fs::exists(path, ec) && fs::file_size(path, ec) > 8;
-  fs::remove_all(dir, ec);
-  if (rc != 0 || !written)
-    throw Error("gnuplot could not draw the preview '" + path +
-                "' (is the folder writable, and does gnuplot have "
-                "the pngcairo terminal?): " +
-                log_text.str());
+  run_gnuplot(gp.str(), data.str(), path, "the screw preview");
 }
 
 }  // namespace screwdem

@@ -11,6 +11,7 @@
 #include "screws/design.h"
 #include "screws/preview.h"
 #include "screws/screw_metrics.h"
+#include "io/builtin_designs.h"
 #include "tools/commands.h"
 
 namespace screwdem::cli {
@@ -33,7 +34,7 @@ void add_generate(CLI::App& screw) {
   auto design_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto res = std::make_shared<MeshResolution>();
-  cmd->add_option("design", *design_path, "Design file (TOML), e.g. screws/designs/B.toml")
+  cmd->add_option("design", *design_path, "Design: a built-in name (A, B, C, D) or a design file (TOML)")
       ->required();
   cmd->add_option("-o,--out", *out, "Mesh file to write: .stl (binary), .obj or .ply")->required();
   cmd->add_option("--facets-per-turn", res->facets_per_turn, "Angular samples per turn")
@@ -48,7 +49,7 @@ void add_generate(CLI::App& screw) {
                   "Longest shaft edge along the axis (m; 0: none)")
       ->capture_default_str();
   cmd->callback([=]() {
-    const ScrewDesign d = read_design_file(*design_path);
+    const ScrewDesign d = design_by_name_or_file(*design_path);
     const MeshFormat format = mesh_format_for(*out);  // refuse a bad name before the work
     const auto t0 = std::chrono::steady_clock::now();
     const ScrewMesh m = generate_screw_mesh(d, *res);
@@ -100,7 +101,7 @@ void add_info(CLI::App& screw) {
                 r.bounds.lo.y(), r.bounds.lo.z(), r.bounds.hi.x(), r.bounds.hi.y(),
                 r.bounds.hi.z());
     if (!design_path->empty()) {
-      const ScrewDesign d = read_design_file(*design_path);
+      const ScrewDesign d = design_by_name_or_file(*design_path);
       std::printf("  design '%s' (%s):\n", d.name.c_str(), design_path->c_str());
       print_design_integrals(d);
       const std::string axis = check_encloses_axis(mesh, d.origin, d.axis);
@@ -121,10 +122,10 @@ void add_preview(CLI::App& screw) {
       "preview", "Draw a design (tip heights along the axis, radius round the turn)");
   auto design_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  cmd->add_option("design", *design_path, "Design file (TOML)")->required();
+  cmd->add_option("design", *design_path, "Design: a built-in name (A, B, C, D) or a design file (TOML)")->required();
   cmd->add_option("-o,--out", *out, "PNG file to write")->required();
   cmd->callback([=]() {
-    const ScrewDesign d = read_design_file(*design_path);
+    const ScrewDesign d = design_by_name_or_file(*design_path);
     write_preview_png(d, *out);
     std::printf("screwdem screw preview: design '%s', blade area per pitch %.1f mm^2\nwrote %s\n",
                 d.name.c_str(), blade_area_per_pitch(d) * 1e6, out->c_str());

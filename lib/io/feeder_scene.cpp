@@ -23,17 +23,6 @@ int material_named(TomlTable& t, std::string_view key, const Scene& s, std::stri
   t.fail(key, "no material named \"" + name + "\"");
 }
 
-ScrewDesign screw_design(TomlTable& t, const std::string& folder) {
-  const std::string name = t.text("screw", "A");
-  if (name.size() > 5 && name.substr(name.size() - 5) == ".toml") {
-    const std::filesystem::path p(name);
-    return read_design_file(p.is_absolute() || folder.empty() ? name : (std::filesystem::path(folder) / p).string());
-  }
-  for (const BuiltinDesign& d : builtin_designs())
-    if (d.name == name) return read_design_text(d.text, "screws/designs/" + name + ".toml");
-  t.fail("screw", "no built-in design \"" + name + "\"; give A, B, C, D or a .toml design file");
-}
-
 // the screw runs from the bin's back wall to the outlet; its blade from 1 mm
 // after the back wall to 1 mm before the outlet
 void fit_to_casing(ScrewDesign& d, double x0, double x1) {
@@ -106,7 +95,11 @@ FeederInfo read_feeder(TomlTable& f, const WallShapeContext& context, Scene& s) 
   s.bodies.push_back(trough);
 
   // the screw: its design fitted to the casing, blade as a level set, exact shaft
-  info.design = screw_design(f, context.folder);
+  try {
+    info.design = design_by_name_or_file(f.text("screw", "A"), context.folder);
+  } catch (const Error& e) {
+    f.fail("screw", e.what());
+  }
   fit_to_casing(info.design, -L, info.casing_length);
   // the blade must turn inside the casing
   for (const BladeProfile& b : blade_profiles(info.design))

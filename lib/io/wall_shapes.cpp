@@ -46,19 +46,6 @@ std::shared_ptr<const Shape> level_set_part(const TriangleMesh& mesh, const Leve
   return std::make_shared<LevelSetShape>(std::move(ls), name);
 }
 
-ScrewDesign design_named(TomlTable& w, const std::string& folder) {
-  const std::string name = w.text("design");
-  if (name.size() > 5 && name.substr(name.size() - 5) == ".toml")
-    return read_design_file(resolve(folder, name));
-  std::string known;
-  for (const BuiltinDesign& d : builtin_designs()) {
-    if (d.name == name) return read_design_text(d.text, "screws/designs/" + name + ".toml");
-    known += (known.empty() ? "\"" : ", \"") + std::string(d.name) + "\"";
-  }
-  w.fail("design", "no built-in design \"" + name + "\" (built in: " + known +
-                       "); give a file name ending in .toml for your own");
-}
-
 }  // namespace
 
 std::string level_set_cache_dir() {
@@ -119,7 +106,7 @@ WallShapes read_wall_shape(TomlTable& w, const WallShapeContext& context) {
     if (shape == "screw") {
       // a generated screw: the blade as a level set, the shaft as an exact
       // cylinder, two parts so a sphere in their corner feels both
-      const ScrewDesign design = design_named(w, context.folder);
+      const ScrewDesign design = design_by_name_or_file(w.text("design"), context.folder);
       MeshResolution res;
       res.facets_per_turn = static_cast<int>(w.integer("facets_per_turn", res.facets_per_turn, 8, 4096));
       const LevelSetSettings s = level_set_settings(w, context, 2e-4);
