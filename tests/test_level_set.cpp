@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include "core/error.h"
 #include "geometry/level_set.h"
@@ -340,4 +341,24 @@ TEST_CASE("a level set sampled from a function matches OpenVDB's sphere", "[leve
   }
   CHECK(hits > 2000);
   CHECK_THROWS_AS(LevelSet::from_function(sdf, Aabb{}, s), Error);
+}
+
+TEST_CASE("several threads asking the cache for one grid all get it", "[level_set]") {
+  // each builds or reads; files are written under a temporary name and
+  // renamed, so no reader sees half a file
+  const std::string dir = scratch("cache-threads");
+  const TriangleMesh mesh = small_cylinder();
+  const LevelSetSettings s = small_settings();
+  std::vector<std::uint64_t> voxels(3, 0);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < voxels.size(); ++t)
+    threads.emplace_back([&, t] { voxels[t] = load_or_build(mesh, s, dir).stats().active_voxels; });
+  for (auto& t : threads) t.join();
+  CHECK(voxels[0] > 0);
+  CHECK(voxels[1] == voxels[0]);
+  CHECK(voxels[2] == voxels[0]);
+  CHECK(load_or_build(mesh, s, dir).stats().source == LevelSetStats::Source::cache);
+  int leftovers = 0;
+  for (const auto& e : fs::directory_iterator(dir)) leftovers += e.path().extension() != ".vdb";
+  CHECK(leftovers == 0);
 }
