@@ -11,7 +11,7 @@ file(GLOB SCREWDEM_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/screws/*.cpp)
 
 # the default scene is compiled in, so `screwdem run` works from any folder
-set(SCREWDEM_DEFAULT_SCENE_FILE ${PROJECT_SOURCE_DIR}/data/scenes/default.toml)
+set(SCREWDEM_DEFAULT_SCENE_FILE ${PROJECT_SOURCE_DIR}/data/scenes/feeder-reduced.toml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SCREWDEM_DEFAULT_SCENE_FILE})
 file(READ ${SCREWDEM_DEFAULT_SCENE_FILE} SCREWDEM_DEFAULT_SCENE)
 configure_file(io/builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp @ONLY)

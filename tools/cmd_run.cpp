@@ -20,20 +20,29 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("-t,--threads", options->threads, "Threads (0: the scene's setting, all cores)");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line");
   cmd->callback([=]() {
-    const Scene scene = scene_path->empty() ? read_scene_text(builtin_scene_text(), "<built-in default scene>")
-                                            : read_scene_file(*scene_path);
+    const SceneSetup setup = scene_path->empty()
+                                 ? read_setup_text(builtin_scene_text(), "<built-in default scene>")
+                                 : read_setup_file(*scene_path);
+    const Scene& scene = setup.scene;
     options->progress = !*quiet;
     std::printf("screwdem run: scene '%s' (%s), dt = %.3g s, writing to %s\n", scene.name.c_str(),
                 scene.source_file.c_str(), scene.dt, options->out_dir.c_str());
+    if (setup.feeder.present)
+      std::printf("  screw %s turns at %+.0f rpm about +x: conveys toward the outlet at x = %.3f m\n",
+                  setup.feeder.design.name.c_str(), setup.feeder.rpm, setup.feeder.casing_length);
     std::fflush(stdout);
-    const RunSummary r = run_job(scene, *options);
+    const RunSummary r = run_job(setup, *options);
     std::printf("screwdem run: %s after %.4f s simulated in %.1f s wall (%.3g particle-steps/s, %d threads)\n",
                 r.status.c_str(), r.simulated_time, r.wall_time, r.particle_steps_per_second, r.threads);
     std::printf("  particles %llu in the domain, %llu inserted, %llu discharged, %llu lost\n",
                 static_cast<unsigned long long>(r.particles), static_cast<unsigned long long>(r.inserted),
                 static_cast<unsigned long long>(r.discharged), static_cast<unsigned long long>(r.lost));
+    if (!r.regime.empty())
+      std::printf("  flow: %s, mean %.0f particles/s (%.4g kg/s) from t = %.2f s to %.2f s\n", r.regime.c_str(),
+                  r.mean_flowrate, r.mean_flowrate_kg, r.steady_from, r.steady_to);
     std::printf("outputs:\n  %s   (HDF5: series, snapshots, scene)\n  %s   (XDMF: open in ParaView)\n  %s\n",
                 r.h5_path.c_str(), r.xdmf_path.c_str(), r.summary_path.c_str());
+    for (const std::string& p : r.plots) std::printf("  %s\n", p.c_str());
   });
 }
 

@@ -38,6 +38,9 @@ struct FillSpec {
   double interval = 0.01;     ///< pour: s between batches
   Vec3 velocity = Vec3::Zero();  ///< initial velocity, m/s
   double start_time = 0;      ///< s
+  /// Keep the count: once filled, every particle discharged is poured in
+  /// again (a bin kept at a constant level).
+  bool replenish = false;
 };
 
 /// A region whose particles are removed and recorded as discharged.

@@ -120,16 +120,17 @@ std::size_t insert_particles(const Scene& scene, State& state) {
   for (std::size_t f = 0; f < scene.fills.size(); ++f) {
     const FillSpec& fill = scene.fills[f];
     std::uint64_t& done = state.fill_inserted[f];
-    if (done >= fill.count || state.time < fill.start_time) continue;
-    std::uint64_t wanted = fill.count - done;
+    // a replenishing fill also owes every particle discharged so far
+    const std::uint64_t target = fill.count + (fill.replenish ? state.ledger.discharged : 0);
+    if (done >= target || state.time < fill.start_time) continue;
+    std::uint64_t wanted = target - done;
     if (fill.method == FillSpec::Method::pour) {
       double& next = state.fill_next_batch[f];
       if (next < 0) next = fill.start_time;
       if (state.time < next) continue;
       // each batch brings what the rate owes since the start; what did not fit waits
       const auto owed = std::min<std::uint64_t>(
-          fill.count,
-          static_cast<std::uint64_t>(fill.rate * (state.time - fill.start_time + fill.interval)));
+          target, static_cast<std::uint64_t>(fill.rate * (state.time - fill.start_time + fill.interval)));
       wanted = owed > done ? owed - done : 0;
       next += fill.interval;
     }

@@ -17,10 +17,11 @@ void add_particle(const Scene& scene, State& state, int type, const Vec3& positi
 /// all its particles at once at random places that overlap neither other
 /// particles nor walls (throws if the region cannot hold them); a `pour`
 /// fill places rate * interval particles per batch, leaving for later what
-/// does not fit yet. Seeded by State::rng. Returns how many were added.
+/// does not fit yet; a replenishing fill pours again what was discharged.
+/// Seeded by State::rng. Returns how many were added.
 std::size_t insert_particles(const Scene& scene, State& state);
 
-/// True when every fill has created all its particles.
+/// True when every fill has created its first `count` particles.
 bool fills_complete(const Scene& scene, const State& state);
 
 }  // namespace screwdem

@@ -162,6 +162,8 @@ FeederInfo read_feeder(TomlTable& f, const WallShapeContext& context, Scene& s) 
     fill.rate = batch / fill.interval;
   }
   fill.velocity = Vec3(0, 0, -0.5);
+  // keep the bin's level: particles discharged are poured in again (open)
+  fill.replenish = f.boolean("refill", true);
   s.fills.push_back(fill);
 
   // the outlet: past the open end of the casing
@@ -174,7 +176,8 @@ FeederInfo read_feeder(TomlTable& f, const WallShapeContext& context, Scene& s) 
 
   // the domain: everything, with room for the outlet (unless the scene gives one)
   if (s.domain.empty())
-    s.domain = Aabb::from(Vec3(-L - 0.01, -W / 2 - 0.01, zb - 0.01), Vec3(xe + 0.05, W / 2 + 0.01, H + 0.01));
+    // headroom above the open top: a particle flung up falls back in
+    s.domain = Aabb::from(Vec3(-L - 0.01, -W / 2 - 0.01, zb - 0.01), Vec3(xe + 0.05, W / 2 + 0.01, 1.5 * H));
   f.finish();
   return info;
 }

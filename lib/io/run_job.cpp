@@ -4,11 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 
+#include "analysis/flowrate.h"
+#include "analysis/measurements.h"
+#include "analysis/plots.h"
 #include "core/error.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
@@ -36,7 +41,7 @@ struct StopSignals {
   void (*old_term_)(int);
 };
 
-std::vector<SeriesColumn> series_columns() {
+std::vector<SeriesColumn> base_columns() {
   return {
       {"time", "s", "simulated time"},
       {"step", "-", "time step number"},
@@ -55,22 +60,22 @@ std::vector<SeriesColumn> series_columns() {
   };
 }
 
-std::vector<double> series_sample(const Scene& scene, const State& s) {
+void base_sample(const Scene& scene, const State& s, std::vector<double>& v) {
   const ContactCensus c = contact_census(scene, s);
-  return {s.time,
-          static_cast<double>(s.step),
-          static_cast<double>(static_cast<int>(s.phase)),
-          static_cast<double>(s.particles.size()),
-          static_cast<double>(s.ledger.inserted),
-          static_cast<double>(s.ledger.discharged),
-          static_cast<double>(s.ledger.lost),
-          c.energies.translational,
-          c.energies.rotational,
-          c.energies.gravitational,
-          c.energies.elastic,
-          static_cast<double>(c.particle_contacts),
-          static_cast<double>(c.wall_contacts),
-          static_cast<double>(s.rebuilds)};
+  v = {s.time,
+       static_cast<double>(s.step),
+       static_cast<double>(static_cast<int>(s.phase)),
+       static_cast<double>(s.particles.size()),
+       static_cast<double>(s.ledger.inserted),
+       static_cast<double>(s.ledger.discharged),
+       static_cast<double>(s.ledger.lost),
+       c.energies.translational,
+       c.energies.rotational,
+       c.energies.gravitational,
+       c.energies.elastic,
+       static_cast<double>(c.particle_contacts),
+       static_cast<double>(c.wall_contacts),
+       static_cast<double>(s.rebuilds)};
 }
 
 // the expected end of the run, s, for the progress fraction
@@ -100,8 +105,14 @@ void write_summary(const RunSummary& r, const Scene& scene) {
     << "  \"scene\": \"" << json_escape(scene.name) << "\",\n"
     << "  \"status\": \"" << r.status << "\",\n"
     << "  \"message\": \"" << json_escape(r.message) << "\",\n"
-    << "  \"hdf5\": \"" << json_escape(r.h5_path) << "\",\n"
-    << "  \"xdmf\": \"" << json_escape(r.xdmf_path) << "\",\n"
+    << "  \"regime\": \"" << r.regime << "\",\n"
+    << "  \"regime_reason\": \"" << json_escape(r.regime_reason) << "\",\n"
+    << "  \"mean_flowrate_particles_per_s\": " << r.mean_flowrate << ",\n"
+    << "  \"mean_flowrate_kg_per_s\": " << r.mean_flowrate_kg << ",\n"
+    << "  \"mean_flowrate_per_blade_area_per_s_m2\": " << r.mean_flowrate_per_blade_area << ",\n"
+    << "  \"steady_period_s\": [" << r.steady_from << ", " << r.steady_to << "],\n"
+    << "  \"settle_time_s\": " << r.settle_time << ",\n"
+    << "  \"run_start_s\": " << r.run_start << ",\n"
     << "  \"simulated_time_s\": " << r.simulated_time << ",\n"
     << "  \"time_step_s\": " << scene.dt << ",\n"
     << "  \"steps\": " << r.steps << ",\n"
@@ -109,34 +120,68 @@ void write_summary(const RunSummary& r, const Scene& scene) {
     << "  \"inserted\": " << r.inserted << ",\n"
     << "  \"discharged\": " << r.discharged << ",\n"
     << "  \"lost\": " << r.lost << ",\n"
-    << "  \"settle_time_s\": " << r.settle_time << ",\n"
     << "  \"wall_time_s\": " << r.wall_time << ",\n"
     << "  \"threads\": " << r.threads << ",\n"
-    << "  \"particle_steps_per_second\": " << r.particle_steps_per_second << "\n"
-    << "}\n";
+    << "  \"particle_steps_per_second\": " << r.particle_steps_per_second << ",\n"
+    << "  \"hdf5\": \"" << json_escape(r.h5_path) << "\",\n"
+    << "  \"xdmf\": \"" << json_escape(r.xdmf_path) << "\",\n"
+    << "  \"plots\": [";
+  for (std::size_t k = 0; k < r.plots.size(); ++k) f << (k ? ", " : "") << "\"" << json_escape(r.plots[k]) << "\"";
+  f << "]\n}\n";
   f.close();
   std::filesystem::rename(r.summary_path + ".tmp", r.summary_path);
+}
+
+ScrewContext screw_context(const SceneSetup& setup) {
+  ScrewContext c;
+  if (!setup.feeder.present) return c;
+  c.screw_body = setup.feeder.screw_body;
+  c.blades = blade_profiles(setup.feeder.design);
+  c.blade_area_per_pitch = setup.feeder.blade_area_per_pitch;
+  return c;
+}
+
+// a plot that fails (no gnuplot, say) is a warning, not a failed run
+void try_plot(RunSummary& r, const std::string& png, const std::function<void()>& draw) {
+  try {
+    draw();
+    r.plots.push_back(png);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "warning: %s\n", e.what());
+  }
 }
 
 }  // namespace
 
 RunSummary run_job(const Scene& scene, const RunOptions& options) {
+  SceneSetup setup;
+  setup.scene = scene;
+  return run_job(setup, options);
+}
+
+RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   namespace fs = std::filesystem;
+  const Scene& scene = setup.scene;
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
   if (ec) throw Error(options.out_dir + ": cannot create the output folder: " + ec.message());
 
   RunSummary r;
-  const std::string stem = (fs::path(options.out_dir) / scene.name).string();
+  const fs::path dir(options.out_dir);
+  const std::string stem = (dir / scene.name).string();
   r.h5_path = stem + ".h5";
   r.xdmf_path = stem + ".xmf";
-  r.summary_path = (fs::path(options.out_dir) / "summary.json").string();
+  r.summary_path = (dir / "summary.json").string();
 
   StopSignals signals;
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scene, options.threads);
   r.threads = sim.threads();
-  RunOutput out(r.h5_path, r.xdmf_path, scene, series_columns());
+  Measurements measure(scene, setup.measure, screw_context(setup), options.out_dir);
+  std::vector<SeriesColumn> columns = base_columns();
+  const std::size_t n_base = columns.size();
+  columns.insert(columns.end(), measure.columns().begin(), measure.columns().end());
+  RunOutput out(r.h5_path, r.xdmf_path, scene, columns);
   Progress progress(options.progress);
 
   const double dt = scene.dt;
@@ -148,7 +193,18 @@ RunSummary run_job(const Scene& scene, const RunOptions& options) {
   std::uint64_t particle_steps = 0;
   Phase last_phase = sim.state().phase;
 
-  out.append_series(series_sample(scene, sim.state()));
+  // the series, kept in memory too for the plots
+  std::vector<std::vector<double>> series(columns.size());
+  std::vector<double> row;
+  auto sample = [&](const State& s) {
+    base_sample(scene, s, row);
+    measure.sample(s, row);
+    out.append_series(row);
+    for (std::size_t k = 0; k < row.size(); ++k) series[k].push_back(row[k]);
+    measure.after_sample(s);
+  };
+
+  sample(sim.state());
   if (snapshot_every) out.write_snapshot(sim.state());
   r.status = "completed";
   try {
@@ -163,9 +219,10 @@ RunSummary run_job(const Scene& scene, const RunOptions& options) {
       const State& s = sim.state();
       if (s.phase != last_phase) {
         if (last_phase == Phase::settle) r.settle_time = s.time;
+        if (s.phase == Phase::run) r.run_start = s.time;
         last_phase = s.phase;
       }
-      if (s.step % series_every == 0) out.append_series(series_sample(scene, s));
+      if (s.step % series_every == 0) sample(s);
       if (snapshot_every && s.step % snapshot_every == 0) out.write_snapshot(s);
       progress.update(std::min(1.0, s.time / std::max(expected_end(scene, s), 1e-30)),
                       phase_name(s.phase), s.time, particle_steps, s.particles.size());
@@ -178,9 +235,70 @@ RunSummary run_job(const Scene& scene, const RunOptions& options) {
 
   // the last state is always written, whatever ended the run
   const State& s = sim.state();
-  if (s.step % series_every != 0) out.append_series(series_sample(scene, s));
+  if (s.step % series_every != 0) sample(s);
   if (snapshot_every && s.step % snapshot_every != 0) out.write_snapshot(s);
   out.append_discharges(s);
+  measure.finish(out);
+
+  // the flow at the outlet over the run phase
+  if (!scene.outlets.empty() && r.run_start >= 0) {
+    const double area = setup.feeder.present ? setup.feeder.blade_area_per_pitch : 0.0;
+    const FlowAnalysis flow = analyse_flow(s.discharges, r.run_start, s.time, setup.measure.flowrate_window,
+                                           setup.measure.steady_after, setup.measure.arch_time, area);
+    r.regime = flow.regime;
+    r.regime_reason = flow.reason;
+    r.steady_from = flow.steady_from;
+    r.steady_to = flow.steady_to;
+    r.mean_flowrate = flow.mean_particles_per_s;
+    r.mean_flowrate_kg = flow.mean_kg_per_s;
+    r.mean_flowrate_per_blade_area = flow.mean_per_blade_area;
+    out.write_table("flowrate",
+                    {{"window_start", "s", flow.window_start},
+                     {"particles_per_s", "1/s", flow.particles_per_s},
+                     {"kg_per_s", "kg/s", flow.kg_per_s},
+                     {"per_blade_area", "1/(s m^2)", flow.per_blade_area}},
+                    {{"regime", flow.regime},
+                     {"reason", flow.reason},
+                     {"window_s", std::to_string(setup.measure.flowrate_window)},
+                     {"steady_from_s", std::to_string(flow.steady_from)},
+                     {"mean_particles_per_s", std::to_string(flow.mean_particles_per_s)}});
+    if (options.plots && !flow.window_start.empty()) {
+      const std::string png = (dir / "flowrate.png").string();
+      try_plot(r, png, [&] { plot_flowrate(png, flow, scene.name); });
+    }
+  }
+  // box forces, drive torque and blade tips over time
+  if (options.plots && series[0].size() > 1) {
+    auto lines_of = [&](const std::string& prefix, double scale) {
+      std::vector<PlotLine> l;
+      for (std::size_t k = n_base; k < columns.size(); ++k)
+        if (columns[k].name.rfind(prefix, 0) == 0) {
+          std::vector<double> v = series[k];
+          for (double& x : v) x *= scale;
+          l.push_back({columns[k].name, v});
+        }
+      return l;
+    };
+    const std::vector<PlotLine> boxes = lines_of("force_", 1.0);
+    if (!boxes.empty()) {
+      const std::string png = (dir / "box_forces.png").string();
+      try_plot(r, png, [&] {
+        plot_time_series(png, scene.name + ": total normal contact force in boxes", "force (|mg|)", series[0], boxes);
+      });
+    }
+    const std::vector<PlotLine> torque = lines_of("drive_torque", 1.0);
+    if (!torque.empty()) {
+      const std::string png = (dir / "drive_torque.png").string();
+      try_plot(r, png, [&] { plot_time_series(png, scene.name + ": drive torque", "torque (N m)", series[0], torque); });
+    }
+    std::vector<PlotLine> tips = lines_of("tip_", 1e3);
+    if (!tips.empty()) {
+      const std::string png = (dir / "blade_tips.png").string();
+      try_plot(r, png, [&] {
+        plot_time_series(png, scene.name + ": blade tip height above and below the axis", "tip (mm)", series[0], tips);
+      });
+    }
+  }
   out.close();
 
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

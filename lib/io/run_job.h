@@ -1,11 +1,12 @@
 // The main job: run a scene from start to end, writing its HDF5 file, XDMF
-// companion and summary into one output folder.
+// companion, plots and summary into one output folder.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
-#include "dem/scene.h"
+#include "io/scene_file.h"
 
 namespace screwdem {
 
@@ -13,6 +14,7 @@ struct RunOptions {
   std::string out_dir = "screwdem-out";  ///< created if missing
   int threads = 0;                        ///< 0: the scene's setting
   bool progress = true;                   ///< on a terminal only
+  bool plots = true;                      ///< PNG plots (gnuplot); a failure only warns
 };
 
 /// What a run did, also written as summary.json in the output folder.
@@ -20,18 +22,28 @@ struct RunSummary {
   std::string status;  ///< "completed", "interrupted" (signal) or "failed"
   std::string message;
   std::string h5_path, xdmf_path, summary_path;
+  std::vector<std::string> plots;  ///< PNG files written
   double simulated_time = 0;  ///< s
   std::uint64_t steps = 0;
   std::uint64_t particles = 0, inserted = 0, discharged = 0, lost = 0;
   double settle_time = -1;    ///< s when the settle phase ended (-1: never)
+  double run_start = -1;      ///< s when the bodies started moving (-1: never)
   double wall_time = 0;       ///< s
   double particle_steps_per_second = 0;
   int threads = 1;
+  // the flow at the outlet, when the scene has one and the run phase ran
+  std::string regime;         ///< continuous, intermittent, stable arch, too short
+  std::string regime_reason;
+  double steady_from = 0, steady_to = 0;  ///< s
+  double mean_flowrate = 0;               ///< particles/s over the steady period
+  double mean_flowrate_kg = 0;            ///< kg/s
+  double mean_flowrate_per_blade_area = 0;  ///< particles/(s m^2)
 };
 
-/// Run `scene` to its end. SIGINT and SIGTERM stop it cleanly (last
+/// Run a scene to its end. SIGINT and SIGTERM stop it cleanly (last
 /// snapshot written, file closed). An Error during the run (a NaN, say) is
 /// reported in the summary after what was written is saved, then rethrown.
+RunSummary run_job(const SceneSetup& setup, const RunOptions& options);
 RunSummary run_job(const Scene& scene, const RunOptions& options);
 
 }  // namespace screwdem

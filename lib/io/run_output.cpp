@@ -114,6 +114,47 @@ void RunOutput::append_discharges(const State& state) {
   }
 }
 
+void RunOutput::write_table(const std::string& group, const std::vector<Column>& columns,
+                            const std::vector<std::pair<std::string, std::string>>& attributes) {
+  h5::Handle g = h5::create_group(file_.id(), group);
+  for (const auto& [k, v] : attributes) h5::write_attribute(g.id(), k, v);
+  for (const Column& c : columns) {
+    h5::Growing d(g.id(), c.name, h5::Type::f64, 1, std::max<std::size_t>(1, c.values.size()), c.unit);
+    d.append(c.values.data(), c.values.size());
+  }
+  flush();
+}
+
+void RunOutput::write_field(const std::string& name, const Vec3& origin, double cell, const Int3& dims,
+                            const std::vector<double>& vectors, const std::vector<double>& occupancy) {
+  if (!h5::exists(file_.id(), "/fields")) h5::create_group(file_.id(), "fields");
+  h5::Handle g = h5::create_group(file_.id(), "/fields/" + name);
+  h5::write_attribute(g.id(), "cell", cell);
+  h5::write_attribute(g.id(), "origin_x", origin.x());
+  h5::write_attribute(g.id(), "origin_y", origin.y());
+  h5::write_attribute(g.id(), "origin_z", origin.z());
+  h5::write_attribute(g.id(), "layout", "[z][y][x], x fastest; cell centres at origin + (i + 1/2) cell");
+  const std::size_t cells = occupancy.size();
+  h5::Growing mean(g.id(), "mean", h5::Type::f64, 3, std::max<std::size_t>(1, cells), "m/s");
+  mean.append(vectors.data(), cells);
+  h5::Growing occ(g.id(), "occupancy", h5::Type::f64, 1, std::max<std::size_t>(1, cells), "particles per sample");
+  occ.append(occupancy.data(), cells);
+  flush();
+  // the same as legacy VTK structured points, which ParaView opens directly
+  const std::string vtk = (std::filesystem::path(h5_path_).parent_path() / (name + ".vtk")).string();
+  std::ofstream o(vtk);
+  if (!o) throw Error(vtk + ": cannot write");
+  o << "# vtk DataFile Version 3.0\nscrewdem " << name << " (mean over the run phase)\nASCII\n"
+    << "DATASET STRUCTURED_POINTS\nDIMENSIONS " << dims.x() << " " << dims.y() << " " << dims.z() << "\n"
+    << "ORIGIN " << origin.x() + 0.5 * cell << " " << origin.y() + 0.5 * cell << " " << origin.z() + 0.5 * cell
+    << "\nSPACING " << cell << " " << cell << " " << cell << "\nPOINT_DATA " << cells
+    << "\nVECTORS mean_velocity double\n";
+  for (std::size_t k = 0; k < cells; ++k)
+    o << vectors[3 * k] << " " << vectors[3 * k + 1] << " " << vectors[3 * k + 2] << "\n";
+  o << "SCALARS occupancy double 1\nLOOKUP_TABLE default\n";
+  for (double v : occupancy) o << v << "\n";
+}
+
 void RunOutput::flush() {
   if (file_.valid()) h5::flush(file_.id());
 }

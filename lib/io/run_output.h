@@ -42,6 +42,19 @@ class RunOutput {
   void write_snapshot(const State& state);
   /// Append discharge records [from, end) of state.discharges.
   void append_discharges(const State& state);
+  /// A finished table under /`group`: one dataset per column, and string
+  /// attributes (the flowrate windows and the regime, say).
+  struct Column {
+    std::string name, unit;
+    std::vector<double> values;
+  };
+  void write_table(const std::string& group, const std::vector<Column>& columns,
+                   const std::vector<std::pair<std::string, std::string>>& attributes);
+  /// A field on a grid of cubic cells (origin, cell edge in m; dims x, y, z):
+  /// /fields/`name`/mean [nz, ny, nx, 3] and /fields/`name`/occupancy
+  /// [nz, ny, nx], plus `name`.vtk (structured points) next to the HDF5 file.
+  void write_field(const std::string& name, const Vec3& origin, double cell, const Int3& dims,
+                   const std::vector<double>& vectors, const std::vector<double>& occupancy);
   /// Flush to disk (also done by write_snapshot and close).
   void flush();
   void close();

@@ -10,6 +10,7 @@
 #include "dem/contact_law.h"
 #include "geometry/mesh_check.h"
 #include "io/feeder_scene.h"
+#include "io/measure_reader.h"
 #include "io/toml_reader.h"
 #include "io/wall_shapes.h"
 
@@ -236,6 +237,11 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
   TomlTable run = root.table("run");
   s.run_duration = run.number("duration", 0.0, Range::non_negative());
   run.finish();
+
+  if (root.has("measure")) {
+    TomlTable measure = root.table("measure");
+    setup.measure = read_measure_spec(measure);
+  }
 
   TomlTable out = root.table("output");
   s.output.snapshot_interval = out.number("snapshot_interval", s.output.snapshot_interval, Range::non_negative());

@@ -5,16 +5,18 @@
 #include <string>
 #include <string_view>
 
+#include "analysis/measure_spec.h"
 #include "dem/scene.h"
 #include "io/feeder_scene.h"
 
 namespace screwdem {
 
-/// A scene file read whole: the scene, and what its higher-level tables
-/// ([feeder]) resolved to, for the measurements.
+/// A scene file read whole: the scene, what its higher-level tables
+/// ([feeder]) resolved to, and what it asks to measure ([measure]).
 struct SceneSetup {
   Scene scene;
   FeederInfo feeder;
+  MeasureSpec measure;
 };
 
 /// Read and check a scene file with its higher-level tables.
@@ -29,7 +31,7 @@ Scene read_scene_file(const std::string& path);
 /// relative paths (its folder).
 Scene read_scene_text(std::string_view text, const std::string& file);
 
-/// The built-in default scene (data/scenes/default.toml compiled in).
+/// The built-in default scene (data/scenes/feeder-reduced.toml compiled in).
 std::string_view builtin_scene_text();
 
 }  // namespace screwdem

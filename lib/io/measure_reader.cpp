@@ -1,0 +1,53 @@
+#include "io/measure_reader.h"
+
+#include "core/error.h"
+
+namespace screwdem {
+
+MeasureSpec read_measure_spec(TomlTable& t) {
+  MeasureSpec m;
+  m.flowrate_window = t.number("flowrate_window", m.flowrate_window, Range::positive());
+  m.steady_after = t.number("steady_after", m.steady_after, Range::non_negative());
+  m.arch_time = t.number("arch_time", m.arch_time, Range::positive());
+  m.drive_torque = t.boolean("drive_torque", false);
+  if (t.has("boxes")) {
+    for (const std::string& name : t.strings("boxes")) {
+      try {
+        m.boxes.push_back(study_box(name));
+      } catch (const Error& e) {
+        t.fail("boxes", e.what());
+      }
+    }
+  }
+  for (TomlTable& b : t.tables("box")) {
+    MeasureBox box;
+    box.name = b.text("name");
+    const Vec3 lo = b.vec3("min"), hi = b.vec3("max");
+    if (!((hi - lo).array() > 0).all()) b.fail("max", "expected max > min on every axis (m)");
+    box.box = Aabb::from(lo, hi);
+    b.finish();
+    m.boxes.push_back(box);
+  }
+  if (t.has("blade_tips")) m.blade_tips = t.numbers("blade_tips");
+  if (t.has("force_network")) {
+    TomlTable f = t.table("force_network");
+    m.force_network.enabled = true;
+    const std::string axis = f.text("normal", "y", {"x", "y", "z"});
+    m.force_network.axis = axis == "x" ? 0 : (axis == "y" ? 1 : 2);
+    m.force_network.lo = f.number("min", m.force_network.lo);
+    m.force_network.hi = f.number("max", m.force_network.hi);
+    if (!(m.force_network.lo < m.force_network.hi)) f.fail("max", "expected max > min (m)");
+    m.force_network.interval = f.number("interval", m.force_network.interval, Range::positive());
+    f.finish();
+  }
+  if (t.has("velocity_field")) {
+    TomlTable v = t.table("velocity_field");
+    m.velocity_field.enabled = true;
+    m.velocity_field.cell = v.number("cell", m.velocity_field.cell, Range::positive());
+    v.finish();
+  }
+  t.finish();
+  return m;
+}
+
+}  // namespace screwdem
