@@ -1,4 +1,4 @@
-// `screwdem run [SCENE] [--out DIR]`: the main job.
+// `screwdem run [SCENE] [--out DIR] [--resume | --from CHECKPOINT]`: the main job.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -19,6 +19,15 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("-t,--threads", options->threads, "Threads (0: the scene's setting, all cores)");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line");
+  auto* resume =
+      cmd->add_flag("--resume", options->resume,
+                    "Continue the run in the output folder from its checkpoint.h5 (same scene; "
+                    "the same threads give the same bits as an uninterrupted run)");
+  cmd->add_option("--from", options->start_from,
+                  "Start from a checkpoint written before the bodies moved (settled.h5) by a scene "
+                  "that differs "
+                  "only in speeds, run duration and output")
+      ->excludes(resume);
   cmd->callback([=]() {
     const SceneSetup setup = scene_path->empty()
                                  ? read_setup_text(builtin_scene_text(), "<built-in default scene>")
@@ -30,8 +39,15 @@ void add_run_command(CLI::App& app) {
     if (setup.feeder.present)
       std::printf("  screw %s turns at %+.0f rpm about +x: conveys toward the outlet at x = %.3f m\n",
                   setup.feeder.design.name.c_str(), setup.feeder.rpm, setup.feeder.casing_length);
+    if (options->resume)
+      std::printf("  resuming from %s/checkpoint.h5\n", options->out_dir.c_str());
+    if (!options->start_from.empty())
+      std::printf("  starting from %s\n", options->start_from.c_str());
     std::fflush(stdout);
     const RunSummary r = run_job(setup, *options);
+    if (r.resumed_at >= 0) std::printf("screwdem run: resumed at t = %.6g s\n", r.resumed_at);
+    if (r.started_at >= 0)
+      std::printf("screwdem run: started from the bed at t = %.6g s\n", r.started_at);
     std::printf("screwdem run: %s after %.4f s simulated in %.1f s wall (%.3g particle-steps/s, %d threads)\n",
                 r.status.c_str(), r.simulated_time, r.wall_time, r.particle_steps_per_second, r.threads);
     std::printf("  particles %llu in the domain, %llu inserted, %llu discharged, %llu lost\n",
@@ -43,6 +59,11 @@ void add_run_command(CLI::App& app) {
     std::printf("outputs:\n  %s   (HDF5: series, snapshots, scene)\n  %s   (XDMF: open in ParaView)\n  %s\n",
                 r.h5_path.c_str(), r.xdmf_path.c_str(), r.summary_path.c_str());
     for (const std::string& p : r.plots) std::printf("  %s\n", p.c_str());
+    if (!r.checkpoint_path.empty())
+      std::printf("  %s   (checkpoint: continue with --resume)\n", r.checkpoint_path.c_str());
+    if (r.status == "interrupted" && !r.checkpoint_path.empty())
+      std::printf("continue with: screwdem run %s--out %s --resume\n",
+                  scene_path->empty() ? "" : (*scene_path + " ").c_str(), options->out_dir.c_str());
   });
 }
 

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <istream>
+#include <ostream>
 #include <random>
 
 #include "core/vec3.h"
@@ -33,6 +35,11 @@ class Random {
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
   }
   std::uint64_t next() { return engine_(); }
+
+  /// The whole engine state as text (std::mt19937_64's own format), so a
+  /// checkpoint continues the stream exactly.
+  friend std::ostream& operator<<(std::ostream& o, const Random& r) { return o << r.engine_; }
+  friend std::istream& operator>>(std::istream& i, Random& r) { return i >> r.engine_; }
 
  private:
   std::mt19937_64 engine_;

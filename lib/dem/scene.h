@@ -67,6 +67,8 @@ struct TimeStepSpec {
 struct OutputSpec {
   double snapshot_interval = 0.05;  ///< s between particle snapshots (0: none)
   double series_interval = 1e-3;    ///< s between scalar time-series samples
+  double checkpoint_interval = 0;   ///< s between checkpoints (checkpoint.h5; 0: none)
+  bool checkpoint_at_settle = false;  ///< write settled.h5 when the bodies start moving
 };
 
 /// One wall part, numbered scene-wide (derived from bodies when the scene loads).

@@ -28,12 +28,17 @@ const char* phase_name(Phase p) {
   return "?";
 }
 
-Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
-  threads_ = resolve_threads(threads > 0 ? threads : scene.threads);
-  forces_ = select_force_kernel(scene.effects);
-  grid_ = CellGrid(scene.domain, 2.0 * scene.max_radius + list_margin(scene));
+// what depends on the scene and the threads only, not on the state
+void Simulation::set_up(int threads) {
+  threads_ = resolve_threads(threads > 0 ? threads : scene_.threads);
+  forces_ = select_force_kernel(scene_.effects);
+  grid_ = CellGrid(scene_.domain, 2.0 * scene_.max_radius + list_margin(scene_));
   settle_check_every_ = std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::llround(scene.output.series_interval / scene.dt)));
+      1, static_cast<std::uint64_t>(std::llround(scene_.output.series_interval / scene_.dt)));
+}
+
+Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
+  set_up(threads);
   state_.rng = Random(scene.seed);
   for (const Body& b : scene.bodies) state_.poses.push_back(BodyPose::of(b.motion, 0.0, 0.0));
   state_.body_force.assign(scene.bodies.size(), Vec3::Zero());
@@ -43,6 +48,49 @@ Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
   insert_particles(scene_, state_);
   refresh();
   advance_phase();
+}
+
+Simulation::Simulation(const Scene& scene, State state, int threads)
+    : scene_(scene), state_(std::move(state)) {
+  set_up(threads);
+  // what the step indexes must fit the scene, or a step reads out of bounds
+  const State& s = state_;
+  const std::size_t n = s.particles.size();
+  std::string why;
+  if (s.poses.size() != scene.bodies.size() || s.body_force.size() != scene.bodies.size() ||
+      s.body_torque.size() != scene.bodies.size())
+    why = "it has " + std::to_string(s.poses.size()) + " bodies, the scene " +
+          std::to_string(scene.bodies.size());
+  else if (s.fill_inserted.size() != scene.fills.size() ||
+           s.fill_next_batch.size() != scene.fills.size())
+    why = "it has " + std::to_string(s.fill_inserted.size()) + " fills, the scene " +
+          std::to_string(scene.fills.size());
+  for (std::size_t i = 0; i < n && why.empty(); ++i)
+    if (s.particles.type[i] >= scene.particle_types.size())
+      why = "particle id " + std::to_string(s.particles.id[i]) + " has type " +
+            std::to_string(s.particles.type[i]) + ", the scene has " +
+            std::to_string(scene.particle_types.size()) + " types";
+  if (why.empty() && !s.detached) {
+    const bool history = scene.effects.tangential_friction;
+    const auto& pl = s.pairs;
+    const auto& wl = s.walls;
+    if (pl.offset.size() != n + 1 || wl.offset.size() != n + 1 ||
+        pl.offset.back() != pl.partner.size() || wl.offset.back() != wl.part.size() ||
+        pl.history.size() != (history ? pl.partner.size() : 0) ||
+        wl.history.size() != (history ? wl.part.size() : 0))
+      why = "its contact lists do not match its particles";
+    for (std::size_t i = 0; i < n && why.empty(); ++i) {
+      if (pl.offset[i] > pl.offset[i + 1] || wl.offset[i] > wl.offset[i + 1])
+        why = "its contact lists are not ordered";
+      for (std::uint32_t k = pl.offset[i]; k < pl.offset[i + 1] && why.empty(); ++k)
+        if (pl.partner[k] <= i || pl.partner[k] >= n)
+          why = "its pair list names a particle out of range";
+      for (std::uint32_t k = wl.offset[i]; k < wl.offset[i + 1] && why.empty(); ++k)
+        if (wl.part[k] >= scene.wall_parts.size())
+          why = "its wall list names a wall part out of range";
+    }
+  }
+  if (!why.empty()) throw Error("the saved state does not fit scene '" + scene.name + "': " + why);
 }
 
 void Simulation::add_particle(int type, const Vec3& position, const Vec3& velocity,

@@ -15,6 +15,12 @@ class Simulation {
  public:
   /// `threads` = 0 uses the scene's setting (0 there: all cores).
   explicit Simulation(const Scene& scene, int threads = 0);
+  /// Continue from a saved state (a checkpoint): `state` is adopted as it is,
+  /// lists, tangential histories, forces and all, and nothing is recomputed,
+  /// so the next step() is bitwise the step the saved run would have taken
+  /// (with the same thread count). Throws Error when `state` does not fit
+  /// `scene` (bodies, fills, particle types, wall parts).
+  Simulation(const Scene& scene, State state, int threads);
 
   /// Advance one time step (see step() in simulation.cpp for the stages).
   void step();
@@ -45,6 +51,7 @@ class Simulation {
   void refresh();
 
  private:
+  void set_up(int threads);
   void start_phase(Phase phase);
   void advance_phase();
   void move_bodies();

@@ -73,6 +73,29 @@ Growing::Growing(std::int64_t parent, const std::string& name, Type type, int wi
   if (!unit.empty()) write_attribute(set_.id(), "unit", unit);
 }
 
+Growing::Growing(std::int64_t parent, const std::string& name, Type type, int width)
+    : type_(type), width_(width) {
+  set_ = Handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT));
+  if (!set_.valid()) throw Error("HDF5: no dataset " + name);
+  Handle space(H5Dget_space(set_.id()));
+  const int rank = H5Sget_simple_extent_ndims(space.id());
+  hsize_t dims[2] = {0, 1};
+  if (rank != (width > 1 ? 2 : 1) || H5Sget_simple_extent_dims(space.id(), dims, nullptr) < 0 ||
+      (rank == 2 && dims[1] != static_cast<hsize_t>(width)))
+    throw Error("HDF5: dataset " + name + " has an unexpected shape");
+  Handle file_type(H5Dget_type(set_.id()));
+  if (H5Tequal(file_type.id(), native(type)) <= 0)
+    throw Error("HDF5: dataset " + name + " has an unexpected type");
+  rows_ = static_cast<std::size_t>(dims[0]);
+}
+
+void Growing::truncate(std::size_t rows) {
+  if (rows >= rows_) return;
+  hsize_t size[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(width_)};
+  check(H5Dset_extent(set_.id(), size), "shrinking a dataset");
+  rows_ = rows;
+}
+
 void Growing::append(const void* data, std::size_t rows) {
   if (rows == 0) return;
   const int rank = width_ > 1 ? 2 : 1;
@@ -99,6 +122,36 @@ Handle open_file(const std::string& path) {
   Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!f.valid()) throw Error(path + ": cannot open as an HDF5 file");
   return f;
+}
+
+Handle open_file_rw(const std::string& path) {
+  Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+  if (!f.valid()) throw Error(path + ": cannot open as an HDF5 file to continue it");
+  return f;
+}
+
+Handle open_group(std::int64_t parent, const std::string& name) {
+  Handle g(H5Gopen2(parent, name.c_str(), H5P_DEFAULT));
+  if (!g.valid()) throw Error("HDF5: no group " + name);
+  return g;
+}
+
+void remove(std::int64_t parent, const std::string& name) {
+  check(H5Ldelete(parent, name.c_str(), H5P_DEFAULT), "removing " + name);
+}
+
+namespace {
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> children(std::int64_t parent) {
+  std::vector<std::string> names;
+  check(H5Literate(parent, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &names),
+        "listing a group");
+  return names;
 }
 
 Handle create_group(std::int64_t parent, const std::string& name) {
@@ -133,6 +186,30 @@ void write_attribute(std::int64_t object, const std::string& name, double value)
   Handle attr(H5Acreate2(object, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT));
   if (!attr.valid()) throw Error("HDF5: cannot create attribute " + name);
   check(H5Awrite(attr.id(), H5T_NATIVE_DOUBLE, &value), "writing attribute " + name);
+}
+
+std::string read_attribute(std::int64_t object, const std::string& name) {
+  Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT));
+  if (!attr.valid()) throw Error("HDF5: no attribute " + name);
+  Handle type(H5Aget_type(attr.id()));
+  if (H5Tget_class(type.id()) != H5T_STRING)
+    throw Error("HDF5: attribute " + name + " is not text");
+  std::string out(H5Tget_size(type.id()), '\0');
+  check(H5Aread(attr.id(), type.id(), out.data()), "reading attribute " + name);
+  while (!out.empty() && out.back() == '\0') out.pop_back();
+  return out;
+}
+
+void write_array(std::int64_t parent, const std::string& name, Type type, int width,
+                 const void* data, std::size_t rows) {
+  const int rank = width > 1 ? 2 : 1;
+  hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(width)};
+  Handle space(H5Screate_simple(rank, dims, nullptr));
+  Handle set(H5Dcreate2(parent, name.c_str(), native(type), space.id(), H5P_DEFAULT, H5P_DEFAULT,
+                        H5P_DEFAULT));
+  if (!set.valid()) throw Error("HDF5: cannot create dataset " + name);
+  if (rows)
+    check(H5Dwrite(set.id(), native(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "writing " + name);
 }
 
 void flush(std::int64_t file) { check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush"); }
@@ -173,6 +250,14 @@ std::vector<double> read_doubles(std::int64_t file, const std::string& path,
 
 std::vector<std::uint64_t> read_u64(std::int64_t file, const std::string& path) {
   return read_all<std::uint64_t>(file, path, H5T_NATIVE_UINT64, nullptr);
+}
+
+std::vector<std::uint32_t> read_u32(std::int64_t file, const std::string& path) {
+  return read_all<std::uint32_t>(file, path, H5T_NATIVE_UINT32, nullptr);
+}
+
+std::vector<std::int32_t> read_i32(std::int64_t file, const std::string& path) {
+  return read_all<std::int32_t>(file, path, H5T_NATIVE_INT32, nullptr);
 }
 
 std::string read_string(std::int64_t file, const std::string& path) {

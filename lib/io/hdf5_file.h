@@ -34,8 +34,13 @@ class Growing {
   Growing() = default;
   Growing(std::int64_t parent, const std::string& name, Type type, int width,
           std::size_t chunk_rows, const std::string& unit);
+  /// Open an existing growing dataset `name` of `type` (to continue it);
+  /// throws Error if it is missing or not of that type and width.
+  Growing(std::int64_t parent, const std::string& name, Type type, int width);
   /// Append `rows` rows from `data` (rows * width values of the dataset's type).
   void append(const void* data, std::size_t rows);
+  /// Cut the dataset back to its first `rows` rows (no-op if it has fewer).
+  void truncate(std::size_t rows);
   std::size_t rows() const { return rows_; }
 
  private:
@@ -49,12 +54,24 @@ class Growing {
 Handle create_file(const std::string& path);
 /// Open a file read-only; throws Error naming the path on failure.
 Handle open_file(const std::string& path);
+/// Open a file to read and write; throws Error naming the path on failure.
+Handle open_file_rw(const std::string& path);
+Handle open_group(std::int64_t parent, const std::string& name);
+/// Remove the link `name` (a group or dataset) under `parent`.
+void remove(std::int64_t parent, const std::string& name);
+/// The names of the links directly under `parent`, in name order.
+std::vector<std::string> children(std::int64_t parent);
 Handle create_group(std::int64_t parent, const std::string& name);
 /// Write a string as a scalar dataset `name` under `parent`.
 void write_string(std::int64_t parent, const std::string& name, const std::string& text);
 /// Write a string attribute on an object.
 void write_attribute(std::int64_t object, const std::string& name, const std::string& text);
 void write_attribute(std::int64_t object, const std::string& name, double value);
+std::string read_attribute(std::int64_t object, const std::string& name);
+/// Write `rows` rows of `width` values of `type` as a dataset of fixed shape
+/// [rows] (width 1) or [rows, width]; rows may be 0.
+void write_array(std::int64_t parent, const std::string& name, Type type, int width,
+                 const void* data, std::size_t rows);
 /// Flush everything of the file to disk (what is flushed survives a kill).
 void flush(std::int64_t file);
 
@@ -62,6 +79,8 @@ void flush(std::int64_t file);
 std::vector<double> read_doubles(std::int64_t file, const std::string& path,
                                  std::vector<std::size_t>* shape = nullptr);
 std::vector<std::uint64_t> read_u64(std::int64_t file, const std::string& path);
+std::vector<std::uint32_t> read_u32(std::int64_t file, const std::string& path);
+std::vector<std::int32_t> read_i32(std::int64_t file, const std::string& path);
 std::string read_string(std::int64_t file, const std::string& path);
 bool exists(std::int64_t file, const std::string& path);
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 #include "analysis/flowrate.h"
@@ -17,6 +18,7 @@
 #include "core/error.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
+#include "io/checkpoint.h"
 #include "io/progress.h"
 #include "io/run_output.h"
 
@@ -162,6 +164,10 @@ RunSummary run_job(const Scene& scene, const RunOptions& options) {
 RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   namespace fs = std::filesystem;
   const Scene& scene = setup.scene;
+  if (options.resume && !options.start_from.empty())
+    throw Error(
+        "--resume continues the run in the output folder, --from starts a new one: give one of "
+        "them");
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
   if (ec) throw Error(options.out_dir + ": cannot create the output folder: " + ec.message());
@@ -172,16 +178,49 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   r.h5_path = stem + ".h5";
   r.xdmf_path = stem + ".xmf";
   r.summary_path = (dir / "summary.json").string();
+  const std::string checkpoint_path = (dir / "checkpoint.h5").string();
+  const std::string settled_path = (dir / "settled.h5").string();
+  auto note = [&](const std::string& what) {
+    std::fprintf(stderr, "note: %s\n", what.c_str());
+    r.notes.push_back(what);
+  };
 
+  // the state: new, resumed, or a settled bed
   StopSignals signals;
   const auto t0 = std::chrono::steady_clock::now();
-  Simulation sim(scene, options.threads);
+  JobCounters job;
+  std::unique_ptr<Simulation> sim_ptr;
+  if (options.resume) {
+    Checkpoint c = read_checkpoint(checkpoint_path);
+    check_same_scene(c, scene, checkpoint_path);
+    job = c.job;
+    r.resumed_at = c.state.time;
+    sim_ptr = std::make_unique<Simulation>(scene, std::move(c.state), options.threads);
+    if (c.threads != sim_ptr->threads())
+      note("the checkpoint was written with " + std::to_string(c.threads) +
+           " threads and this run uses " + std::to_string(sim_ptr->threads()) +
+           ": the result differs from an uninterrupted run in the last bits");
+  } else if (!options.start_from.empty()) {
+    Checkpoint c = read_checkpoint(options.start_from);
+    adopt_bed(c, scene, options.start_from);
+    job.settle_time = c.job.settle_time;  // the same timeline; the work is this run's
+    job.run_start = c.job.run_start;
+    r.started_at = c.state.time;
+    sim_ptr = std::make_unique<Simulation>(scene, std::move(c.state), options.threads);
+  } else {
+    sim_ptr = std::make_unique<Simulation>(scene, options.threads);
+  }
+  Simulation& sim = *sim_ptr;
   r.threads = sim.threads();
+  const bool fresh = !options.resume && options.start_from.empty();
+  // the bodies may start at once (no settling, a fill placed at t = 0)
+  bool entered_run = fresh && sim.state().phase == Phase::run;
+  if (entered_run) job.run_start = sim.state().phase_start;
+
   Measurements measure(scene, setup.measure, screw_context(setup), options.out_dir);
   std::vector<SeriesColumn> columns = base_columns();
   const std::size_t n_base = columns.size();
   columns.insert(columns.end(), measure.columns().begin(), measure.columns().end());
-  RunOutput out(r.h5_path, r.xdmf_path, scene, columns);
   Progress progress(options.progress);
 
   const double dt = scene.dt;
@@ -190,40 +229,87 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   };
   const std::uint64_t series_every = every(scene.output.series_interval);
   const std::uint64_t snapshot_every = every(scene.output.snapshot_interval);
-  std::uint64_t particle_steps = 0;
+  const std::uint64_t checkpoint_every = every(scene.output.checkpoint_interval);
+  std::uint64_t particle_steps = job.particle_steps;
   Phase last_phase = sim.state().phase;
 
-  // the series, kept in memory too for the plots
-  std::vector<std::vector<double>> series(columns.size());
+  // the output file: continued at the checkpoint, or new
+  std::unique_ptr<RunOutput> out;
+  std::vector<std::vector<double>> series(columns.size());  // kept in memory too, for the plots
+  if (options.resume) {
+    try {
+      const ContinueAt at{sim.state().step, series_every, snapshot_every,
+                          sim.state().discharges.size()};
+      out = std::make_unique<RunOutput>(r.h5_path, r.xdmf_path, columns, at);
+      series = out->read_series();
+    } catch (const Error& e) {
+      std::string kept;
+      if (fs::exists(r.h5_path)) {
+        fs::rename(r.h5_path, r.h5_path + ".unreadable", ec);
+        kept = ec ? "" : " (the old file is kept as " + r.h5_path + ".unreadable)";
+      }
+      note("cannot continue " + r.h5_path + ": " + e.what() +
+           "; a new file starts at the checkpoint, t = " + std::to_string(sim.state().time) + " s" +
+           kept);
+    }
+  }
+  const bool new_file = !out;
+  if (new_file) out = std::make_unique<RunOutput>(r.h5_path, r.xdmf_path, scene, columns);
+
   std::vector<double> row;
   auto sample = [&](const State& s) {
     base_sample(scene, s, row);
     measure.sample(s, row);
-    out.append_series(row);
+    out->append_series(row);
     for (std::size_t k = 0; k < row.size(); ++k) series[k].push_back(row[k]);
     measure.after_sample(s);
   };
+  // the output file first, so that it holds every row up to the checkpoint
+  auto checkpoint = [&](const std::string& path, const char* kind) {
+    out->flush();
+    JobCounters j = job;
+    j.particle_steps = particle_steps;
+    j.wall_time = job.wall_time +
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_checkpoint(path, scene, sim.state(), j, sim.threads(), kind);
+    if (path == checkpoint_path) r.checkpoint_path = path;
+  };
 
-  sample(sim.state());
-  if (snapshot_every) out.write_snapshot(sim.state());
+  if (new_file) {
+    sample(sim.state());
+    if (snapshot_every) out->write_snapshot(sim.state());
+  }
   r.status = "completed";
   try {
+    if (entered_run && scene.output.checkpoint_at_settle) checkpoint(settled_path, "settled");
     while (!sim.done()) {
       if (g_stop_signal) {
         r.status = "interrupted";
         r.message = std::string("stopped by signal ") + std::to_string(g_stop_signal.load());
         break;
       }
+      if (options.stop_at_time >= 0 && sim.state().time >= options.stop_at_time - 0.5 * dt) {
+        r.status = "interrupted";
+        r.message = "stopped at t = " + std::to_string(sim.state().time) + " s as asked";
+        break;
+      }
       particle_steps += sim.state().particles.size();
       sim.step();
       const State& s = sim.state();
+      entered_run = false;
       if (s.phase != last_phase) {
-        if (last_phase == Phase::settle) r.settle_time = s.time;
-        if (s.phase == Phase::run) r.run_start = s.time;
+        if (last_phase == Phase::settle) job.settle_time = s.time;
+        if (s.phase == Phase::run) {
+          job.run_start = s.time;
+          entered_run = true;
+        }
         last_phase = s.phase;
       }
       if (s.step % series_every == 0) sample(s);
-      if (snapshot_every && s.step % snapshot_every == 0) out.write_snapshot(s);
+      if (snapshot_every && s.step % snapshot_every == 0) out->write_snapshot(s);
+      if (entered_run && scene.output.checkpoint_at_settle) checkpoint(settled_path, "settled");
+      if (checkpoint_every && s.step % checkpoint_every == 0)
+        checkpoint(checkpoint_path, "periodic");
       progress.update(std::min(1.0, s.time / std::max(expected_end(scene, s), 1e-30)),
                       phase_name(s.phase), s.time, particle_steps, s.particles.size());
     }
@@ -233,12 +319,24 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   }
   progress.finish();
 
+  // where a stopped run resumes, and a finished run's end state
+  if (r.status == "interrupted" || (r.status == "completed" && checkpoint_every)) {
+    try {
+      checkpoint(checkpoint_path, "final");
+    } catch (const Error& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      r.message += std::string(r.message.empty() ? "" : "; ") + e.what();
+    }
+  }
+  r.settle_time = job.settle_time;
+  r.run_start = job.run_start;
+
   // the last state is always written, whatever ended the run
   const State& s = sim.state();
   if (s.step % series_every != 0) sample(s);
-  if (snapshot_every && s.step % snapshot_every != 0) out.write_snapshot(s);
-  out.append_discharges(s);
-  measure.finish(out);
+  if (snapshot_every && s.step % snapshot_every != 0) out->write_snapshot(s);
+  out->append_discharges(s);
+  measure.finish(*out);
 
   // the flow at the outlet over the run phase
   if (!scene.outlets.empty() && r.run_start >= 0) {
@@ -252,16 +350,16 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
     r.mean_flowrate = flow.mean_particles_per_s;
     r.mean_flowrate_kg = flow.mean_kg_per_s;
     r.mean_flowrate_per_blade_area = flow.mean_per_blade_area;
-    out.write_table("flowrate",
-                    {{"window_start", "s", flow.window_start},
-                     {"particles_per_s", "1/s", flow.particles_per_s},
-                     {"kg_per_s", "kg/s", flow.kg_per_s},
-                     {"per_blade_area", "1/(s m^2)", flow.per_blade_area}},
-                    {{"regime", flow.regime},
-                     {"reason", flow.reason},
-                     {"window_s", std::to_string(setup.measure.flowrate_window)},
-                     {"steady_from_s", std::to_string(flow.steady_from)},
-                     {"mean_particles_per_s", std::to_string(flow.mean_particles_per_s)}});
+    out->write_table("flowrate",
+                     {{"window_start", "s", flow.window_start},
+                      {"particles_per_s", "1/s", flow.particles_per_s},
+                      {"kg_per_s", "kg/s", flow.kg_per_s},
+                      {"per_blade_area", "1/(s m^2)", flow.per_blade_area}},
+                     {{"regime", flow.regime},
+                      {"reason", flow.reason},
+                      {"window_s", std::to_string(setup.measure.flowrate_window)},
+                      {"steady_from_s", std::to_string(flow.steady_from)},
+                      {"mean_particles_per_s", std::to_string(flow.mean_particles_per_s)}});
     if (options.plots && !flow.window_start.empty()) {
       const std::string png = (dir / "flowrate.png").string();
       try_plot(r, png, [&] { plot_flowrate(png, flow, scene.name); });
@@ -299,9 +397,10 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
       });
     }
   }
-  out.close();
+  out->close();
 
-  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_time =
+      job.wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.simulated_time = s.time;
   r.steps = s.step;
   r.particles = s.particles.size();

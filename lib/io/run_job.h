@@ -15,6 +15,17 @@ struct RunOptions {
   int threads = 0;                        ///< 0: the scene's setting
   bool progress = true;                   ///< on a terminal only
   bool plots = true;                      ///< PNG plots (gnuplot); a failure only warns
+  /// Continue the run in out_dir from out_dir/checkpoint.h5 (a run of this
+  /// scene): bitwise the run that was stopped, for the same thread count,
+  /// its HDF5 file cut back to the checkpoint and continued.
+  bool resume = false;
+  /// Start from this checkpoint instead of filling: one written before the
+  /// bodies moved (settled.h5) by a scene that differs only in speeds, run
+  /// duration and output (see bed_hash in io/checkpoint.h). Speeds and
+  /// durations are this scene's; the output is new.
+  std::string start_from;
+  /// Stop as if signalled once the simulated time reaches this, s (< 0: never).
+  double stop_at_time = -1;
 };
 
 /// What a run did, also written as summary.json in the output folder.
@@ -38,11 +49,19 @@ struct RunSummary {
   double mean_flowrate = 0;               ///< particles/s over the steady period
   double mean_flowrate_kg = 0;            ///< kg/s
   double mean_flowrate_per_blade_area = 0;  ///< particles/(s m^2)
+  // where this run began, when it did not begin at t = 0
+  double resumed_at = -1;          ///< s, the checkpoint's time (--resume)
+  double started_at = -1;          ///< s, the start_from checkpoint's time (--from)
+  std::string checkpoint_path;     ///< the last checkpoint written ("": none)
+  std::vector<std::string> notes;  ///< what the user should know (also on stderr)
 };
 
 /// Run a scene to its end. SIGINT and SIGTERM stop it cleanly (last
-/// snapshot written, file closed). An Error during the run (a NaN, say) is
-/// reported in the summary after what was written is saved, then rethrown.
+/// snapshot and a checkpoint written, file closed). With
+/// [output] checkpoint_interval > 0 a checkpoint.h5 is written at that
+/// interval and at the end; with checkpoint_at_settle, settled.h5 when the
+/// bodies start moving. An Error during the run (a NaN, say) is reported in
+/// the summary after what was written is saved, then rethrown.
 RunSummary run_job(const SceneSetup& setup, const RunOptions& options);
 RunSummary run_job(const Scene& scene, const RunOptions& options);
 

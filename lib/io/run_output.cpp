@@ -1,5 +1,6 @@
 #include "io/run_output.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,20 @@ constexpr h5::Type h5_type() {
 template <class T>
 constexpr int width() {
   return std::is_same_v<T, Vec3> ? 3 : 1;
+}
+
+// rows kept when continuing at `step`: the first, then those on the grid up to
+// `step`; throws if that is not every row up to `step`
+std::size_t kept_rows(const std::vector<std::uint64_t>& steps, std::uint64_t step,
+                      std::uint64_t every, const std::string& what) {
+  std::size_t k = 0;
+  while (k < steps.size() && steps[k] <= step && (k == 0 || steps[k] % every == 0)) ++k;
+  if (k == 0) throw Error(what + " start after the checkpoint (step " + std::to_string(step) + ")");
+  const std::uint64_t expected = std::max(steps[0], step / every * every);
+  if (steps[k - 1] != expected)
+    throw Error(what + " end at step " + std::to_string(steps[k - 1]) +
+                ", before the checkpoint's last row at step " + std::to_string(expected));
+  return k;
 }
 
 }  // namespace
@@ -68,6 +83,88 @@ RunOutput::RunOutput(const std::string& h5_path, const std::string& xdmf_path, c
   dis_outlet_ = h5::Growing(dg, "outlet", h5::Type::i32, 1, 1024, "index into the scene's outlets");
   dis_mass_ = h5::Growing(dg, "mass", h5::Type::f64, 1, 1024, "kg");
   h5::flush(root);
+}
+
+RunOutput::RunOutput(const std::string& h5_path, const std::string& xdmf_path,
+                     std::vector<SeriesColumn> series, const ContinueAt& at)
+    : h5_path_(h5_path), xdmf_path_(xdmf_path), columns_(std::move(series)) {
+  file_ = h5::open_file_rw(h5_path);
+  const auto root = file_.id();
+  // what the run writes at its end is written again at the new end
+  for (const std::string& name : h5::children(root))
+    if (name != "scene" && name != "series" && name != "snapshots" && name != "discharges")
+      h5::remove(root, name);
+
+  // the series: cut at the checkpoint, by the step column
+  series_group_ = h5::open_group(root, "series");
+  std::vector<std::uint64_t> steps;
+  for (const SeriesColumn& c : columns_) {
+    series_.emplace_back(series_group_.id(), c.name, h5::Type::f64, 1);
+    if (c.name == "step")
+      for (double v : h5::read_doubles(series_group_.id(), c.name))
+        steps.push_back(static_cast<std::uint64_t>(v));
+  }
+  std::size_t keep =
+      kept_rows(steps, at.step, std::max<std::uint64_t>(1, at.series_every), "the series");
+  for (h5::Growing& g : series_) {
+    if (g.rows() < keep) throw Error("the series columns have different lengths");
+    g.truncate(keep);
+  }
+
+  // the snapshots: cut their index, then the rows of their fields
+  snapshot_group_ = h5::open_group(root, "snapshots");
+  const auto sg = snapshot_group_.id();
+  snap_time_ = h5::Growing(sg, "time", h5::Type::f64, 1);
+  snap_step_ = h5::Growing(sg, "step", h5::Type::u64, 1);
+  snap_offset_ = h5::Growing(sg, "offset", h5::Type::u64, 1);
+  snap_count_ = h5::Growing(sg, "count", h5::Type::u64, 1);
+  const std::vector<std::uint64_t> snap_steps = h5::read_u64(sg, "step");
+  keep = 0;
+  if (at.snapshot_every > 0)
+    keep = kept_rows(snap_steps, at.step, at.snapshot_every, "the snapshots");
+  const std::vector<double> times = h5::read_doubles(sg, "time");
+  const std::vector<std::uint64_t> offsets = h5::read_u64(sg, "offset"),
+                                   counts = h5::read_u64(sg, "count");
+  if (times.size() < keep || offsets.size() < keep || counts.size() < keep)
+    throw Error("the snapshot index datasets have different lengths");
+  for (h5::Growing* g : {&snap_time_, &snap_step_, &snap_offset_, &snap_count_}) g->truncate(keep);
+  snapshot_times_.assign(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(keep));
+  snapshot_offsets_.assign(offsets.begin(), offsets.begin() + static_cast<std::ptrdiff_t>(keep));
+  snapshot_counts_.assign(counts.begin(), counts.begin() + static_cast<std::ptrdiff_t>(keep));
+  rows_written_ = keep ? offsets[keep - 1] + counts[keep - 1] : 0;
+  Particles none;
+  for_each_field(none, [&](const char* name, const char*, bool snapshot, const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    if (!snapshot) return;
+    h5::Growing g(sg, name, h5_type<T>(), width<T>());
+    if (g.rows() < rows_written_)
+      throw Error(std::string("snapshot field ") + name + " lacks rows");
+    g.truncate(rows_written_);
+    snap_fields_.emplace(name, std::move(g));
+    snap_widths_[name] = width<T>();
+  });
+
+  // the discharges: those of the checkpoint the file holds; the rest follow
+  discharge_group_ = h5::open_group(root, "discharges");
+  const auto dg = discharge_group_.id();
+  dis_id_ = h5::Growing(dg, "id", h5::Type::u64, 1);
+  dis_time_ = h5::Growing(dg, "time", h5::Type::f64, 1);
+  dis_outlet_ = h5::Growing(dg, "outlet", h5::Type::i32, 1);
+  dis_mass_ = h5::Growing(dg, "mass", h5::Type::f64, 1);
+  discharges_written_ = at.discharges;
+  for (h5::Growing* g : {&dis_id_, &dis_time_, &dis_outlet_, &dis_mass_})
+    discharges_written_ = std::min(discharges_written_, g->rows());
+  for (h5::Growing* g : {&dis_id_, &dis_time_, &dis_outlet_, &dis_mass_})
+    g->truncate(discharges_written_);
+  h5::flush(root);
+  if (!snapshot_times_.empty()) write_xdmf();
+}
+
+std::vector<std::vector<double>> RunOutput::read_series() const {
+  std::vector<std::vector<double>> out;
+  for (const SeriesColumn& c : columns_)
+    out.push_back(h5::read_doubles(series_group_.id(), c.name));
+  return out;
 }
 
 RunOutput::~RunOutput() {

@@ -8,6 +8,8 @@
 //                                      snapshot k is rows offset[k] .. offset[k]+count[k]
 //   /discharges/{id,time,outlet,mass}  every particle that left through an outlet
 // Everything written is flushed at each snapshot, so a killed run keeps it.
+// A resumed run reopens the file and cuts every growing dataset back to its
+// checkpoint (ContinueAt), then appends.
 #pragma once
 
 #include <map>
@@ -28,12 +30,30 @@ struct SeriesColumn {
   std::string meaning;
 };
 
+/// Where a resumed run continues its file. Kept: the first row (the start
+/// of the file) and, after it, the rows at steps up to `step` on the grid of
+/// every `series_every` (snapshots: `snapshot_every`) steps; cut: the rest,
+/// which a stopped run wrote after its checkpoint or as its extra last rows.
+struct ContinueAt {
+  std::uint64_t step = 0;            ///< step of the checkpoint
+  std::uint64_t series_every = 1;    ///< steps between series samples
+  std::uint64_t snapshot_every = 0;  ///< steps between snapshots (0: none)
+  std::size_t discharges = 0;        ///< discharge records in the checkpoint
+};
+
 class RunOutput {
  public:
   /// Create `h5_path` (and `xdmf_path` at the first snapshot) for `scene`;
   /// `series` names the columns of the time series.
   RunOutput(const std::string& h5_path, const std::string& xdmf_path, const Scene& scene,
             std::vector<SeriesColumn> series);
+  /// Continue the existing `h5_path` of a run with the same columns, cut back
+  /// to `at` (results written at the end, such as /flowrate, are removed and
+  /// written again); the XDMF is rewritten from the kept snapshots. Throws
+  /// Error if the file is missing, unreadable, of other columns, or lacks
+  /// rows up to `at` (then start a new one).
+  RunOutput(const std::string& h5_path, const std::string& xdmf_path,
+            std::vector<SeriesColumn> series, const ContinueAt& at);
   ~RunOutput();
 
   /// Append one sample; values in the order of the columns.
@@ -62,6 +82,8 @@ class RunOutput {
   const std::string& h5_path() const { return h5_path_; }
   const std::string& xdmf_path() const { return xdmf_path_; }
   std::size_t snapshot_count() const { return snapshot_times_.size(); }
+  /// The time series in the file so far, one vector per column.
+  std::vector<std::vector<double>> read_series() const;
 
  private:
   void write_xdmf() const;

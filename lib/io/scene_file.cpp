@@ -246,6 +246,10 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
   TomlTable out = root.table("output");
   s.output.snapshot_interval = out.number("snapshot_interval", s.output.snapshot_interval, Range::non_negative());
   s.output.series_interval = out.number("series_interval", s.output.series_interval, Range::positive());
+  s.output.checkpoint_interval =
+      out.number("checkpoint_interval", s.output.checkpoint_interval, Range::non_negative());
+  s.output.checkpoint_at_settle =
+      out.boolean("checkpoint_at_settle", s.output.checkpoint_at_settle);
   out.finish();
 
   root.finish();
