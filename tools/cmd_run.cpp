@@ -60,7 +60,7 @@ void add_run_command(CLI::App& app) {
                 r.h5_path.c_str(), r.xdmf_path.c_str(), r.summary_path.c_str());
     for (const std::string& p : r.plots) std::printf("  %s\n", p.c_str());
     if (!r.checkpoint_path.empty())
-      std::printf("  %s   (checkpoint: continue with --resume)\n", r.checkpoint_path.c_str());
+      std::printf("  %s   (checkpoint: the last state)\n", r.checkpoint_path.c_str());
     if (r.status == "interrupted" && !r.checkpoint_path.empty())
       std::printf("continue with: screwdem run %s--out %s --resume\n",
                   scene_path->empty() ? "" : (*scene_path + " ").c_str(), options->out_dir.c_str());

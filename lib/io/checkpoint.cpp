@@ -389,7 +389,9 @@ void write_checkpoint(const std::string& path, const Scene& scene, const State& 
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": no checkpoint there");
+  if (!std::filesystem::exists(path)) throw Error(path +
+                ": no checkpoint there (a run writes one every [output] checkpoint_interval and "
+                "when Ctrl-C or SIGTERM stops it)");
   try {
     return read_all(path);
   } catch (const Error& e) {

@@ -218,6 +218,13 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   if (entered_run) job.run_start = sim.state().phase_start;
 
   Measurements measure(scene, setup.measure, screw_context(setup), options.out_dir);
+  if (!fresh && (setup.measure.force_network.enabled || setup.measure.velocity_field.enabled)) {
+    const std::string at = std::to_string(sim.state().time);
+    note(
+        "the force-network files and the velocity field are not in checkpoints: they start again "
+        "at t = " +
+        at + " s (earlier network files are overwritten)");
+  }
   std::vector<SeriesColumn> columns = base_columns();
   const std::size_t n_base = columns.size();
   columns.insert(columns.end(), measure.columns().begin(), measure.columns().end());
@@ -319,8 +326,10 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   }
   progress.finish();
 
-  // where a stopped run resumes, and a finished run's end state
-  if (r.status == "interrupted" || (r.status == "completed" && checkpoint_every)) {
+  // where a stopped run resumes, and a finished run's end state (also when
+  // resumed, so that no older checkpoint is left behind the file)
+  if (r.status == "interrupted" ||
+      (r.status == "completed" && (checkpoint_every || options.resume))) {
     try {
       checkpoint(checkpoint_path, "final");
     } catch (const Error& e) {
