@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   screwdem::cli::add_run_command(app);
   screwdem::cli::add_bench_command(app);
   screwdem::cli::add_screw_command(app);
+  screwdem::cli::add_sdf_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

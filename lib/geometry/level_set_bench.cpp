@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <limits>
 #include <memory>
 #include <ostream>
 #include <random>
@@ -14,6 +15,7 @@
 #include "geometry/analytic_shapes.h"
 #include "geometry/level_set.h"
 #include "geometry/level_set_shape.h"
+#include "geometry/mesh_distance.h"
 
 namespace screwdem {
 namespace {
@@ -119,8 +121,8 @@ double thread_cpu_seconds() {
 }
 
 // median wall and CPU time per query over the repeats, ns
-Timing time_queries(const Shape& shape, const std::vector<Vec3>& points, int threads, int repeats) {
-  const double reach = kFarthest + 0.1e-3;
+Timing time_queries(const Shape& shape, const std::vector<Vec3>& points, int threads, int repeats,
+                    double reach = kFarthest + 0.1e-3) {
   std::vector<double> wall, cpu;
   for (int r = -1; r < repeats; ++r) {  // r = -1 warms caches and threads
     double sink = 0, cpu_seconds = 0;
@@ -231,6 +233,170 @@ std::vector<SdfBenchResult> bench_sdf(const SdfBenchOptions& o, std::ostream& ou
     base.active_voxels = ls.stats().active_voxels;
     const LevelSetShape shape(std::move(ls), "bench cylinder");
     measure(shape, base);
+  }
+  return rows;
+}
+
+// ---- the screw ----
+
+namespace {
+
+// the screw's axis with two unit vectors normal to it
+struct AxisFrame {
+  Vec3 origin, axis, e1, e2;
+  AxisFrame(const Vec3& o, const Vec3& a) : origin(o), axis(a.normalized()) {
+    e1 = axis.unitOrthogonal();
+    e2 = axis.cross(e1);
+  }
+};
+
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+// `n` centres uniform in the channel (radius r0..r1 about the axis, axial
+// s0..s1) whose exact distance to the blade lies in [d0, d1], sorted by 2 mm cells
+std::vector<Vec3> channel_bed(const MeshDistance& exact, const AxisFrame& f, double r0, double r1,
+                              double s0, double s1, double d0, double d1, std::size_t n,
+                              std::uint64_t seed) {
+  constexpr std::size_t kBatch = 2048;
+  std::vector<Vec3> bed;
+  for (std::uint64_t block = 0; bed.size() < n; block += 16) {
+    std::vector<std::vector<Vec3>> got(16);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int b = 0; b < 16; ++b) {
+      std::mt19937_64 rng(mix(seed ^ mix(block + std::uint64_t(b))));
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      for (std::size_t k = 0; k < kBatch; ++k) {
+        // uniform in the annulus: radius squared uniform
+        const double r = std::sqrt(r0 * r0 + (r1 * r1 - r0 * r0) * unit(rng));
+        const double a = 2 * M_PI * unit(rng), s = s0 + (s1 - s0) * unit(rng);
+        const Vec3 p = f.origin + s * f.axis + r * (std::cos(a) * f.e1 + std::sin(a) * f.e2);
+        const double d = exact.signed_distance(p);
+        if (d >= d0 && d <= d1) got[std::size_t(b)].push_back(p);
+      }
+    }
+    for (const auto& g : got)
+      for (const Vec3& p : g)
+        if (bed.size() < n) bed.push_back(p);
+  }
+  std::vector<std::pair<std::uint64_t, Vec3>> keyed;
+  const double cell = 2e-3, offset = 1.0;  // m: keeps the cell indices positive
+  for (const Vec3& p : bed)
+    keyed.emplace_back(
+        morton(std::uint64_t((p.x() + offset) / cell), std::uint64_t((p.y() + offset) / cell),
+               std::uint64_t((p.z() + offset) / cell)),
+        p);
+  std::sort(keyed.begin(), keyed.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t k = 0; k < bed.size(); ++k) bed[k] = keyed[k].second;
+  return bed;
+}
+
+// the bed queried step after step while the screw conveys it: in the body
+// frame each centre turns back by omega dt and moves along the blade's helix
+std::vector<Vec3> conveyed(const std::vector<Vec3>& bed, const AxisFrame& f, double step_angle,
+                           double lead, std::size_t queries) {
+  std::vector<Vec3> p;
+  p.reserve(queries);
+  for (std::size_t step = 0; p.size() < queries; ++step) {
+    const double turn = step_angle * double(step);
+    const Eigen::AngleAxisd rot(-turn, f.axis);
+    const Vec3 shift = -lead * turn / (2 * M_PI) * f.axis;
+    for (std::size_t k = 0; k < bed.size() && p.size() < queries; ++k)
+      p.push_back(f.origin + rot * (bed[k] - f.origin) + shift);
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<SdfBenchResult> bench_sdf_screw(const SdfScrewBenchOptions& o, std::ostream& out) {
+  const AxisFrame f(o.axis_origin, o.axis_direction);
+  const MeshDistance exact(o.blade);
+  // the blade's axial extent
+  double s0 = std::numeric_limits<double>::infinity(), s1 = -s0;
+  for (const Vec3& v : o.blade.vertices) {
+    const double s = (v - f.origin).dot(f.axis);
+    s0 = std::min(s0, s);
+    s1 = std::max(s1, s);
+  }
+  // centres outside the shaft and inside the casing, touching the blade or anywhere
+  const double R = o.particle_radius, touch = R - 1e-4;
+  const double r0 = o.shaft_radius + touch, r1 = o.casing_radius - R;
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<Vec3> contact =
+      channel_bed(exact, f, r0, r1, s0, s1, touch, o.reach, 20000, 11);
+  const std::vector<Vec3> feeder = channel_bed(exact, f, r0, r1, s0, s1, touch, inf, 20000, 12);
+  std::size_t within = 0;
+  for (const Vec3& p : feeder) within += exact.signed_distance(p) < o.reach;
+  const double step_angle = o.rpm * 2 * M_PI / 60 * o.dt;
+
+  std::vector<std::pair<std::string, std::vector<Vec3>>> patterns;
+  patterns.emplace_back("contact20k", conveyed(contact, f, step_angle, o.lead, o.queries));
+  patterns.emplace_back("contact2k",
+                        conveyed(channel_bed(exact, f, r0, r1, s0, s1, touch, o.reach, 2000, 13), f,
+                                 step_angle, o.lead, o.queries));
+  patterns.emplace_back("feeder20k", conveyed(feeder, f, step_angle, o.lead, o.queries));
+  std::vector<Vec3> shuffled = patterns.front().second;
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(7));
+  patterns.emplace_back("random", std::move(shuffled));
+
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "sdf bench, screw: %s, %zu triangles; particles of radius %.1f mm conveyed at %.0f "
+                "rpm, %.3g s steps (%.1f um per step at the shaft); reach %.2f mm, bands as a "
+                "feeder scene; feeder20k: %.0f %% of the centres within reach; %zu queries per "
+                "pattern, median of %d; %d cores\n",
+                o.name.c_str(), o.blade.size(), R * 1e3, o.rpm, o.dt, step_angle * r0 * 1e6,
+                o.reach * 1e3, 100.0 * double(within) / double(feeder.size()), o.queries, o.repeats,
+                omp_get_num_procs());
+  out << line;
+  out << "voxel mm | build s |     MiB |      voxels | pattern    |";
+  for (int t : o.threads) {
+    std::snprintf(line, sizeof line, " %d thr: wall  cpu ns |", t);
+    out << line;
+  }
+  out << "\n" << std::flush;
+
+  std::vector<SdfBenchResult> rows;
+  for (double h : o.voxel_sizes) {
+    LevelSetSettings s;
+    s.voxel_size = h;
+    s.exterior_band = 1.1 * o.reach + 3 * h;  // as lib/io/feeder_scene.cpp builds the blade
+    s.interior_band = std::max(1e-3, 2 * h);
+    LevelSet ls = o.cache_dir.empty() ? LevelSet::from_mesh(o.blade, s)
+                                      : load_or_build(o.blade, s, o.cache_dir);
+    SdfBenchResult base;
+    base.voxel_size = h;
+    base.build_seconds = ls.stats().build_seconds;
+    base.read_seconds = ls.stats().read_seconds;
+    base.memory_bytes = ls.stats().memory_bytes;
+    base.active_voxels = ls.stats().active_voxels;
+    const LevelSetShape shape(std::move(ls), o.name);
+    for (const auto& [name, points] : patterns) {
+      const bool read = base.build_seconds == 0 && base.read_seconds > 0;
+      std::snprintf(line, sizeof line, "%8.2f | %6.2f%c | %7.1f | %11llu | %-10s |", h * 1e3,
+                    read ? base.read_seconds : base.build_seconds, read ? 'r' : ' ',
+                    double(base.memory_bytes) / (1 << 20),
+                    static_cast<unsigned long long>(base.active_voxels), name.c_str());
+      out << line << std::flush;
+      for (int t : o.threads) {
+        SdfBenchResult r = base;
+        r.pattern = name;
+        r.threads = t;
+        const Timing timing = time_queries(shape, points, t, o.repeats, o.reach);
+        r.ns_per_query = timing.wall_ns;
+        r.cpu_ns_per_query = timing.cpu_ns;
+        rows.push_back(r);
+        std::snprintf(line, sizeof line, " %10.1f %8.1f |", r.ns_per_query, r.cpu_ns_per_query);
+        out << line << std::flush;
+      }
+      out << "\n";
+    }
   }
   return rows;
 }
