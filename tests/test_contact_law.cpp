@@ -85,16 +85,26 @@ TEST_CASE("a scene may give the restitution instead of the normal damping", "[co
   CHECK(restitution_of_damping(0.0) == Approx(1.0).epsilon(1e-6));
 }
 
-TEST_CASE("rotate_history keeps the magnitude and removes the normal part", "[contact_law]") {
-  Vec3 h(1e-6, 2e-6, -0.5e-6);
+TEST_CASE("the tangential history turns into the tangent plane keeping its length",
+          "[contact_law]") {
+  const Material glass{"glass", kE, kNu, kRho};
+  ContactParameters params;
+  const PairCoefficients c =
+      pair_coefficients(glass, glass, params, kR, kMass, 0.0, 0.0, false, 0.0, 0.0, 1e-5);
+  // a history left from a contact whose normal has turned; no motion now
+  Vec3 h(1e-7, 2e-7, -0.5e-7);
   const double before = h.norm();
   const Vec3 n = Vec3(0.3, -0.2, 0.9).normalized();
-  rotate_history(h, n);
+  ContactResult r;
+  contact_law<EffectSet<2>>(c, n, 1e-5, kR, 0.0, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+                            Vec3::Zero(), 1e-5, h, r);
   CHECK(h.norm() == Approx(before).epsilon(1e-12));
-  CHECK(std::abs(h.dot(n)) < 1e-18);
-  Vec3 zero = Vec3::Zero();
-  rotate_history(zero, n);
-  CHECK(zero.isZero(0));
+  CHECK(std::abs(h.dot(n)) < 1e-20);
+  // and a contact that ends clears it
+  contact_law<EffectSet<2>>(c, n, -1e-6, kR, 0.0, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+                            Vec3::Zero(), 1e-5, h, r);
+  CHECK(h.isZero(0));
+  CHECK(r.force_i.isZero(0));
 }
 
 TEST_CASE("the Mindlin force reaches the Coulomb limit continuously", "[contact_law]") {

@@ -71,105 +71,134 @@ inline double hertz_energy(double e_star, double r_star, double overlap) {
 /// Inlined into the force loops: these run once per contact per step.
 #define SCREWDEM_HOT [[gnu::always_inline]] inline
 
-/// Rotate the tangential history `h` into the plane normal to `n`, keeping
-/// its length (the contact frame turns; the stored displacement does not shrink).
-SCREWDEM_HOT void rotate_history(Vec3& h, const Vec3& n) {
-  const double before = h.squaredNorm();
-  if (before == 0.0) return;
-  h -= h.dot(n) * n;
-  const double after = h.squaredNorm();
-  if (after > 0.0) h *= std::sqrt(before / after);
-}
-
 /// Zero a history slot, writing memory only when it is not zero already
 /// (most list entries are not in contact, most of the time).
 SCREWDEM_HOT void clear_history(Vec3& h) {
   if (h.x() != 0.0 || h.y() != 0.0 || h.z() != 0.0) h.setZero();
 }
 
-/// One contact's forces and torques, for the effects in `Fx` (an EffectSet).
-/// `n`: unit normal from i to j; `overlap`: delta_n, m (negative: a gap);
-/// `arm_i`, `arm_j`: centre to contact point, m (walls: arm_j = 0); `v_i`,
-/// `v_j`: centre velocities, m/s (walls: the wall's velocity at the contact
-/// point); `w_i`, `w_j`: angular velocities, rad/s; `dt`: s; `history`: the
-/// tangential displacement of i relative to j, m, updated in place.
+/// One contact in lane form: plain doubles and selects instead of branches,
+/// so the force loop runs it over a block of contacts with SIMD. Inputs: the
+/// unit normal n from i to j; the overlap delta_n, m (negative: a gap); the
+/// relative velocity v of i's contact point with respect to j's, m/s; the
+/// relative spin w = w_i - w_j, rad/s; the arms a_i, a_j from the centres to
+/// the contact point, m (walls: a_j = 0); the step dt, s. In/out: the
+/// tangential displacement h of i relative to j, m. Outputs: the force f on
+/// i, N, and the torques t_i, t_j, N m. Every law is exactly that of
+/// docs/physics.md; a contact that is not touching gets no force but
+/// cohesion, and its history is cleared.
 template <class Fx>
-SCREWDEM_HOT void contact_law(const PairCoefficients& c, const Vec3& n, double overlap,
-                              double arm_i, double arm_j, const Vec3& v_i, const Vec3& v_j,
-                              const Vec3& w_i, const Vec3& w_j, double dt,
-                              [[maybe_unused]] Vec3& history, ContactResult& out) {
-  out = ContactResult{};
-  if (overlap > 0.0) {
-    // hertz: |f_en| = 4/3 E* sqrt(R*) delta^(3/2)
-    const double sqrt_rd = std::sqrt(c.r_star * overlap);
-    const double f_en = c.hertz * sqrt_rd * overlap;
-    out.normal_elastic = f_en;
+SCREWDEM_HOT void contact_lane(const PairCoefficients& c, double nx, double ny, double nz,
+                               double overlap, double vx, double vy, double vz, double wx,
+                               double wy, double wz, double arm_i, double arm_j, double dt,
+                               double& hx, double& hy, double& hz, double& fx, double& fy,
+                               double& fz, double& tix, double& tiy, double& tiz, double& tjx,
+                               double& tjy, double& tjz) {
+  // hertz: |f_en| = 4/3 E* sqrt(R*) delta^(3/2); zero when not touching
+  const bool touching = overlap > 0.0;
+  const double delta = touching ? overlap : 0.0;
+  const double sqrt_rd = std::sqrt(c.r_star * delta);
+  const double f_en = c.hertz * sqrt_rd * delta;
+  const double v_n = vx * nx + vy * ny + vz * nz;  // > 0 while approaching
 
-    // relative velocity of i's contact point with respect to j's
-    const Vec3 v_rel = v_i - v_j + (arm_i * w_i + arm_j * w_j).cross(n);
-    const double v_n = v_rel.dot(n);  // > 0 while approaching
+  // normal damping: c_n sqrt(6 m* E* sqrt(R* delta)) v_n, adds to repulsion on approach
+  double f_normal = f_en;
+  [[maybe_unused]] double damping = 0.0;
+  if constexpr (Fx::damping) {
+    damping = std::sqrt(c.damping_base * sqrt_rd);
+    f_normal += c.damping_n * damping * v_n;
+  }
+  fx = -f_normal * nx;
+  fy = -f_normal * ny;
+  fz = -f_normal * nz;
+  tix = tiy = tiz = tjx = tjy = tjz = 0.0;
 
-    // normal damping: c_n sqrt(6 m* E* sqrt(R* delta)) v_n, adds to repulsion on approach
-    double f_normal = f_en;
-    [[maybe_unused]] double damping = 0;
+  if constexpr (Fx::friction) {
+    // the history turns into the tangent plane keeping its length, then grows by v_t dt
+    const double vtx = vx - v_n * nx, vty = vy - v_n * ny, vtz = vz - v_n * nz;
+    const double before = hx * hx + hy * hy + hz * hz;
+    const double hn = hx * nx + hy * ny + hz * nz;
+    double px = hx - hn * nx, py = hy - hn * ny, pz = hz - hn * nz;
+    const double after = px * px + py * py + pz * pz;
+    const double keep = std::sqrt(after > 0.0 ? before / after : 1.0);
+    px = px * keep + vtx * dt;
+    py = py * keep + vty * dt;
+    pz = pz * keep + vtz * dt;
+
+    // mindlin-deresiewicz up to delta_t,max = mu_s delta (2 - nu)/(2 (1 - nu)), then coulomb
+    const double limit = c.slip_factor * delta;
+    const double slip = std::sqrt(px * px + py * py + pz * pz);
+    const bool sliding = slip >= limit;
+    const double inv_slip = slip > 0.0 ? 1.0 / slip : 0.0;
+    const double s = sliding ? 0.0 : 1.0 - slip / std::max(limit, 1e-300);  // 1 - delta_t/delta_t,max
+    const double sqrt_s = std::sqrt(s);
+    const double shape = sliding ? 1.0 : 1.0 - s * sqrt_s;  // 1 - (1 - x)^(3/2), 1 when sliding
+    const double elastic = -c.sliding * f_en * shape * inv_slip;
+    double ftx = elastic * px, fty = elastic * py, ftz = elastic * pz;
     if constexpr (Fx::damping) {
-      damping = std::sqrt(c.damping_base * sqrt_rd);
-      f_normal += c.damping_n * damping * v_n;
+      // tangential damping while sticking: 6 mu_s m* |f_en| sqrt(s) / delta_t,max is
+      // 8 m* E* sqrt(R* delta) sqrt(s) / mindlin, finite as delta -> 0
+      const double d_t = sliding ? 0.0 : c.damping_t_factor * damping * std::sqrt(sqrt_s);
+      ftx -= d_t * vtx;
+      fty -= d_t * vty;
+      ftz -= d_t * vtz;
     }
-    out.force_i = -f_normal * n;
+    // sliding holds the history at the limit; a lost contact clears it
+    const double h_scale = touching ? (sliding ? limit * inv_slip : 1.0) : 0.0;
+    hx = px * h_scale;
+    hy = py * h_scale;
+    hz = pz * h_scale;
+    fx += ftx;
+    fy += fty;
+    fz += ftz;
+    // torque of the tangential force about each centre: a n x f_t
+    const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
+    tix = arm_i * cx;
+    tiy = arm_i * cy;
+    tiz = arm_i * cz;
+    tjx = arm_j * cx;
+    tjy = arm_j * cy;
+    tjz = arm_j * cz;
+  }
 
-    if constexpr (Fx::friction) {
-      // mindlin-deresiewicz: history in the tangent plane, grows with v_t dt
-      const Vec3 v_t = v_rel - v_n * n;
-      rotate_history(history, n);
-      history += v_t * dt;
-      const double slip_limit = c.slip_factor * overlap;  // delta_t,max
-      const double slip2 = history.squaredNorm();
-      Vec3 f_t = Vec3::Zero();
-      if (slip2 >= slip_limit * slip_limit) {
-        // coulomb sliding: -mu_s |f_en| t_hat; the history stays at the limit
-        if (slip2 > 0.0) {
-          const double inv_slip = 1.0 / std::sqrt(slip2);
-          f_t = (-c.sliding * f_en * inv_slip) * history;
-          history *= slip_limit * inv_slip;
-        }
-      } else {
-        const double slip = std::sqrt(slip2);
-        const double s = 1.0 - slip / slip_limit;  // 1 - delta_t / delta_t,max, in (0, 1]
-        const double sqrt_s = std::sqrt(s);
-        if (slip > 0.0) f_t = (-c.sliding * f_en * (1.0 - s * sqrt_s) / slip) * history;
-        // tangential damping: 6 mu_s m* |f_en| sqrt(s) / delta_t,max equals
-        // 8 m* E* sqrt(R* delta) sqrt(s) / mindlin, finite as delta -> 0
-        if constexpr (Fx::damping) f_t -= (c.damping_t_factor * damping * std::sqrt(sqrt_s)) * v_t;
-      }
-      out.force_i += f_t;
-      // torque of the tangential force about each centre
-      const Vec3 arm_cross = n.cross(f_t);
-      out.torque_i = arm_i * arm_cross;
-      out.torque_j = arm_j * arm_cross;
-    }
-
-    if constexpr (Fx::rolling) {
-      // rolling friction mu_r R* |f_en| against the relative spin, capped so
-      // that this torque alone cannot reverse the relative spin in one step
-      const Vec3 w_rel = w_i - w_j;
-      const double spin2 = w_rel.squaredNorm();
-      if (spin2 > 0.0) {
-        const double spin = std::sqrt(spin2);
-        const double t_r = std::min(c.rolling_factor * f_en, c.spin_cap * spin);
-        const Vec3 torque = (-t_r / spin) * w_rel;
-        out.torque_i += torque;
-        out.torque_j -= torque;
-      }
-    }
-  } else {
-    if constexpr (Fx::friction) clear_history(history);  // contact lost: history ends
+  if constexpr (Fx::rolling) {
+    // rolling friction mu_r R* |f_en| against the relative spin, capped so
+    // that this torque alone cannot reverse the relative spin in one step
+    const double spin = std::sqrt(wx * wx + wy * wy + wz * wz);
+    const double inv_spin = spin > 0.0 ? 1.0 / spin : 0.0;
+    const double t_r = std::min(c.rolling_factor * f_en, c.spin_cap * spin) * inv_spin;
+    tix -= t_r * wx;
+    tiy -= t_r * wy;
+    tiz -= t_r * wz;
+    tjx += t_r * wx;
+    tjy += t_r * wy;
+    tjz += t_r * wz;
   }
 
   if constexpr (Fx::cohesion) {
     // constant attraction k|mg| toward j while the gap is below the range
-    if (-overlap < c.cohesion_range) out.force_i += c.cohesion_force * n;
+    const double f_c = -overlap < c.cohesion_range ? c.cohesion_force : 0.0;
+    fx += f_c * nx;
+    fy += f_c * ny;
+    fz += f_c * nz;
   }
+}
+
+/// The same law for one contact with vectors (tests, tools): `v_i`, `v_j`
+/// centre velocities (walls: the wall's velocity at the contact point),
+/// `w_i`, `w_j` angular velocities; the relative velocity of the contact
+/// points is formed here.
+template <class Fx>
+inline void contact_law(const PairCoefficients& c, const Vec3& n, double overlap, double arm_i,
+                        double arm_j, const Vec3& v_i, const Vec3& v_j, const Vec3& w_i,
+                        const Vec3& w_j, double dt, Vec3& history, ContactResult& out) {
+  const Vec3 v = v_i - v_j + (arm_i * w_i + arm_j * w_j).cross(n);
+  const Vec3 w = w_i - w_j;
+  contact_lane<Fx>(c, n.x(), n.y(), n.z(), overlap, v.x(), v.y(), v.z(), w.x(), w.y(), w.z(),
+                   arm_i, arm_j, dt, history.x(), history.y(), history.z(), out.force_i.x(),
+                   out.force_i.y(), out.force_i.z(), out.torque_i.x(), out.torque_i.y(),
+                   out.torque_i.z(), out.torque_j.x(), out.torque_j.y(), out.torque_j.z());
+  out.normal_elastic = overlap > 0 ? c.hertz * std::sqrt(c.r_star * overlap) * overlap : 0.0;
 }
 
 }  // namespace screwdem

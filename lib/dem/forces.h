@@ -2,6 +2,7 @@
 // the scene loads (a kernel per combination of effects, no per-contact flag).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "dem/scene.h"
@@ -9,12 +10,19 @@
 
 namespace screwdem {
 
+struct ContactBlockStorage;  // a block of contacts computed together (forces.cpp)
+
 /// Per-thread force and torque buffers, so that threads never write the
 /// same particle; reduced in thread order, so results are bitwise the same
-/// for a given thread count.
+/// for a given thread count. Also each thread's block of contacts.
 struct ForceWorkspace {
   std::vector<std::vector<Vec3>> force, torque;  ///< [thread][particle], thread 0 unused
   std::vector<std::vector<Vec3>> body_force, body_torque;  ///< [thread][body]
+  std::vector<std::unique_ptr<ContactBlockStorage>> blocks;  ///< [thread]
+  ForceWorkspace();
+  ~ForceWorkspace();
+  ForceWorkspace(ForceWorkspace&&) noexcept;
+  ForceWorkspace& operator=(ForceWorkspace&&) noexcept;
 };
 
 /// Computes State::particles.force/torque (contacts only) and

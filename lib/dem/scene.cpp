@@ -73,6 +73,9 @@ void finalize_scene(Scene& s) {
     }
   }
 
+  s.contact_table = s.particle_pairs;
+  s.contact_table.insert(s.contact_table.end(), s.wall_pairs.begin(), s.wall_pairs.end());
+
   // every part of every body, numbered scene-wide
   s.wall_parts.clear();
   for (std::size_t b = 0; b < nb; ++b)

@@ -102,6 +102,8 @@ struct Scene {
   std::vector<PairCoefficients> particle_pairs;
   /// coefficients per (particle type, body): index type * n_bodies + body
   std::vector<PairCoefficients> wall_pairs;
+  /// both tables in one (particle pairs, then walls), for the force kernel's gathers
+  std::vector<PairCoefficients> contact_table;
 
   // walls, sources and sinks
   std::vector<Body> bodies;
