@@ -14,7 +14,9 @@ endif()
 option(SCREWDEM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SCREWDEM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SCREWDEM_WERROR "Treat warnings as errors" OFF)
-option(SCREWDEM_NATIVE "Tune for the build machine (-march=native)" OFF)
+# the build machine runs what it builds (setup.sh, CI): use its vector units.
+# Turn off to build binaries for other machines.
+option(SCREWDEM_NATIVE "Tune for the build machine (-march=native)" ON)
 
 # ccache, when present, makes rebuilds between sessions cheap
 find_program(SCREWDEM_CCACHE ccache)

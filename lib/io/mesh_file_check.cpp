@@ -451,9 +451,9 @@ class PlyReader {
     unsigned char b[8];
     std::memcpy(b, data_.data() + pos_, n);
     pos_ += n;
-    if (big_) std::reverse(b, b + n);
+    // assemble the integer from the most significant byte down
     std::uint64_t u = 0;
-    for (std::size_t i = n; i-- > 0;) u = u << 8 | b[i];
+    for (std::size_t i = 0; i < n; ++i) u = u << 8 | b[big_ ? i : n - 1 - i];
     switch (t) {
       case PlyType::i8:
         return static_cast<std::int8_t>(u);
