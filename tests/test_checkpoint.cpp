@@ -340,7 +340,7 @@ TEST_CASE("resuming refuses another scene and a missing checkpoint; a lost HDF5 
   CHECK(time.front() == Approx(0.005).margin(1e-5));
 }
 
-TEST_CASE("--from a settled bed runs another speed from the same bed", "[checkpoint]") {
+TEST_CASE("run --from a settled bed runs another speed from the same bed", "[checkpoint]") {
   // the bed: fill and settle at 300 rpm, written as settled.h5
   BedScene slow;
   slow.rpm = 300;

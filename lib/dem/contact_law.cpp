@@ -1,6 +1,10 @@
 #include "dem/contact_law.h"
 
 namespace screwdem {
+namespace {
+// fraction of the spin-stopping torque the rolling cap allows (see spin_cap)
+constexpr double kSpinCapMargin = 1.0 - 1e-6;
+}  // namespace
 
 PairCoefficients pair_coefficients(const Material& a, const Material& b,
                                    const ContactParameters& p, double radius_i, double mass_i,
@@ -33,7 +37,10 @@ PairCoefficients pair_coefficients(const Material& a, const Material& b,
   c.damping_t_factor = c.damping_t * std::sqrt(8.0 / (6.0 * c.mindlin));
   c.slip_factor = c.sliding * c.mindlin;
   c.rolling_factor = c.rolling * c.r_star;
-  c.spin_cap = 1.0 / (dt * inv_inertia_sum);
+  // a hair under the torque that stops the spin in exactly one step: at that
+  // torque the two half kicks of velocity Verlet land on zero, and rounding
+  // could land just past it, reversing the spin by a few ulp
+  c.spin_cap = kSpinCapMargin / (dt * inv_inertia_sum);
   return c;
 }
 
