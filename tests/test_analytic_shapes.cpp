@@ -44,6 +44,10 @@ TEST_CASE("a rectangle with holes measures to its nearest point, rims included",
   CHECK(disc.normal.isApprox(Vec3(0, -1, 0)));
   // beyond the rectangle's edge: the edge
   CHECK(at(r, Vec3(0.12, 0.05, 0.0)).distance == Approx(0.02));
+  // beyond the edge the slot reaches (s < 0, in the slot's span): the slot's rim, not the
+  // open edge (a bin floor's slot runs to the wall where the trough goes on)
+  const SurfaceSample past_slot = at(r, Vec3(-0.001, 0.04, -0.002));
+  CHECK(past_slot.distance == Approx(std::sqrt(0.001 * 0.001 + 0.01 * 0.01 + 0.002 * 0.002)));
 }
 
 TEST_CASE("a cylindrical shell and a trough measure radially, with their rims",
@@ -57,6 +61,14 @@ TEST_CASE("a cylindrical shell and a trough measure radially, with their rims",
   CHECK(at(trough, Vec3(0.1, 0, -0.01)).distance == Approx(0.01));
   // above the axis, the nearest points are the rims at y = +-R, z = 0
   CHECK(at(trough, Vec3(0.1, 0, 0.01)).distance == Approx(std::hypot(0.02, 0.01)));
+  // a shell that does not own its edges leaves them to the part it meets
+  const CylinderShell seamed(Vec3::Zero(), Vec3(0.2, 0, 0), 0.02, Vec3(0, 0, -1), M_PI / 2,
+                             ShellRims{false, true, false});
+  SurfaceSample s;
+  CHECK_FALSE(seamed.sample(Vec3(0.1, 0.019, 0.001), 1.0, s));   // nearest: a straight rim
+  CHECK_FALSE(seamed.sample(Vec3(-0.001, 0.0, -0.019), 1.0, s)); // nearest: the start rim
+  CHECK(seamed.sample(Vec3(0.201, 0.0, -0.019), 1.0, s));        // the end rim is its own
+  CHECK(seamed.sample(Vec3(0.1, 0.0, -0.019), 1.0, s));          // the face, of course
 }
 
 TEST_CASE("a solid cylinder gives the exact capped-cylinder signed distance",

@@ -7,15 +7,18 @@
 namespace screwdem {
 
 FlowAnalysis analyse_flow(const std::vector<DischargeRecord>& discharges, double run_start,
-                          double run_end, double window, double steady_after, double arch_time,
-                          double blade_area) {
+                          double run_end, const FlowCriteria& k) {
+  const double window = k.window, steady_after = k.steady_after, arch_time = k.arch_time;
+  const double blade_area = k.blade_area;
   FlowAnalysis a;
   const auto n_windows = static_cast<std::size_t>(std::max(0.0, std::floor((run_end - run_start) / window + 1e-9)));
   std::vector<double> count(n_windows, 0.0), mass(n_windows, 0.0);
   double last_discharge = -1;
+  std::size_t at_end = 0;  // discharged in the last arch_time
   for (const DischargeRecord& d : discharges) {
     if (d.time < run_start) continue;
     last_discharge = std::max(last_discharge, d.time);
+    if (d.time >= run_start + n_windows * window - arch_time) ++at_end;
     const auto w = static_cast<std::size_t>((d.time - run_start) / window);
     if (w >= n_windows) continue;
     count[w] += 1;
@@ -54,11 +57,15 @@ FlowAnalysis analyse_flow(const std::vector<DischargeRecord>& discharges, double
   const double low = *std::min_element(steady.begin(), steady.end());
 
   std::ostringstream why;
-  const bool stopped = last_discharge < std::max(run_start, a.steady_to - arch_time);
+  const double end_rate = static_cast<double>(at_end) / arch_time;
+  const bool stopped = k.swept_throughput > 0 ? end_rate < k.arch_fraction * k.swept_throughput
+                                              : at_end == 0;
   if (stopped) {
     a.stopped_since = last_discharge;
     a.regime = "stable arch";
-    why << "no particle discharged in the last " << arch_time << " s of the run";
+    why << "mean flowrate " << end_rate << " particles/s over the last " << arch_time << " s";
+    if (k.swept_throughput > 0)
+      why << ", below " << k.arch_fraction * 100 << " % of the swept throughput " << k.swept_throughput;
   } else if (low < 0.1 * a.mean_particles_per_s || cv > 0.5) {
     a.regime = "intermittent";
     why << "lowest window " << low << " particles/s against a mean of " << a.mean_particles_per_s

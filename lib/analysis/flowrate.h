@@ -25,14 +25,26 @@ struct FlowAnalysis {
   std::string reason;  ///< the criterion that decided, in words
 };
 
-/// Windows of `window` s from `run_start` to `run_end` (s); the steady period
-/// starts `steady_after` s after run_start. Regime criteria (docs/feeder.md):
-/// stable arch when nothing is discharged in the last `arch_time` s (or in
-/// the whole steady period); intermittent when some steady window falls
-/// below 10 % of the steady mean or their coefficient of variation exceeds
-/// 0.5; continuous otherwise. `blade_area` m^2 per pitch (0: unknown).
+/// How the flow is judged.
+struct FlowCriteria {
+  double window = 0.1;        ///< s, width of the flowrate windows
+  double steady_after = 0.5;  ///< s after the run starts: the steady period begins
+  double arch_time = 0.5;     ///< s at the end of the run judged for a stable arch
+  /// particles/s the screw could carry: its swept volume times the turns per
+  /// second and a solid fraction of 0.55 (0: unknown, then only a flow of
+  /// exactly zero counts as stopped)
+  double swept_throughput = 0;
+  double arch_fraction = 0.02;  ///< stopped: below this fraction of swept_throughput
+  double blade_area = 0;        ///< m^2 per pitch, for the normalised flowrate (0: unknown)
+};
+
+/// Windows from `run_start` to `run_end` (s). Regime criteria (docs/feeder.md):
+/// stable arch when the mean flowrate over the last arch_time is below
+/// arch_fraction of the swept throughput (what still trickles out is the
+/// casing emptying: the bed above has stopped feeding); intermittent when
+/// some steady window falls below 10 % of the steady mean or their
+/// coefficient of variation exceeds 0.5; continuous otherwise.
 FlowAnalysis analyse_flow(const std::vector<DischargeRecord>& discharges, double run_start,
-                          double run_end, double window, double steady_after, double arch_time,
-                          double blade_area);
+                          double run_end, const FlowCriteria& criteria);
 
 }  // namespace screwdem

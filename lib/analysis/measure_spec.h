@@ -34,7 +34,8 @@ struct VelocityFieldSpec {
 struct MeasureSpec {
   double flowrate_window = 0.1;  ///< s, windows of the flowrate series
   double steady_after = 0.5;     ///< s after the screw starts: the steady period begins (study: ~10 s)
-  double arch_time = 0.5;        ///< s without discharge at the end of the run: a stable arch
+  double arch_time = 0.5;        ///< s at the end of the run judged for a stable arch
+  double arch_fraction = 0.02;   ///< stopped below this fraction of the screw's swept throughput
   std::vector<MeasureBox> boxes;      ///< total normal contact force in each, in |mg|
   bool drive_torque = false;          ///< torque about the screw axis (N m) and power (W)
   std::vector<double> blade_tips;     ///< axial positions (m): tip height above/below the axis

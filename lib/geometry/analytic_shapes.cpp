@@ -97,7 +97,9 @@ bool Rectangle::sample(const Vec3& p, double reach, SurfaceSample& out) const {
   const double t = d.dot(v_);
   double sc = std::clamp(s, 0.0, length_u_);
   double tc = std::clamp(t, 0.0, length_v_);
-  if (hole_ && sc > hole_->s0 && sc < hole_->s1 && tc > hole_->t0 && tc < hole_->t1) {
+  // inside the hole, its edges included: a point beyond the rectangle's edge
+  // is clamped onto it, and where the hole reaches that edge there is no material
+  if (hole_ && sc >= hole_->s0 && sc <= hole_->s1 && tc >= hole_->t0 && tc <= hole_->t1) {
     // inside the hole: the nearest material is on the hole's rim; a side of
     // the hole on the rectangle's own edge has no material beyond it
     constexpr double far = std::numeric_limits<double>::infinity();
@@ -144,12 +146,13 @@ std::string Rectangle::describe() const {
 // ---- cylindrical shell ----
 
 CylinderShell::CylinderShell(const Vec3& start, const Vec3& end, double radius,
-                             const Vec3& arc_centre, double arc_half_angle)
+                             const Vec3& arc_centre, double arc_half_angle, ShellRims rims)
     : start_(start),
       axis_(unit(end - start, "cylinder axis (end - start)")),
       length_((end - start).norm()),
       radius_(radius),
-      half_angle_(arc_half_angle) {
+      half_angle_(arc_half_angle),
+      rims_(rims) {
   if (!(radius > 0.0)) throw Error("cylinder: expected radius > 0");
   if (!(arc_half_angle > 0.0 && arc_half_angle <= M_PI))
     throw Error("cylinder arc: expected a half angle in (0, pi]");
@@ -164,10 +167,13 @@ bool CylinderShell::sample(const Vec3& p, double reach, SurfaceSample& out) cons
   const double x = d.dot(e1_), y = d.dot(e2_);
   const double r = std::hypot(x, y);
   if (std::abs(r - radius_) > reach) return false;
-  // nearest point: clamp the axial position and the angle independently
+  // nearest point: clamp the axial position and the angle independently;
+  // a nearest point on an edge this shell does not own is not a contact
+  if ((a < 0.0 && !rims_.start) || (a > length_ && !rims_.end)) return false;
   const double ac = std::clamp(a, 0.0, length_);
-  double phi = r > 0.0 ? std::atan2(y, x) : 0.0;  // angle from the arc centre, (-pi, pi]
-  phi = std::clamp(phi, -half_angle_, half_angle_);
+  const double phi0 = r > 0.0 ? std::atan2(y, x) : 0.0;  // angle from the arc centre, (-pi, pi]
+  const double phi = std::clamp(phi0, -half_angle_, half_angle_);
+  if (phi != phi0 && !rims_.arc) return false;
   const Vec3 radial = std::cos(phi) * e1_ + std::sin(phi) * e2_;
   const Vec3 q = start_ + ac * axis_ + radius_ * radial;
   sheet_sample(p, q, r <= radius_ ? Vec3(-radial) : radial, out);

@@ -54,13 +54,24 @@ class Rectangle final : public Shape {
   std::optional<DiscHole> disc_;
 };
 
+/// Which edges of a shell are its own. Where two parts of a wall meet along
+/// an edge (a trough under a floor's slot, a tube entering a wall), exactly
+/// one of them must report the edge, or a particle there feels it twice.
+struct ShellRims {
+  bool start = true;  ///< the circular edge at `start`
+  bool end = true;    ///< the circular edge at `end`
+  bool arc = true;    ///< the straight edges where a partial arc ends
+};
+
 /// A thin cylindrical shell of `radius` from `start` to `end`, met from
 /// either side; `arc_centre` and `arc_half_angle` (rad) keep only part of
 /// the circumference (a trough: the lower half is arc_centre = -z, pi/2).
+/// A point whose nearest point is on an edge the shell does not own
+/// (`rims`) is no contact of this shell.
 class CylinderShell final : public Shape {
  public:
   CylinderShell(const Vec3& start, const Vec3& end, double radius, const Vec3& arc_centre,
-                double arc_half_angle);
+                double arc_half_angle, ShellRims rims = {});
   bool sample(const Vec3& p, double reach, SurfaceSample& out) const override;
   Aabb bounds() const override;
   std::string describe() const override;
@@ -68,6 +79,7 @@ class CylinderShell final : public Shape {
  private:
   Vec3 start_, axis_, e1_, e2_;  // axis unit; (e1, e2) span the cross-section, e1 = arc centre
   double length_, radius_, half_angle_;
+  ShellRims rims_;
 };
 
 /// A solid cylinder with flat ends (a shaft), signed distance.

@@ -88,9 +88,13 @@ FeederInfo read_feeder(TomlTable& f, const WallShapeContext& context, Scene& s) 
   Body trough;
   trough.name = "casing";
   trough.material = wall_material;
-  trough.parts = {std::make_shared<CylinderShell>(Vec3(-L, 0, 0), Vec3(0, 0, 0), rc, Vec3(0, 0, -1), M_PI / 2),
+  // edges are reported once: the floor's slot owns the trough's straight rims,
+  // the front wall's opening owns the tube's entrance, the trough runs on into
+  // the tube; only the outlet's rim is the tube's own
+  trough.parts = {std::make_shared<CylinderShell>(Vec3(-L, 0, 0), Vec3(0, 0, 0), rc, Vec3(0, 0, -1),
+                                                  M_PI / 2, ShellRims{false, false, false}),
                   std::make_shared<CylinderShell>(Vec3(0, 0, 0), Vec3(info.casing_length, 0, 0), rc,
-                                                  Vec3::UnitZ(), M_PI)};
+                                                  Vec3::UnitZ(), M_PI, ShellRims{false, true, true})};
   trough.part_names = {"trough", "tube"};
   s.bodies.push_back(trough);
 
@@ -140,6 +144,7 @@ FeederInfo read_feeder(TomlTable& f, const WallShapeContext& context, Scene& s) 
   s.bodies.push_back(screw);
   info.blade_area_per_pitch = blade_area_per_pitch(info.design);
 
+
   // the fill: particles poured into the top of the bin
   FillSpec fill;
   fill.name = "bin";
@@ -151,6 +156,9 @@ FeederInfo read_feeder(TomlTable& f, const WallShapeContext& context, Scene& s) 
     if (fill.type < 0) f.fail("particle_type", "no particle type named \"" + type + "\"");
   }
   const double r = s.particle_types[fill.type].radius;
+  const double particle_volume = 4.0 / 3.0 * M_PI * r * r * r;
+  info.swept_throughput =
+      info.blade_area_per_pitch * pitch_at(info.design, 0.0) * rpm / 60.0 * 0.55 / particle_volume;
   fill.count = static_cast<std::uint64_t>(f.integer("particles", 100000, 1, std::int64_t{1} << 31));
   fill.method = FillSpec::Method::pour;
   const double pour_depth = f.number("pour_depth", std::min(0.05, 0.5 * (H - hf)), Range::positive());

@@ -9,6 +9,7 @@ MeasureSpec read_measure_spec(TomlTable& t) {
   m.flowrate_window = t.number("flowrate_window", m.flowrate_window, Range::positive());
   m.steady_after = t.number("steady_after", m.steady_after, Range::non_negative());
   m.arch_time = t.number("arch_time", m.arch_time, Range::positive());
+  m.arch_fraction = t.number("arch_fraction", m.arch_fraction, Range::between(0, 1));
   m.drive_torque = t.boolean("drive_torque", false);
   if (t.has("boxes")) {
     for (const std::string& name : t.strings("boxes")) {

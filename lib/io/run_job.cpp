@@ -349,9 +349,16 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
 
   // the flow at the outlet over the run phase
   if (!scene.outlets.empty() && r.run_start >= 0) {
-    const double area = setup.feeder.present ? setup.feeder.blade_area_per_pitch : 0.0;
-    const FlowAnalysis flow = analyse_flow(s.discharges, r.run_start, s.time, setup.measure.flowrate_window,
-                                           setup.measure.steady_after, setup.measure.arch_time, area);
+    FlowCriteria criteria;
+    criteria.window = setup.measure.flowrate_window;
+    criteria.steady_after = setup.measure.steady_after;
+    criteria.arch_time = setup.measure.arch_time;
+    criteria.arch_fraction = setup.measure.arch_fraction;
+    if (setup.feeder.present) {
+      criteria.blade_area = setup.feeder.blade_area_per_pitch;
+      criteria.swept_throughput = setup.feeder.swept_throughput;
+    }
+    const FlowAnalysis flow = analyse_flow(s.discharges, r.run_start, s.time, criteria);
     r.regime = flow.regime;
     r.regime_reason = flow.reason;
     r.steady_from = flow.steady_from;

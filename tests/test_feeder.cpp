@@ -1,0 +1,130 @@
+// The screw feeder end to end: particles conserved and kept inside the
+// geometry, the flowrate below the swept throughput and rising with speed,
+// and a stable arch at high cohesion.
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <string>
+
+#include "analysis/flowrate.h"
+#include "dem/simulation.h"
+#include "io/scene_file.h"
+#include "support.h"
+
+using namespace screwdem;
+
+namespace {
+
+// a small feeder: the study's screw, casing and particles, a bin of two
+// pitches, 1000 particles, a coarse blade level set so the tests are quick
+std::string feeder_text(double rpm, double cohesion, bool refill, double floor_height = 0.0) {
+  return "[scene]\nname = \"feeder-test\"\nthreads = 2\n"
+         "[effects]\ncohesion = " + std::string(cohesion > 0 ? "true" : "false") + "\n"
+         "[[materials]]\nname = \"powder\"\n"
+         "[[materials]]\nname = \"steel\"\n"
+         "[contact]\ncohesion = " + std::to_string(cohesion) + "\n"
+         "[[particle_types]]\nname = \"particle\"\nmaterial = \"powder\"\ndiameter = 0.004\n"
+         "[feeder]\nbin_length = 0.072\nbin_width = 0.050\nbin_height = 0.060\n"
+         "casing_length = 0.072\nwall_material = \"steel\"\nscrew = \"A\"\nvoxel_size = 0.0004\n"
+         "facets_per_turn = 64\nparticles = 1000\npour_depth = 0.025\n"
+         "floor_height = " + std::to_string(floor_height) + "\n"
+         "refill = " + std::string(refill ? "true" : "false") + "\nrpm = " + std::to_string(rpm) + "\n"
+         "[settle]\nmin_time = 0.05\nmax_time = 0.4\n"
+         "[run]\nduration = 0.6\n";
+}
+
+SceneSetup feeder(double rpm, double cohesion, bool refill, double floor_height = 0.0) {
+  setenv("SCREWDEM_CACHE", (std::string(SCREWDEM_BINARY_DIR) + "/test-cache").c_str(), 1);
+  return read_setup_text(feeder_text(rpm, cohesion, refill, floor_height), "feeder-test.toml");
+}
+
+// fill and settle once; every speed starts from this bed
+State settled_bed(const SceneSetup& setup) {
+  Simulation sim(setup.scene);
+  while (sim.state().phase == Phase::fill || sim.state().phase == Phase::settle) sim.step();
+  return sim.state();
+}
+
+FlowAnalysis run_from(const SceneSetup& setup, const State& bed) {
+  Simulation sim(setup.scene, bed, 2);
+  const double start = sim.state().time;
+  while (!sim.done()) sim.step();
+  FlowCriteria k;
+  k.window = 0.1;
+  k.steady_after = 0.3;
+  k.arch_time = 0.3;
+  k.swept_throughput = setup.feeder.swept_throughput;
+  k.blade_area = setup.feeder.blade_area_per_pitch;
+  return analyse_flow(sim.state().discharges, start, sim.state().time, k);
+}
+
+// is p inside the feeder's hollow: bin, trough, casing, or past the outlet
+bool inside_feeder(const FeederInfo& f, const Vec3& p, double r) {
+  const double slack = 0.1 * r;
+  const bool in_bin = p.x() > -f.bin_length - slack && p.x() < slack &&
+                      std::abs(p.y()) < f.bin_width / 2 + slack && p.z() > f.floor_height - slack;
+  const bool in_tube = p.x() > -f.bin_length - slack &&
+                       std::hypot(p.y(), p.z()) < f.casing_radius + slack;
+  const bool out = p.x() >= f.casing_length;
+  return in_bin || in_tube || out;
+}
+
+}  // namespace
+
+TEST_CASE("the feeder conserves particles and keeps them inside its walls", "[feeder]") {
+  const SceneSetup setup = feeder(600, 5.0, true);
+  const Scene& scene = setup.scene;
+  Simulation sim(scene);
+  std::size_t checked = 0;
+  while (!sim.done()) {
+    sim.step();
+    const State& s = sim.state();
+    // inserted = in the domain + discharged + lost, every step; nothing lost
+    REQUIRE(s.ledger.inserted == s.particles.size() + s.ledger.discharged + s.ledger.lost);
+    REQUIRE(s.ledger.lost == 0);
+    if (s.step % 200 != 0) continue;
+    // no particle deep in a wall, none outside the geometry
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      const Vec3& x = s.particles.position[i];
+      const double r = s.particles.radius[i];
+      REQUIRE(inside_feeder(setup.feeder, x, r));
+      for (const WallPart& wp : scene.wall_parts) {
+        const Body& body = scene.bodies[wp.body];
+        WallSample w;
+        if (query_wall(body, s.poses[wp.body], *body.parts[wp.part], x, r, w)) {
+          INFO("particle " << s.particles.id[i] << " at " << x.transpose() << " and " << body.name << " part "
+                           << body.part_names[wp.part] << " at step " << s.step);
+          REQUIRE(r - w.distance < 0.1 * r);  // overlap under 10 % of the radius
+        }
+      }
+      ++checked;
+    }
+  }
+  CHECK(checked > 10000);
+  CHECK(sim.state().ledger.discharged > 100);  // and it conveys toward the outlet
+}
+
+TEST_CASE("without cohesion the flowrate rises with speed and stays below the swept throughput",
+          "[feeder][slow]") {
+  const SceneSetup base = feeder(600, 0.0, true);
+  const State bed = settled_bed(base);
+  double last = 0;
+  for (double rpm : {300.0, 600.0, 900.0}) {
+    const SceneSetup setup = feeder(rpm, 0.0, true);
+    const FlowAnalysis flow = run_from(setup, bed);
+    INFO(rpm << " rpm: " << flow.mean_particles_per_s << " particles/s, swept " << setup.feeder.swept_throughput
+              << ", " << flow.regime);
+    CHECK(flow.mean_particles_per_s > 1.1 * last);
+    CHECK(flow.mean_particles_per_s < setup.feeder.swept_throughput);
+    CHECK(flow.regime != "stable arch");
+    last = flow.mean_particles_per_s;
+  }
+}
+
+TEST_CASE("with cohesion high enough the flow stops and the regime says stable arch",
+          "[feeder][slow]") {
+  // the screw below the floor in a U trough; no refill falling on the arch
+  const SceneSetup setup = feeder(600, 2000.0, false, 0.02);
+  const FlowAnalysis flow = run_from(setup, settled_bed(setup));
+  INFO(flow.reason);
+  CHECK(flow.regime == "stable arch");
+}
