@@ -186,6 +186,7 @@ struct CheckOptions {
   std::string margin = "0.5mm";
   double edge_angle = 20;
   std::string csv;
+  std::string inner;
   SdfCheckOptions check;
 };
 
@@ -203,6 +204,9 @@ void add_check(CLI::App& sdf) {
   cmd->add_option("--edge-angle", c->edge_angle,
                   "Mesh file: an edge is sharp when its faces' normals differ by more (degrees)")
       ->capture_default_str();
+  cmd->add_option("--inner", c->inner,
+                  "Deepest point inside the solid sampled, e.g. 0.9mm (default: the interior band "
+                  "less two voxels)");
   cmd->add_option("--vdb", c->vdb, "Check this .vdb file (from sdf build) instead of building");
   cmd->add_flag("--cache", c->cache,
                 "Read the grid from the level-set cache (as scenes do) or build it there");
@@ -216,6 +220,7 @@ void add_check(CLI::App& sdf) {
     SdfCheckOptions o = c->check;
     o.reach = parse_length(s->reach, "--reach");
     const double margin = parse_length(c->margin, "--margin");
+    if (!c->inner.empty()) o.inner = -std::abs(parse_length(c->inner, "--inner"));
     const Loaded l = load_source(*s);
     std::printf("screwdem sdf check: %s, %zu triangles\n", l.what.c_str(), l.mesh.size());
     std::fflush(stdout);
@@ -229,6 +234,14 @@ void add_check(CLI::App& sdf) {
                                    : edge_regions(l.mesh, c->edge_angle, margin);
     const SdfCheckReport report = check_sdf(shape, exact, regions, o);
     print_sdf_report(report, std::cout);
+    if (l.is_design && !s->whole) {
+      // the mesh's own error against the design, which the level set inherits
+      const BladeMeshDeviation dev = blade_mesh_deviation(l.design, l.mesh, margin);
+      std::printf(
+          "mesh against the design: face triangles lie %.2f um (mean), %.2f um (p99), %.2f um "
+          "(max, at r = %.1f mm) from the exact helicoid faces (%zu points)\n",
+          dev.mean * 1e6, dev.p99 * 1e6, dev.max * 1e6, dev.max_radius * 1e3, dev.points);
+    }
     if (!c->csv.empty()) {
       write_sdf_csv(report, c->csv);
       std::printf("wrote %s\n", c->csv.c_str());

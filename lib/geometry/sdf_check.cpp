@@ -342,6 +342,64 @@ SdfRegions screw_blade_regions(const ScrewDesign& design, double margin) {
   return regions;
 }
 
+BladeMeshDeviation blade_mesh_deviation(const ScrewDesign& d, const TriangleMesh& blade,
+                                        double margin, std::size_t points, std::uint64_t seed) {
+  const SdfRegions regions = screw_blade_regions(d, margin);
+  const std::vector<BladeProfile> blades = blade_profiles(d);
+  // triangles by area, to sample points uniformly over the surface
+  std::vector<double> cumulative(blade.size());
+  double total = 0;
+  for (std::size_t t = 0; t < blade.size(); ++t) {
+    const Vec3 a = blade.corner(t, 0);
+    total += 0.5 * (blade.corner(t, 1) - a).cross(blade.corner(t, 2) - a).norm();
+    cumulative[t] = total;
+  }
+  std::mt19937_64 rng(splitmix(seed));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> deviation;
+  BladeMeshDeviation out;
+  for (std::size_t n = 0; n < 20 * points && deviation.size() < points; ++n) {
+    const auto t =
+        std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), total * unit(rng)) -
+                    cumulative.begin());
+    double u = unit(rng), v = unit(rng);
+    if (u + v > 1) u = 1 - u, v = 1 - v;
+    const Vec3 a = blade.corner(std::min(t, blade.size() - 1), 0);
+    const Vec3 q = a + u * (blade.corner(std::min(t, blade.size() - 1), 1) - a) +
+                   v * (blade.corner(std::min(t, blade.size() - 1), 2) - a);
+    // a face point, clear of the rim, ends, steps and the root face in the shaft
+    MeshClosest m;
+    m.point = q;
+    const int region = regions.classify(q, m);
+    if (region < 0 || (regions.names[std::size_t(region)] != "faces" &&
+                       regions.names[std::size_t(region)] != "root"))
+      continue;
+    const double s = (q - d.origin).dot(d.axis);
+    const Vec3 radial = q - d.origin - s * d.axis;
+    const double r = radial.norm();
+    const double theta =
+        std::atan2(radial.dot(d.quarter_direction()), radial.dot(d.zero_direction));
+    const BladeCrossing c = nearest_blade_crossing(blades, theta, s);
+    if (c.flight < 0) continue;
+    // the nearer face, and the normal distance to it (the helicoid tilts by atan(rate / r))
+    const double lower = c.axial - 0.5 * d.blade_thickness,
+                 upper = c.axial + 0.5 * d.blade_thickness;
+    const double ds = std::abs(s - lower) < std::abs(s - upper) ? s - lower : s - upper;
+    if (std::abs(ds) > 0.25 * d.blade_thickness) continue;  // not a face point after all
+    const double rate = blades[std::size_t(c.flight)].axial_rate(c.phi);
+    const double e = std::abs(ds) * r / std::hypot(r, rate);
+    deviation.push_back(e);
+    if (e > out.max) out.max = e, out.max_radius = r;
+  }
+  out.points = deviation.size();
+  if (deviation.empty()) return out;
+  double sum = 0;
+  for (double e : deviation) sum += e;
+  out.mean = sum / double(deviation.size());
+  out.p99 = percentile(deviation, 0.99);
+  return out;
+}
+
 // ---- the check ----
 
 SdfCheckReport check_sdf(const LevelSetShape& shape, const MeshDistance& exact,

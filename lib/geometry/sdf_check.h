@@ -123,6 +123,22 @@ struct SdfCheckReport {
 SdfCheckReport check_sdf(const LevelSetShape& shape, const MeshDistance& exact,
                          const SdfRegions& regions, const SdfCheckOptions& options);
 
+/// How far a generated blade mesh lies from the design's exact blade: the
+/// distance along the normal from points on the mesh's face triangles (all
+/// but the rim, the ends and the steps, and `margin` (m) off them) to the
+/// exact helicoid face. The mesh's own error, which the level set inherits.
+struct BladeMeshDeviation {
+  std::size_t points = 0;
+  double mean = 0, p99 = 0, max = 0;  ///< m
+  double max_radius = 0;              ///< m from the axis, where the largest deviation is
+};
+
+/// Samples `points` points uniformly over the face triangles of `blade` (the
+/// mesh of generate_blade_mesh(design)).
+BladeMeshDeviation blade_mesh_deviation(const ScrewDesign& design, const TriangleMesh& blade,
+                                        double margin, std::size_t points = 100000,
+                                        std::uint64_t seed = 1);
+
 /// The report as readable tables (lengths in um, angles in degrees).
 void print_sdf_report(const SdfCheckReport& report, std::ostream& out);
 
