@@ -8,6 +8,7 @@ file(GLOB SCREWDEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp
   ${PROJECT_SOURCE_DIR}/screws/*.cpp)
 
 # the default scene is compiled in, so `screwdem run` works from any folder
@@ -41,3 +42,14 @@ target_link_libraries(screwdem
   PRIVATE $<BUILD_INTERFACE:screwdem_flags> OpenVDB::openvdb TBB::tbb assimp::assimp
           screwdem_hdf5 tomlplusplus::tomlplusplus Threads::Threads)
 set_target_properties(screwdem PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# the sweep's message channel between MPI ranks: the only code that includes
+# mpi.h, linked into the screwdem command only (without MPI, a stub that
+# says how to get it); `screwdem sweep` calls MPI_Init only under mpirun
+if(MPI_CXX_FOUND)
+  add_library(screwdem_mpi STATIC sweep/mpi/mpi_channel.cpp)
+  target_link_libraries(screwdem_mpi PRIVATE screwdem screwdem_flags MPI::MPI_CXX)
+else()
+  add_library(screwdem_mpi STATIC sweep/mpi/no_mpi_channel.cpp)
+  target_link_libraries(screwdem_mpi PRIVATE screwdem screwdem_flags)
+endif()

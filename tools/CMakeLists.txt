@@ -4,4 +4,4 @@ add_executable(screwdem_cli ${SCREWDEM_CLI_SOURCES})
 set_target_properties(screwdem_cli PROPERTIES OUTPUT_NAME screwdem
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_include_directories(screwdem_cli PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(screwdem_cli PRIVATE screwdem screwdem_flags CLI11::CLI11)
+target_link_libraries(screwdem_cli PRIVATE screwdem screwdem_mpi screwdem_flags CLI11::CLI11)
