@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   screwdem::cli::add_bench_command(app);
   screwdem::cli::add_screw_command(app);
   screwdem::cli::add_sdf_command(app);
+  screwdem::cli::add_export_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

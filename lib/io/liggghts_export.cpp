@@ -1,0 +1,551 @@
+#include "io/liggghts_export.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "core/error.h"
+#include "dem/time_step.h"
+#include "io/checkpoint.h"
+#include "io/mesh_io.h"
+#include "io/toml_reader.h"
+#include "screws/blade_mesh.h"
+
+namespace screwdem {
+namespace {
+
+namespace fs = std::filesystem;
+using Chain = std::vector<Vec3>;
+
+// ---------------------------------------------------------------- meshes
+
+double signed_volume(const TriangleMesh& m) {
+  double v = 0;
+  for (std::size_t t = 0; t < m.size(); ++t) v += m.corner(t, 0).dot(m.corner(t, 1).cross(m.corner(t, 2)));
+  return v / 6.0;
+}
+
+// counter-clockwise seen from outside: flip every triangle of a solid built inside out
+void orient_outward(TriangleMesh& m) {
+  if (signed_volume(m) < 0)
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);
+}
+
+void add_quad(TriangleMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+  m.triangles.push_back({a, b, c});
+  m.triangles.push_back({a, c, d});
+}
+
+// A closed solid between a front and a back cap. Each cap is the strip
+// between a bottom and a top chain of the same length, n + 1 points, in
+// quads (bottom_i, bottom_i+1, top_i+1, top_i); the caps' outlines (bottom
+// forward, top backward) are joined point to point by the side quads.
+TriangleMesh strip_solid(const Chain& front_bottom, const Chain& front_top, const Chain& back_bottom,
+                         const Chain& back_top) {
+  const std::size_t n = front_bottom.size();
+  TriangleMesh m;
+  // the loops: bottom 0..n-1, then top n-1..0
+  auto loop = [n](const Chain& bottom, const Chain& top) {
+    Chain l(bottom);
+    for (std::size_t i = n; i-- > 0;) l.push_back(top[i]);
+    return l;
+  };
+  const Chain front = loop(front_bottom, front_top), back = loop(back_bottom, back_top);
+  const auto k = static_cast<std::uint32_t>(front.size());
+  m.vertices = front;
+  m.vertices.insert(m.vertices.end(), back.begin(), back.end());
+  const auto top = [n](std::size_t i) { return static_cast<std::uint32_t>(2 * n - 1 - i); };
+  for (std::uint32_t i = 0; i + 1 < n; ++i) {
+    add_quad(m, i, i + 1, top(i + 1), top(i));                  // front cap, along the loop
+    add_quad(m, k + i, k + top(i), k + top(i + 1), k + i + 1);  // back cap, against it
+  }
+  for (std::uint32_t i = 0; i < k; ++i) {
+    const std::uint32_t j = (i + 1) % k;
+    add_quad(m, j, i, k + i, k + j);
+  }
+  orient_outward(m);
+  return m;
+}
+
+// the same cross-section (chains of (u, v) points) swept from s0 to s1
+TriangleMesh prism(const std::function<Vec3(double s, double u, double v)>& at, double s0, double s1,
+                   const std::vector<std::array<double, 2>>& bottom,
+                   const std::vector<std::array<double, 2>>& top) {
+  auto chain = [&](double s, const std::vector<std::array<double, 2>>& uv) {
+    Chain c;
+    for (const auto& p : uv) c.push_back(at(s, p[0], p[1]));
+    return c;
+  };
+  return strip_solid(chain(s0, bottom), chain(s0, top), chain(s1, bottom), chain(s1, top));
+}
+
+// a closed profile (x, r) turned about the x axis in `segments` steps
+TriangleMesh revolve_x(const std::vector<std::array<double, 2>>& profile, int segments) {
+  TriangleMesh m;
+  const auto np = static_cast<std::uint32_t>(profile.size());
+  for (int k = 0; k < segments; ++k) {
+    const double phi = 2 * M_PI * k / segments;
+    for (const auto& p : profile) m.vertices.emplace_back(p[0], p[1] * std::cos(phi), p[1] * std::sin(phi));
+  }
+  const auto id = [np, segments](std::uint32_t j, int k) {
+    return static_cast<std::uint32_t>((k % segments) * static_cast<int>(np)) + j % np;
+  };
+  for (int k = 0; k < segments; ++k)
+    for (std::uint32_t j = 0; j < np; ++j) add_quad(m, id(j, k), id(j + 1, k), id(j + 1, k + 1), id(j, k + 1));
+  orient_outward(m);
+  return m;
+}
+
+void append(TriangleMesh& to, const TriangleMesh& from) {
+  const auto offset = static_cast<std::uint32_t>(to.vertices.size());
+  to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
+  for (auto t : from.triangles) to.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+}
+
+int body_named(const Scene& s, const std::string& name) {
+  for (std::size_t b = 0; b < s.bodies.size(); ++b)
+    if (s.bodies[b].name == name) return static_cast<int>(b);
+  throw Error("the feeder scene has no body named '" + name + "' to export");
+}
+
+// ------------------------------------------------------------ materials
+
+// what LIGGGHTS gets for one pair of materials
+struct PairMap {
+  double restitution = 1, friction = 0, rolling = 0, cohesion_energy = 0;
+};
+
+// the coefficients screwdem derived for a particle of material a against
+// material b (a particle type or a wall); null if no such pair meets
+const PairCoefficients* representative(const Scene& s, int a, int b, double& weight) {
+  const double g = s.gravity.norm() > 0 ? s.gravity.norm() : 9.81;
+  for (std::size_t i = 0; i < s.particle_types.size(); ++i) {
+    if (s.particle_types[i].material != a) continue;
+    weight = s.particle_types[i].mass * g;
+    for (std::size_t j = 0; j < s.particle_types.size(); ++j)
+      if (s.particle_types[j].material == b) return &s.pair(static_cast<int>(i), static_cast<int>(j));
+    for (std::size_t k = 0; k < s.bodies.size(); ++k)
+      if (s.bodies[k].material == b) return &s.wall_pair(static_cast<int>(i), static_cast<int>(k));
+  }
+  return nullptr;
+}
+
+PairMap map_pair(const Scene& s, int a, int b, bool sjkr) {
+  const ContactParameters& p = s.parameters(a, b);
+  PairMap m;
+  m.restitution = s.effects.damping ? liggghts_restitution(p.normal_damping) : 1.0;
+  m.friction = s.effects.tangential_friction ? p.sliding_friction : 0.0;
+  m.rolling = s.effects.rolling_friction ? p.rolling_friction : 0.0;
+  if (sjkr) {
+    double weight = 0;
+    const PairCoefficients* c = representative(s, a, b, weight);
+    if (!c) c = representative(s, b, a, weight);
+    if (c && c->cohesion_force > 0) {
+      // sjkr pulls with energy density x contact area, about 2 pi R* delta:
+      // equal to k |m g| at the overlap where Hertz carries one weight
+      const double delta = std::pow(weight / (c->hertz * std::sqrt(c->r_star)), 2.0 / 3.0);
+      m.cohesion_energy = c->cohesion_force / (2 * M_PI * c->r_star * delta);
+    }
+  }
+  return m;
+}
+
+std::string fmt(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+std::string per_type_pair(const Scene& s, bool sjkr, double PairMap::*field) {
+  const int n = static_cast<int>(s.materials.size());
+  std::string line = std::to_string(n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      line += ' ';
+      line += fmt(map_pair(s, a, b, sjkr).*field);
+    }
+  return line;
+}
+
+int facets_of(const Scene& s) {
+  try {
+    const toml::table t = parse_toml(s.resolved_text, s.source_file);
+    if (auto v = t["feeder"]["facets_per_turn"].value<std::int64_t>()) return static_cast<int>(*v);
+  } catch (const Error&) {
+  }
+  return MeshResolution{}.facets_per_turn;
+}
+
+// ----------------------------------------------------------------- files
+
+void write_data(const std::string& path, const Scene& s, const Particles& p, const Aabb& box) {
+  std::ofstream f(path);
+  f.precision(17);
+  f << "LIGGGHTS data file: the bed of screwdem scene " << s.name << " (SI units)\n\n"
+    << p.size() << " atoms\n"
+    << s.materials.size() << " atom types\n\n"
+    << box.lo.x() << " " << box.hi.x() << " xlo xhi\n"
+    << box.lo.y() << " " << box.hi.y() << " ylo yhi\n"
+    << box.lo.z() << " " << box.hi.z() << " zlo zhi\n\n"
+    << "Atoms\n\n";
+  // atom-ID atom-type diameter density x y z (atom_style granular)
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const ParticleType& t = s.particle_types[p.type[i]];
+    f << i + 1 << " " << t.material + 1 << " " << 2 * p.radius[i] << " "
+      << s.materials[t.material].density << " " << p.position[i].x() << " " << p.position[i].y() << " "
+      << p.position[i].z() << "\n";
+  }
+  f << "\nVelocities\n\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    f << i + 1 << " " << p.velocity[i].x() << " " << p.velocity[i].y() << " " << p.velocity[i].z() << " "
+      << p.angular_velocity[i].x() << " " << p.angular_velocity[i].y() << " " << p.angular_velocity[i].z()
+      << "\n";
+  if (!f) throw Error(path + ": cannot write the LIGGGHTS data file");
+}
+
+std::string region_block(const std::string& id, const Aabb& b) {
+  return "region " + id + " block " + fmt(b.lo.x()) + " " + fmt(b.hi.x()) + " " + fmt(b.lo.y()) + " " +
+         fmt(b.hi.y()) + " " + fmt(b.lo.z()) + " " + fmt(b.hi.z()) + " units box\n";
+}
+
+std::uint64_t steps_for(double time, double dt) {
+  return static_cast<std::uint64_t>(std::max<long long>(1, std::llround(time / dt)));
+}
+
+// seeds: LIGGGHTS wants primes above 10000
+constexpr std::uint64_t kPrimes[] = {15485863, 32452843, 49979687, 67867967, 86028121, 104395301};
+
+}  // namespace
+
+std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thickness, int facets_per_turn,
+                                        double screw_angle) {
+  const FeederInfo& f = setup.feeder;
+  const Scene& s = setup.scene;
+  if (!f.present)
+    throw Error("scene '" + s.name + "' has no [feeder] table: only feeder scenes can be exported to LIGGGHTS");
+  const int bin = body_named(s, "bin"), casing = body_named(s, "casing");
+  for (std::size_t b = 0; b < s.bodies.size(); ++b)
+    if (static_cast<int>(b) != bin && static_cast<int>(b) != casing && static_cast<int>(b) != f.screw_body)
+      throw Error("wall '" + s.bodies[b].name +
+                  "' is not part of the feeder: only the feeder's bin, casing and screw can be exported to "
+                  "LIGGGHTS; remove the [[walls]] table to export");
+  const double L = f.bin_length, W = f.bin_width, H = f.bin_height, hf = f.floor_height;
+  const double rc = f.casing_radius, xe = f.casing_length, t = thickness;
+  const double zb = std::min(hf, 0.0) - rc, yw = W / 2 + t;
+  if (!(t > 0) || t >= 0.5 * rc || t >= xe || t >= W / 2 - rc)
+    throw Error("wall thickness " + fmt(t) + " m: it must be positive and smaller than half the casing radius, " +
+                "the casing length and the bin's margin beside the casing");
+  if (facets_per_turn < 8 || facets_per_turn % 2 != 0)
+    throw Error("facets per turn " + std::to_string(facets_per_turn) + ": give an even number, 8 or more");
+  const int half = facets_per_turn / 2;
+
+  std::vector<ExportedMesh> out;
+  const auto x_prism = [](double x, double y, double z) { return Vec3(x, y, z); };
+  const auto y_prism = [](double y, double x, double z) { return Vec3(x, y, z); };
+
+  // the floor either side of the slot, chamfered down and out at the slot's edge
+  ExportedMesh floor{"bin_floor", bin, {}};
+  append(floor.mesh, prism(x_prism, -L - t, 0, {{rc + t, hf - t}, {yw, hf - t}}, {{rc, hf}, {yw, hf}}));
+  append(floor.mesh, prism(x_prism, -L - t, 0, {{-yw, hf - t}, {-rc - t, hf - t}}, {{-yw, hf}, {-rc, hf}}));
+  out.push_back(floor);
+  // the back wall, down past the trough's bottom, behind every wall it meets
+  out.push_back({"bin_back", bin, prism(x_prism, -L - t, -L, {{-yw, zb - t}, {yw, zb - t}}, {{-yw, H}, {yw, H}})});
+
+  // the front wall with the casing's opening, widening at 45 degrees through the slab
+  {
+    auto chains = [&](double x, double r, Chain& bottom, Chain& top) {
+      bottom = {Vec3(x, -yw, hf)};
+      if (hf < rc) {
+        // the opening above the floor: the circle from its left to its right crossing
+        const double phi0 = std::asin(hf / r);
+        for (int k = 0; k <= half; ++k) {
+          const double phi = (M_PI - phi0) - (M_PI - 2 * phi0) * k / half;
+          bottom.emplace_back(x, r * std::cos(phi), r * std::sin(phi));
+        }
+      }
+      bottom.emplace_back(x, yw, hf);
+      top.clear();
+      for (const Vec3& p : bottom) top.emplace_back(x, p.y(), H);
+    };
+    Chain fb, ft, bb, bt;
+    chains(0.0, rc, fb, ft);
+    chains(t, rc + t, bb, bt);
+    out.push_back({"bin_front", bin, strip_solid(fb, ft, bb, bt)});
+  }
+  // the sides, past the back and front walls and below the floor
+  out.push_back({"bin_side_y_min", bin,
+                 prism(y_prism, -yw, -W / 2, {{-L - t, hf - t}, {t, hf - t}}, {{-L - t, H}, {t, H}})});
+  out.push_back({"bin_side_y_max", bin,
+                 prism(y_prism, W / 2, yw, {{-L - t, hf - t}, {t, hf - t}}, {{-L - t, H}, {t, H}})});
+  if (hf > 0) {
+    // the trough's straight sides up to the floor, chamfered under its slot edge
+    const double c = std::min(t, 0.5 * hf);
+    out.push_back({"bin_trough_side_y_min", bin,
+                   prism(x_prism, -L - t, 0, {{-rc - t, 0}, {-rc, 0}}, {{-rc - t, hf - c}, {-rc, hf}})});
+    out.push_back({"bin_trough_side_y_max", bin,
+                   prism(x_prism, -L - t, 0, {{rc, 0}, {rc + t, 0}}, {{rc, hf}, {rc + t, hf - c}})});
+  }
+
+  // the trough: the lower half of the casing under the bin, from behind the back wall;
+  // with the floor at the axis its edges are chamfered under the floor's slot edges
+  {
+    const double alpha = hf > 0 ? 0.0 : std::asin(t / (rc + t));
+    std::vector<std::array<double, 2>> outer, inner;
+    for (int k = 0; k <= half; ++k) {
+      const double u = static_cast<double>(k) / half;
+      const double po = M_PI + alpha + (M_PI - 2 * alpha) * u, pi = M_PI + M_PI * u;
+      outer.push_back({(rc + t) * std::cos(po), (rc + t) * std::sin(po)});
+      inner.push_back({rc * std::cos(pi), rc * std::sin(pi)});
+    }
+    out.push_back({"casing_trough", casing, prism(x_prism, -L - t, 0, outer, inner)});
+  }
+  // the tube to the outlet, its outside chamfered behind the front wall
+  out.push_back({"casing_tube", casing, revolve_x({{0, rc}, {xe, rc}, {xe, rc + t}, {t, rc + t}}, facets_per_turn)});
+
+  // the screw: shaft and blades, turned to the bed's angle
+  {
+    MeshResolution res;
+    res.facets_per_turn = facets_per_turn;
+    ExportedMesh screw{"screw", f.screw_body, generate_screw_mesh(f.design, res).mesh};
+    const Motion& m = s.bodies[f.screw_body].motion;
+    if (screw_angle != 0) {
+      const Mat3 r = Eigen::AngleAxisd(screw_angle, m.axis_direction.normalized()).toRotationMatrix();
+      for (Vec3& v : screw.mesh.vertices) v = m.axis_origin + r * (v - m.axis_origin);
+    }
+    out.push_back(screw);
+  }
+  return out;
+}
+
+double liggghts_restitution(double c_n) {
+  const double beta = c_n * std::sqrt(0.9);
+  if (!(c_n >= 0) || beta >= 1.0)
+    throw Error("normal damping c_n = " + fmt(c_n) +
+                ": LIGGGHTS's Hertz damping reaches at most c_n = 1.054 (restitution -> 0); lower "
+                "contact.normal_damping to export");
+  return std::exp(-M_PI * beta / std::sqrt(1.0 - beta * beta));
+}
+
+LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOptions& o) {
+  const Scene& s = setup.scene;
+  const FeederInfo& f = setup.feeder;
+  if (!f.present)
+    throw Error("scene '" + s.name + "' has no [feeder] table: only feeder scenes can be exported to LIGGGHTS");
+  if (o.cohesion != "auto" && o.cohesion != "off" && o.cohesion != "sjkr")
+    throw Error("cohesion '" + o.cohesion + "': give auto, off or sjkr");
+  LiggghtsExport r;
+  auto note = [&](const std::string& what) { r.notes.push_back(what); };
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) throw Error(o.out_dir + ": cannot create the export folder: " + ec.message());
+  const fs::path dir(o.out_dir);
+
+  // the bed, if any: its particles and the screw's angle
+  Checkpoint bed;
+  const bool from_bed = !o.bed.empty();
+  double angle = 0;
+  if (from_bed) {
+    bed = read_checkpoint(o.bed);
+    adopt_bed(bed, s, o.bed);
+    angle = bed.state.poses[f.screw_body].angle;
+    note("the bed's tangential contact histories are not exported: LIGGGHTS starts every contact of the bed with "
+         "zero tangential displacement");
+  }
+
+  // meshes
+  double r_min = 1e300;
+  for (const ParticleType& t : s.particle_types) r_min = std::min(r_min, t.radius);
+  const double thickness = o.wall_thickness > 0 ? o.wall_thickness : 0.5 * r_min;
+  const int facets = o.facets_per_turn > 0 ? o.facets_per_turn : facets_of(s);
+  const std::vector<ExportedMesh> meshes = feeder_meshes(setup, thickness, facets, angle);
+  Aabb box = s.domain;
+  bool grown = false;
+  for (const ExportedMesh& m : meshes) {
+    const std::string path = (dir / (m.name + ".stl")).string();
+    write_mesh(m.mesh, path, MeshFormat::stl_ascii);
+    r.meshes.push_back(path);
+    for (const Vec3& v : m.mesh.vertices) {
+      if (!box.contains(v)) grown = true;
+      box.lo = box.lo.cwiseMin(v);
+      box.hi = box.hi.cwiseMax(v);
+    }
+  }
+  if (grown)
+    note("the simulation box is grown to hold the wall meshes: particles are lost a little farther out than "
+         "screwdem's domain");
+
+  // steps
+  r.dt = s.dt;
+  const double duration = o.duration >= 0 ? o.duration : s.run_duration;
+  r.run_steps = steps_for(duration, s.dt);
+  r.outlet_every = std::min(r.run_steps, steps_for(o.outlet_interval, s.dt));
+  const Motion& motion = s.bodies[f.screw_body].motion;
+  r.period = motion.speed != 0 ? 2 * M_PI / std::abs(motion.speed) : 0;
+  r.axis_sign = motion.speed < 0 ? -1 : 1;
+
+  // contact laws
+  const bool sjkr = s.effects.cohesion && o.cohesion != "off";
+  if (s.effects.cohesion && !sjkr)
+    note("cohesion is off in the deck (--cohesion off) but on in the scene: run screwdem with [effects] "
+         "cohesion = false to compare like with like");
+  if (sjkr)
+    note("cohesion: LIGGGHTS has no constant force within a gap; cohesion sjkr pulls only in contact, in "
+         "proportion to the contact area, set to give k |m g| at the overlap under one particle's weight");
+  if (!s.effects.cohesion && o.cohesion == "sjkr") note("the scene has no cohesion: --cohesion sjkr has no effect");
+  bool damping_t_off = false;
+  for (const ContactParameters& p : s.contact_parameters) damping_t_off = damping_t_off || p.tangential_damping == 0;
+  if (s.effects.damping)
+    note("tangential damping: LIGGGHTS uses the normal beta for both directions, so its tangential damping "
+         "is sqrt(0.75) c_n (sticking, at zero slip) where screwdem's is c_t (1 - x)^(1/4)");
+  if (s.effects.rolling_friction)
+    note("rolling friction cdt is mu_r R* |f_en| as in screwdem, without screwdem's cap that stops it reversing "
+         "the spin in one step, and without its normal (torsion) part");
+
+  std::ostringstream d;
+  std::string models = "model hertz tangential history";
+  // LIGGGHTS wants the sub-models in this order
+  if (sjkr) models += " cohesion sjkr";
+  if (s.effects.rolling_friction) models += " rolling_friction cdt";
+  if (s.effects.damping && damping_t_off) models += " tangential_damping off";
+
+  d << "# LIGGGHTS-PUBLIC 3.8 input deck written by `screwdem export liggghts`\n"
+    << "# scene '" << s.name << "' (" << s.source_file << "), SI units (m, s, kg, Pa, N)\n"
+    << "# run it in this folder: liggghts -in in.feeder   (or mpirun -np 2 liggghts -in in.feeder)\n"
+    << "# every mapping from screwdem's laws and what differs: tools/peer/README.md in screwdem\n"
+    << "# atom type k = screwdem material k-1:";
+  for (std::size_t k = 0; k < s.materials.size(); ++k) d << " " << k + 1 << " " << s.materials[k].name;
+  d << "\n\n"
+    << "# steps with the screw turning (" << fmt(duration) << " s / dt), and between deletions at the outlet\n"
+    << "variable run_steps index " << r.run_steps << "\n"
+    << "variable outlet_every index " << r.outlet_every << "\n"
+    << "variable thermo_every index " << steps_for(0.01, s.dt) << "\n";
+  const double settle_chunk_time = 0.01;
+  if (!from_bed) {
+    const FillSpec& fill = s.fills.front();
+    const double fill_time = fill.start_time + static_cast<double>(fill.count) / fill.rate + fill.interval;
+    d << "# steps to pour the fill, then up to max chunks of settling (at least min), until the mean\n"
+      << "# kinetic energy per particle is below " << fmt(s.settle.kinetic_energy_per_particle) << " J\n"
+      << "variable fill_steps index " << steps_for(fill_time, s.dt) << "\n"
+      << "variable settle_chunk index " << steps_for(settle_chunk_time, s.dt) << "\n"
+      << "variable settle_min_chunks index " << std::max<std::uint64_t>(1, steps_for(s.settle.min_time, settle_chunk_time)) << "\n"
+      << "variable settle_max_chunks index " << std::max<std::uint64_t>(1, steps_for(s.settle.max_time, settle_chunk_time)) << "\n";
+  }
+  d << "\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+    << "communicate single vel yes\nunits si\nprocessors 1 * 1\n\n";
+  if (from_bed) {
+    const std::string data = (dir / "bed.data").string();
+    write_data(data, s, bed.state.particles, box);
+    r.data = data;
+    r.particles = bed.state.particles.size();
+    d << "# the settled bed of " << o.bed << " (t = " << fmt(bed.state.time) << " s)\nread_data bed.data\n";
+  } else {
+    d << region_block("domain", box) << "create_box " << s.materials.size() << " domain\n";
+  }
+  d << "\nneighbor " << fmt(s.skin) << " bin\nneigh_modify delay 0 every 1 check yes\n\n"
+    << "# materials (E Pa, nu -) and contact coefficients per pair of types\n"
+    << "fix m1 all property/global youngsModulus peratomtype";
+  for (const Material& m : s.materials) d << " " << fmt(m.youngs_modulus);
+  d << "\nfix m2 all property/global poissonsRatio peratomtype";
+  for (const Material& m : s.materials) d << " " << fmt(m.poisson_ratio);
+  d << "\n# restitution: the value whose beta gives screwdem's normal damping c_n exactly\n"
+    << "fix m3 all property/global coefficientRestitution peratomtypepair "
+    << per_type_pair(s, sjkr, &PairMap::restitution) << "\n"
+    << "fix m4 all property/global coefficientFriction peratomtypepair "
+    << per_type_pair(s, sjkr, &PairMap::friction) << "\n";
+  if (s.effects.rolling_friction)
+    d << "fix m5 all property/global coefficientRollingFriction peratomtypepair "
+      << per_type_pair(s, sjkr, &PairMap::rolling) << "\n";
+  if (sjkr)
+    d << "fix m6 all property/global cohesionEnergyDensity peratomtypepair "
+      << per_type_pair(s, sjkr, &PairMap::cohesion_energy) << "\n";
+  d << "\npair_style gran " << models << "\npair_coeff * *\n"
+    << "timestep " << fmt(s.dt) << "\n";
+  if (s.effects.gravity && s.gravity.norm() > 0) {
+    const Vec3 u = s.gravity.normalized();
+    d << "fix gravity all gravity " << fmt(s.gravity.norm()) << " vector " << fmt(u.x()) << " " << fmt(u.y()) << " "
+      << fmt(u.z()) << "\n";
+  }
+  d << "\n# walls: closed slabs behind screwdem's surfaces, and the screw (shaft and blades)\n";
+  std::string ids;
+  for (const ExportedMesh& m : meshes) {
+    d << "fix " << m.name << " all mesh/surface file " << m.name << ".stl type "
+      << s.bodies[m.body].material + 1 << "\n";
+    ids += " " + m.name;
+  }
+  d << "fix walls all wall/gran " << models << " mesh n_meshes " << meshes.size() << " meshes" << ids << "\n\n"
+    << "fix integrate all nve/sphere\n";
+  for (std::size_t k = 0; k < s.outlets.size(); ++k) d << region_block("outlet" + std::to_string(k), s.outlets[k].region);
+  d << "compute rke all erotate/sphere\ncompute kin all ke\n"
+    << "thermo_style custom step atoms c_kin c_rke cpu\nthermo ${thermo_every}\n"
+    << "thermo_modify lost ignore norm no\ncompute_modify thermo_temp dynamic yes\n\n";
+
+  if (!from_bed) {
+    std::size_t seed = 0;
+    const auto next_seed = [&seed] { return kPrimes[seed++ % 6]; };
+    for (std::size_t k = 0; k < s.fills.size(); ++k) {
+      const FillSpec& fill = s.fills[k];
+      const ParticleType& t = s.particle_types[fill.type];
+      const std::string n = std::to_string(k);
+      d << "# fill '" << fill.name << "': " << fill.count << " particles poured at " << fmt(fill.rate)
+        << " per s in batches every " << fmt(fill.interval) << " s\n"
+        << "fix template" << n << " all particletemplate/sphere " << next_seed() << " atom_type "
+        << t.material + 1 << " density constant " << fmt(s.materials[t.material].density) << " radius constant "
+        << fmt(t.radius) << "\n"
+        << "fix distribution" << n << " all particledistribution/discrete " << next_seed() << " 1 template"
+        << n << " 1.0\n"
+        << region_block("fill" + n, fill.region) << "fix insert" << n << " all insert/rate/region seed "
+        << next_seed() << " distributiontemplate distribution" << n << " nparticles " << fill.count
+        << " particlerate " << fmt(fill.rate) << " insert_every " << steps_for(fill.interval, s.dt)
+        << " overlapcheck yes vel constant " << fmt(fill.velocity.x()) << " " << fmt(fill.velocity.y()) << " "
+        << fmt(fill.velocity.z()) << " region fill" << n << " ntry_mc 10000";
+      if (fill.start_time > 0) d << " start " << steps_for(fill.start_time, s.dt);
+      d << "\n";
+      r.particles += fill.count;
+      if (fill.method != FillSpec::Method::pour)
+        note("fill '" + fill.name + "' places its particles at once in screwdem; the deck pours them");
+    }
+    d << "run ${fill_steps}\n"
+      << "variable ke_per_particle equal (c_kin+c_rke)/atoms\n"
+      << "label settle\nvariable settle_chunks loop ${settle_max_chunks}\nrun ${settle_chunk}\n"
+      << "if \"${settle_chunks} >= ${settle_min_chunks} && ${ke_per_particle} < "
+      << fmt(s.settle.kinetic_energy_per_particle) << "\" then \"jump SELF settled\"\n"
+      << "next settle_chunks\njump SELF settle\nlabel settled\n\n";
+  }
+  for (const FillSpec& fill : s.fills)
+    if (fill.replenish)
+      note("fill '" + fill.name + "' refills in screwdem (refill = true); the deck does not: compare with "
+           "refill = false");
+
+  d << "# the screw turns at " << fmt(std::abs(motion.speed) * 60 / (2 * M_PI)) << " rpm, right-handed about "
+    << (r.axis_sign < 0 ? "-x" : "+x") << ", conveying toward the outlet at +x\n";
+  if (r.period > 0)
+    d << "fix turn all move/mesh mesh screw rotate origin " << fmt(motion.axis_origin.x()) << " "
+      << fmt(motion.axis_origin.y()) << " " << fmt(motion.axis_origin.z()) << " axis "
+      << fmt(r.axis_sign * motion.axis_direction.x()) << " " << fmt(r.axis_sign * motion.axis_direction.y())
+      << " " << fmt(r.axis_sign * motion.axis_direction.z()) << " period " << fmt(r.period) << "\n";
+  std::string deletes;
+  for (std::size_t k = 0; k < s.outlets.size(); ++k)
+    deletes += "delete_atoms region outlet" + std::to_string(k) + " compress no\n";
+  d << "# conveying: every outlet_every steps the particles in the outlet are deleted\n"
+    << "# (each deletion prints \"Deleted N atoms\": the discharge)\n"
+    << "variable chunks equal floor(${run_steps}/${outlet_every})\n"
+    << "variable rest equal ${run_steps}-${chunks}*${outlet_every}\n"
+    << "label conveying\nvariable chunk loop ${chunks}\nrun ${outlet_every}\n"
+    << deletes << "next chunk\njump SELF conveying\n"
+    << "if \"${rest} > 0\" then \"run ${rest}\"";
+  for (std::size_t k = 0; k < s.outlets.size(); ++k)
+    d << " \"delete_atoms region outlet" << k << " compress no\"";
+  d << "\nprint \"screwdem-export: conveying done\"\n";
+
+  r.deck = (dir / "in.feeder").string();
+  std::ofstream deck(r.deck);
+  deck << d.str();
+  if (!deck) throw Error(r.deck + ": cannot write the LIGGGHTS input deck");
+  return r;
+}
+
+}  // namespace screwdem
