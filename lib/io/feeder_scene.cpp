@@ -76,6 +76,14 @@ FeederInfo read_feeder(TomlTable& f, const WallShapeContext& context, Scene& s) 
       rect(Vec3(-L, -W / 2, hf), Vec3(L, 0, 0), Vec3(0, 0, H - hf)),
       rect(Vec3(-L, W / 2, hf), Vec3(L, 0, 0), Vec3(0, 0, H - hf))};
   bin.part_names = {"floor", "back", "front", "side_y_min", "side_y_max"};
+  // the lid: where the blade squeezes a particle against the casing's entry
+  // rim (a 1 mm blade clearance for 4 mm particles) it can spring free at
+  // several m/s; the lid keeps it in the bin instead of losing it
+  info.lid = f.boolean("lid", true);
+  if (info.lid) {
+    bin.parts.push_back(rect(Vec3(-L, -W / 2, H), Vec3(L, 0, 0), Vec3(0, W, 0)));
+    bin.part_names.push_back("lid");
+  }
   if (hf > 0) {
     // the trough's straight sides from the casing's top up to the floor
     bin.parts.push_back(rect(Vec3(-L, -rc, 0), Vec3(L, 0, 0), Vec3(0, 0, hf)));

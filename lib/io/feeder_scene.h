@@ -25,6 +25,7 @@ struct FeederInfo {
   double swept_throughput = 0;
   double bin_length = 0, bin_width = 0, bin_height = 0, floor_height = 0;
   double casing_radius = 0, casing_length = 0;
+  bool lid = true;  ///< the bin is closed at bin_height
 };
 
 /// Add the feeder's walls, fill, outlet and domain to `scene` from the
