@@ -102,6 +102,7 @@ void add_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Benchmarks: particle-steps per second, ns per query");
   cmd->require_subcommand(1);
   add_bench_core_command(*cmd);
+  add_bench_feeder_command(*cmd);
   add_bench_sdf_command(*cmd);
 }
 

@@ -11,6 +11,7 @@ void add_screw_command(CLI::App& app);
 void add_sdf_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_bench_core_command(CLI::App& bench);
+void add_bench_feeder_command(CLI::App& bench);
 void add_bench_sdf_command(CLI::App& bench);
 
 }  // namespace screwdem::cli
