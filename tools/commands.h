@@ -12,6 +12,10 @@ void add_sdf_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_bench_core_command(CLI::App& bench);
 void add_bench_feeder_command(CLI::App& bench);
+void add_study_command(CLI::App& app);
+void add_study_timestep_command(CLI::App& study);
+void add_study_skin_command(CLI::App& study);
+void add_study_geometry_commands(CLI::App& study);
 void add_bench_sdf_command(CLI::App& bench);
 
 }  // namespace screwdem::cli
