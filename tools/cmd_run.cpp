@@ -19,6 +19,10 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("-t,--threads", options->threads, "Threads (0: the scene's setting, all cores)");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line");
+  // for `screwdem sweep`, which runs each case as a child and reads this file
+  cmd->add_option("--progress-file", options->progress_file,
+                  "Keep FILE up to date with the fraction done")
+      ->group("");
   auto* resume =
       cmd->add_flag("--resume", options->resume,
                     "Continue the run in the output folder from its checkpoint.h5 (same scene; "

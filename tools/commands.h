@@ -10,6 +10,7 @@ void add_bench_command(CLI::App& app);
 void add_screw_command(CLI::App& app);
 void add_sdf_command(CLI::App& app);
 void add_export_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 void add_bench_core_command(CLI::App& bench);
 void add_bench_sdf_command(CLI::App& bench);
 

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   screwdem::cli::add_screw_command(app);
   screwdem::cli::add_sdf_command(app);
   screwdem::cli::add_export_command(app);
+  screwdem::cli::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "core/error.h"
@@ -171,6 +172,28 @@ void write_string(std::int64_t parent, const std::string& name, const std::strin
   check(H5Dwrite(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, padded.data()), "writing " + name);
 }
 
+Handle open_dataset(std::int64_t parent, const std::string& name) {
+  Handle set(H5Dopen2(parent, name.c_str(), H5P_DEFAULT));
+  if (!set.valid()) throw Error("HDF5: no dataset " + name);
+  return set;
+}
+
+void write_strings(std::int64_t parent, const std::string& name, const std::vector<std::string>& texts) {
+  std::size_t width = 1;
+  for (const std::string& t : texts) width = std::max(width, t.size());
+  std::string packed(width * texts.size(), '\0');
+  for (std::size_t k = 0; k < texts.size(); ++k) packed.replace(k * width, texts[k].size(), texts[k]);
+  Handle type(H5Tcopy(H5T_C_S1));
+  check(H5Tset_size(type.id(), width), "string type");
+  const hsize_t rows = texts.size();
+  Handle space(H5Screate_simple(1, &rows, nullptr));
+  Handle set(H5Dcreate2(parent, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT,
+                        H5P_DEFAULT));
+  if (!set.valid()) throw Error("HDF5: cannot create " + name);
+  if (!texts.empty())
+    check(H5Dwrite(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()), "writing " + name);
+}
+
 void write_attribute(std::int64_t object, const std::string& name, const std::string& text) {
   Handle type(H5Tcopy(H5T_C_S1));
   check(H5Tset_size(type.id(), std::max<std::size_t>(1, text.size())), "string type");
@@ -268,6 +291,25 @@ std::string read_string(std::int64_t file, const std::string& path) {
   std::string out(size, '\0');
   check(H5Dread(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "reading " + path);
   while (!out.empty() && out.back() == '\0') out.pop_back();
+  return out;
+}
+
+std::vector<std::string> read_strings(std::int64_t file, const std::string& path) {
+  Handle set(H5Dopen2(file, path.c_str(), H5P_DEFAULT));
+  if (!set.valid()) throw Error("HDF5: no dataset " + path);
+  Handle type(H5Dget_type(set.id()));
+  Handle space(H5Dget_space(set.id()));
+  const std::size_t width = H5Tget_size(type.id());
+  const auto rows = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id()));
+  std::string packed(width * rows, '\0');
+  if (rows > 0)
+    check(H5Dread(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()), "reading " + path);
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < rows; ++k) {
+    std::string t = packed.substr(k * width, width);
+    t.resize(std::strlen(t.c_str()));
+    out.push_back(t);
+  }
   return out;
 }
 

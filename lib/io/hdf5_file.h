@@ -57,6 +57,8 @@ Handle open_file(const std::string& path);
 /// Open a file to read and write; throws Error naming the path on failure.
 Handle open_file_rw(const std::string& path);
 Handle open_group(std::int64_t parent, const std::string& name);
+/// Open a dataset (to put attributes on it); throws Error when missing.
+Handle open_dataset(std::int64_t parent, const std::string& name);
 /// Remove the link `name` (a group or dataset) under `parent`.
 void remove(std::int64_t parent, const std::string& name);
 /// The names of the links directly under `parent`, in name order.
@@ -64,6 +66,10 @@ std::vector<std::string> children(std::int64_t parent);
 Handle create_group(std::int64_t parent, const std::string& name);
 /// Write a string as a scalar dataset `name` under `parent`.
 void write_string(std::int64_t parent, const std::string& name, const std::string& text);
+/// Write strings as a dataset of fixed-length strings of shape [n] (a table's
+/// text column); read them back.
+void write_strings(std::int64_t parent, const std::string& name, const std::vector<std::string>& texts);
+std::vector<std::string> read_strings(std::int64_t file, const std::string& path);
 /// Write a string attribute on an object.
 void write_attribute(std::int64_t object, const std::string& name, const std::string& text);
 void write_attribute(std::int64_t object, const std::string& name, double value);

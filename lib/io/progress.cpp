@@ -3,18 +3,32 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 namespace screwdem {
 
-Progress::Progress(bool enabled)
+Progress::Progress(bool enabled, std::string file)
     : on_(enabled && isatty(STDERR_FILENO)),
       start_(std::chrono::steady_clock::now()),
-      last_(start_) {}
+      last_(start_),
+      file_(std::move(file)),
+      file_last_(start_) {}
 
 void Progress::update(double fraction, const std::string& phase, double sim_time,
                       std::uint64_t particle_steps, std::size_t particles) {
-  if (!on_) return;
   const auto now = std::chrono::steady_clock::now();
+  if (!file_.empty() && now - file_last_ >= std::chrono::seconds(1)) {
+    file_last_ = now;
+    {
+      // written beside and renamed, so a reader never sees half a line
+      std::ofstream f(file_ + ".tmp");
+      f << fraction << " " << particle_steps << " " << sim_time << "\n";
+    }
+    std::error_code ec;
+    std::filesystem::rename(file_ + ".tmp", file_, ec);
+  }
+  if (!on_) return;
   if (printed_ && now - last_ < std::chrono::milliseconds(250)) return;
   last_ = now;
   printed_ = true;

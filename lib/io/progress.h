@@ -1,4 +1,6 @@
-// A one-line progress report on a terminal; silent when not on one.
+// A one-line progress report on a terminal; silent when not on one. It can
+// also keep a file up to date with the fraction done, for a sweep that runs
+// this job as a child and reports the progress of all its cases.
 #pragma once
 
 #include <chrono>
@@ -10,7 +12,7 @@ namespace screwdem {
 class Progress {
  public:
   /// `enabled` = false, or stderr not a terminal: prints nothing.
-  explicit Progress(bool enabled);
+  explicit Progress(bool enabled, std::string file = {});
   /// Report at most a few times a second. `fraction` in [0, 1] of the
   /// expected run; `particle_steps` done so far.
   void update(double fraction, const std::string& phase, double sim_time,
@@ -21,6 +23,8 @@ class Progress {
   bool on_;
   std::chrono::steady_clock::time_point start_, last_;
   bool printed_ = false;
+  std::string file_;  ///< "": none; else "fraction particle_steps sim_time" about once a second
+  std::chrono::steady_clock::time_point file_last_;
 };
 
 }  // namespace screwdem

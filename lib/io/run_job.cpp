@@ -101,6 +101,24 @@ std::string json_escape(const std::string& in) {
   return o.str();
 }
 
+// JSON has no NaN: a value not measured is null
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream o;
+  o << std::setprecision(10) << v;
+  return o.str();
+}
+
+// the mean of `values` over the rows whose time is in [from, to]
+double mean_between(const std::vector<double>& time, const std::vector<double>& values, double from,
+                    double to) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < time.size() && k < values.size(); ++k)
+    if (time[k] >= from && time[k] <= to) sum += values[k], ++n;
+  return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+}
+
 void write_summary(const RunSummary& r, const Scene& scene) {
   std::ofstream f(r.summary_path + ".tmp");
   f << std::setprecision(10) << "{\n"
@@ -112,6 +130,7 @@ void write_summary(const RunSummary& r, const Scene& scene) {
     << "  \"mean_flowrate_particles_per_s\": " << r.mean_flowrate << ",\n"
     << "  \"mean_flowrate_kg_per_s\": " << r.mean_flowrate_kg << ",\n"
     << "  \"mean_flowrate_per_blade_area_per_s_m2\": " << r.mean_flowrate_per_blade_area << ",\n"
+    << "  \"mean_drive_torque_N_m\": " << json_number(r.mean_drive_torque) << ",\n"
     << "  \"steady_period_s\": [" << r.steady_from << ", " << r.steady_to << "],\n"
     << "  \"settle_time_s\": " << r.settle_time << ",\n"
     << "  \"run_start_s\": " << r.run_start << ",\n"
@@ -228,7 +247,7 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   std::vector<SeriesColumn> columns = base_columns();
   const std::size_t n_base = columns.size();
   columns.insert(columns.end(), measure.columns().begin(), measure.columns().end());
-  Progress progress(options.progress);
+  Progress progress(options.progress, options.progress_file);
 
   const double dt = scene.dt;
   const auto every = [dt](double interval) {
@@ -381,6 +400,13 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
       try_plot(r, png, [&] { plot_flowrate(png, flow, scene.name); });
     }
   }
+  // the mean drive torque, over the steady period where the flow has one
+  for (std::size_t k = n_base; k < columns.size(); ++k)
+    if (columns[k].name == "drive_torque" && r.run_start >= 0) {
+      const bool steady = r.steady_to > r.steady_from;
+      r.mean_drive_torque = mean_between(series[0], series[k], steady ? r.steady_from : r.run_start,
+                                         steady ? r.steady_to : s.time);
+    }
   // box forces, drive torque and blade tips over time
   if (options.plots && series[0].size() > 1) {
     auto lines_of = [&](const std::string& prefix, double scale) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ struct RunOptions {
   std::string out_dir = "screwdem-out";  ///< created if missing
   int threads = 0;                        ///< 0: the scene's setting
   bool progress = true;                   ///< on a terminal only
+  /// Keep this file up to date with the fraction done (a sweep's progress
+  /// line reads it); "": none.
+  std::string progress_file;
   bool plots = true;                      ///< PNG plots (gnuplot); a failure only warns
   /// Continue the run in out_dir from out_dir/checkpoint.h5 (a run of this
   /// scene): bitwise the run that was stopped, for the same thread count,
@@ -49,6 +53,9 @@ struct RunSummary {
   double mean_flowrate = 0;               ///< particles/s over the steady period
   double mean_flowrate_kg = 0;            ///< kg/s
   double mean_flowrate_per_blade_area = 0;  ///< particles/(s m^2)
+  /// Mean of the drive_torque series over the steady period (over the run
+  /// phase when there is none), N m; NaN without [measure] drive_torque.
+  double mean_drive_torque = std::numeric_limits<double>::quiet_NaN();
   // where this run began, when it did not begin at t = 0
   double resumed_at = -1;          ///< s, the checkpoint's time (--resume)
   double started_at = -1;          ///< s, the start_from checkpoint's time (--from)
