@@ -269,9 +269,12 @@ SweepPlan make_plan(const SweepSpec& spec, int threads) {
   });
 
   // the tasks: beds, then cases; texts with a header that says what they are
+  // (the sweep file by its name only, so that the text, which a resumed sweep
+  // compares, is the same from any folder)
   auto header = [&](const SweepTask& t) {
     std::string h = "# " + std::string(t.is_bed() ? "bed" : "case") + " " + t.name + " of the sweep '" + spec.name +
-                    "' (" + spec.file + "); written by screwdem sweep, do not edit\n";
+                    "' (" + fs::path(spec.file).filename().string() +
+                    "); written by screwdem sweep, do not edit\n";
     for (std::size_t p = 0; p < np; ++p)
       if (t.values[p] >= 0) h += "#   " + spec.parameters[p].path.text + " = " + plan.value(t, p) + "\n";
     return h;

@@ -71,7 +71,7 @@ SweepReportFiles write_sweep_report(const SweepPlan& plan, const std::string& ou
   const std::vector<WorkingRangeEnd> ends = working_range_ends(plan, table);
   if (!ends.empty()) {
     md << "\n## Working range\n\nThe lowest cohesion at which the flow stopped in a stable arch.\n\n"
-       << "| design | speed (rpm) | lowest cohesion with a stable arch (|mg|) |\n| --- | --- | --- |\n";
+       << "| design | speed (rpm) | lowest cohesion with a stable arch (\\|mg\\|) |\n| --- | --- | --- |\n";
     for (const WorkingRangeEnd& w : ends)
       md << "| " << markdown_cell(w.series) << " | " << (w.speed.empty() ? "-" : w.speed) << " | "
          << (std::isfinite(w.cohesion) ? number(w.cohesion)

@@ -1,0 +1,84 @@
+// The sweep's table, plots and report from the cases' summary.json files:
+// here written by hand, so that the working-range end (the lowest cohesion
+// with a stable arch) is known.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "io/hdf5_file.h"
+#include "sweep/results_table.h"
+#include "sweep/sweep_plots.h"
+#include "sweep/sweep_report.h"
+#include "sweep_support.h"
+
+using namespace screwdem;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_summary(const fs::path& dir, const std::string& regime, double flowrate) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json")
+      << "{\n  \"status\": \"completed\",\n  \"regime\": \"" << regime
+      << "\",\n  \"mean_flowrate_particles_per_s\": " << flowrate
+      << ",\n  \"mean_flowrate_kg_per_s\": " << flowrate * 1e-4
+      << ",\n  \"mean_flowrate_per_blade_area_per_s_m2\": " << flowrate * 1e3
+      << ",\n  \"mean_drive_torque_N_m\": null,\n  \"wall_time_s\": 2.5\n}\n";
+}
+
+}  // namespace
+
+TEST_CASE("the report gives each design's working-range end and plots every view", "[sweep]") {
+  const fs::path dir = test::tiny_sweep_dir("report");
+  std::ofstream(dir / "designs.toml")
+      << "[sweep]\nbase = \"tiny-feeder.toml\"\nshare_beds = false\n"
+         "[parameters]\n\"feeder.screw\" = [\"A\", \"C\"]\n\"contact.cohesion\" = [17, 18, 19]\n"
+         "\"feeder.rpm\" = [300, 600]\n[labels]\n\"feeder.screw\" = \"screw\"\n";
+  const SweepPlan plan = make_plan(read_sweep_file((dir / "designs.toml").string()), 2);
+  REQUIRE(plan.cases() == 12);
+  const fs::path out = dir / "out";
+  // A arches from 18, C from 19 at 600 rpm; nothing arches at 300 rpm
+  for (const SweepTask& t : plan.tasks) {
+    const bool c = t.name.find("screw=C") != std::string::npos;
+    const bool fast = t.name.find("rpm=600") != std::string::npos;
+    const double k = std::stod(t.name.substr(t.name.find("cohesion=") + 9, 2));
+    const bool arch = fast && k >= (c ? 19 : 18);
+    if (t.name == "screw=C_cohesion=17_rpm=300") continue;  // not run yet
+    write_summary(out / t.folder, arch ? "stable arch" : "continuous", arch ? 0 : 100 * (20 - k));
+  }
+
+  const ResultsTable table = collect_results(plan, out);
+  CHECK(table.finished() == 11);
+  const std::vector<WorkingRangeEnd> ends = working_range_ends(plan, table);
+  REQUIRE(ends.size() == 4);
+  for (const WorkingRangeEnd& w : ends) {
+    INFO(w.series << " " << w.speed);
+    if (w.speed == "300") CHECK(std::isnan(w.cohesion));
+    else CHECK(w.cohesion == (w.series == "A" ? 18 : 19));
+    CHECK(w.highest_tested == 19);
+  }
+
+  const SweepReportFiles files = write_sweep_report(plan, out.string());
+  const std::string md = test::slurp(files.markdown);
+  INFO(md);
+  CHECK(files.finished == 11);
+  CHECK_THAT(md, Contains("| A | 600 | 18 |"));
+  CHECK_THAT(md, Contains("| C | 600 | 19 |"));
+  CHECK_THAT(md, Contains("| A | 300 | none up to 19"));
+  CHECK_THAT(md, Contains("| [screw=C_cohesion=17_rpm=300](cases/screw=C_cohesion=17_rpm=300/) | C | 17 | 300 | not run |"));
+  const std::string csv = test::slurp(files.csv);
+  CHECK_THAT(csv, Contains("screw=A_cohesion=18_rpm=600,A,18,600,completed,stable arch,0,"));
+  h5::Handle f = h5::open_file(files.h5);
+  CHECK(h5::read_strings(f.id(), "/cases/parameter_screw")[11] == "C");
+  CHECK(h5::read_strings(f.id(), "/cases/status")[6] == "not run");
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    CHECK(files.notes.empty());
+    for (const char* png : {"flowrate_vs_cohesion.png", "flowrate_vs_cohesion_A.png",
+                            "flowrate_vs_cohesion_C.png", "working_range.png"})
+      CHECK(fs::exists(out / png));
+    CHECK_THAT(md, Contains("](working_range.png)"));
+  } else {
+    WARN("gnuplot is not installed: the sweep's plots are not checked");
+  }
+}
