@@ -73,39 +73,71 @@ TEST_CASE("a 2 x 2 sweep runs here two at a time, each speed from its shared bed
   CHECK_THAT(slurp(dir / "case.log"), Contains("0 to run, 2 finished before"));
 }
 
-TEST_CASE("a sweep killed during a case continues it from its checkpoint, skipping finished work",
+// wait up to 60 s for every file to exist
+bool wait_for_files(const std::vector<fs::path>& files) {
+  for (int k = 0; k < 12000; ++k) {
+    bool all = true;
+    for (const fs::path& f : files) all = all && fs::exists(f);
+    if (all) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+TEST_CASE("a sweep stopped by SIGTERM and then killed continues from its checkpoints, skipping "
+          "finished work",
           "[sweep]") {
   const fs::path dir = tiny_sweep_dir("killed");
   const fs::path out = dir / "out";
-  const pid_t pid = start_command({SCREWDEM_CLI, "sweep", (dir / "tiny.toml").string(), "--out",
-                                   out.string(), "--quiet", "--jobs", "1", "--threads", "1"},
-                                  dir / "killed.log");
-  // one task at a time: kill when the first case has finished and the
-  // second has written a checkpoint
-  const fs::path first = out / "cases/cohesion=0_rpm=300/summary.json";
-  const fs::path second = out / "cases/cohesion=0_rpm=600/checkpoint.h5";
-  bool ready = false;
-  for (int k = 0; k < 12000 && !ready; ++k) {
-    ready = fs::exists(first) && fs::exists(second);
-    if (!ready) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const std::vector<std::string> sweep = {SCREWDEM_CLI, "sweep",  (dir / "tiny.toml").string(),
+                                          "--out",      out.string(), "--quiet",
+                                          "--jobs",     "1",          "--threads", "1"};
+  // one task at a time, beds first. SIGTERM during the first bed: it writes
+  // a checkpoint, nothing else starts, the sweep says so and ends
+  pid_t pid = start_command(sweep, dir / "stopped.log");
+  const bool bed_running = wait_for_files({out / "beds/cohesion=0/checkpoint.h5"});
+  kill(pid, SIGTERM);
+  CHECK(wait_command(pid, 60) == 1);
+  REQUIRE(bed_running);
+  {
+    const std::string log = slurp(dir / "stopped.log");
+    INFO(log);
+    CHECK_THAT(log, Contains("stopping (signal 15)"));
+    if (log.find("done   bed cohesion=0") == std::string::npos)
+      CHECK_THAT(log, Contains("stopped bed cohesion=0: interrupted"));
+    CHECK(count_of(log, "start ") == 1);
+    CHECK_THAT(log, Contains("run the same command again to continue"));
   }
-  kill(-pid, SIGKILL);  // the sweep and its running case, at once
+
+  // then SIGKILL the sweep and its running case at once, when the first
+  // case has finished and the second has written a checkpoint
+  pid = start_command(sweep, dir / "killed.log");
+  const bool ready = wait_for_files({out / "cases/cohesion=0_rpm=300/summary.json",
+                                     out / "cases/cohesion=0_rpm=600/checkpoint.h5"});
+  kill(-pid, SIGKILL);
   CHECK(wait_command(pid, 30) == -1);
   REQUIRE(ready);
+  {
+    const std::string log = slurp(dir / "killed.log");
+    INFO(log);
+    CHECK_THAT(log, Contains("start  bed cohesion=0: resuming from its checkpoint") ||
+                        Contains("0 to run") /* it had finished as the signal came */);
+  }
   const bool second_done = fs::exists(out / "cases/cohesion=0_rpm=600/summary.json");
 
   REQUIRE(run_sweep(dir, "resumed.log", {"--jobs", "1", "--threads", "1"}) == 0);
   const std::string log = slurp(dir / "resumed.log");
   INFO(log);
+  CHECK_THAT(log, Contains("3 to run, 3 finished before") || Contains("2 to run, 4 finished before"));
   // the beds and the first case are not run again
-  CHECK(count_of(log, "start  bed cohesion=0") == 0);
+  CHECK(count_of(log, "start  bed") == 0);
   CHECK(count_of(log, "start  case cohesion=0_rpm=300") == 0);
-  if (!second_done)
+  if (!second_done) {
     CHECK_THAT(log, Contains("start  case cohesion=0_rpm=600: resuming from its checkpoint"));
-  else
+    CHECK_THAT(slurp(out / "cases/cohesion=0_rpm=600/run.log"), Contains("resumed at t ="));
+  } else {
     WARN("the case finished before the kill landed; its resume is not checked");
-  CHECK_THAT(slurp(out / "cases/cohesion=0_rpm=600/run.log"), Contains("resumed at t ="));
-  CHECK(count_of(log, "start  bed") == 0);  // one task at a time: both beds came first
+  }
   check_results(out);
 }
 

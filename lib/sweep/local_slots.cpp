@@ -61,7 +61,8 @@ LocalSlots::LocalSlots(const SweepPlan& plan, std::string out, std::string screw
 
 LocalSlots::~LocalSlots() { terminate_all(); }
 
-std::optional<TaskResult> LocalSlots::start(int task, std::string* how) {
+std::optional<TaskResult> LocalSlots::start(int task, std::string* how, int threads) {
+  if (threads <= 0) threads = threads_;
   TaskResult failed;
   failed.task = task;
   try {
@@ -81,8 +82,8 @@ std::optional<TaskResult> LocalSlots::start(int task, std::string* how) {
     // what an earlier, unfinished try left would be read as this one's end
     fs::remove(start.progress, ec);
     fs::remove(fs::path(start.dir) / "summary.json", ec);
-    auto child = std::make_unique<ChildProcess>(run_command(screwdem_, start, threads_), start.log);
-    running_.push_back({task, std::move(start), std::move(lock), std::move(child)});
+    auto child = std::make_unique<ChildProcess>(run_command(screwdem_, start, threads), start.log);
+    running_.push_back({task, threads, std::move(start), std::move(lock), std::move(child)});
     return std::nullopt;
   } catch (const Error& e) {
     failed.message = e.what();
@@ -110,6 +111,12 @@ std::vector<TaskResult> LocalSlots::poll() {
 
 void LocalSlots::terminate_all() {
   for (Running& r : running_) r.child->terminate();
+}
+
+int LocalSlots::threads_in_use() const {
+  int n = 0;
+  for (const Running& r : running_) n += r.threads;
+  return n;
 }
 
 std::vector<std::pair<int, std::string>> LocalSlots::progress_files() const {

@@ -34,19 +34,23 @@ class LocalSlots {
 
   /// Start a task. Returns its result at once when it does not run here (it
   /// finished before, or it cannot start); else nullopt, and poll() reports it.
-  std::optional<TaskResult> start(int task, std::string* how = nullptr);
+  /// `threads` > 0: this task's threads instead of the default.
+  std::optional<TaskResult> start(int task, std::string* how = nullptr, int threads = 0);
   /// Tasks that ended since the last call.
   std::vector<TaskResult> poll();
   /// Ask every running task to stop (it writes a checkpoint).
   void terminate_all();
   int running() const { return static_cast<int>(running_.size()); }
   int threads() const { return threads_; }
+  /// Threads of the tasks running now.
+  int threads_in_use() const;
   /// The progress files of the running tasks, by task.
   std::vector<std::pair<int, std::string>> progress_files() const;
 
  private:
   struct Running {
     int task;
+    int threads;
     TaskStart start;
     std::unique_ptr<FileLock> lock;
     std::unique_ptr<ChildProcess> child;

@@ -120,11 +120,14 @@ class Coordinator {
 
   SweepOutcome run() {
     SweepSignals signals;
+    const std::string threads = o_.threads > 0 ? std::to_string(o_.threads) +
+                                                      (o_.threads == 1 ? " thread each" : " threads each")
+                                                : "sharing " + std::to_string(shape_.cores) + " cores";
     std::printf("sweep %s: %zu cases, %zu shared beds; %d to run, %d finished before; %d at a "
-                "time here, %d thread%s each%s\n",
+                "time here, %s%s\n",
                 plan_.spec.name.c_str(), plan_.cases(), plan_.beds,
                 queue_.count(TaskQueue::State::waiting), queue_.count(TaskQueue::State::skipped),
-                shape_.jobs, shape_.threads, shape_.threads == 1 ? "" : "s",
+                shape_.jobs, threads.c_str(),
                 channel_ ? (", " + std::to_string(channel_->size()) + " MPI ranks").c_str() : "");
     std::fflush(stdout);
     bool stopping = false;
@@ -164,7 +167,8 @@ class Coordinator {
   void ended(const TaskResult& r, int rank) {
     queue_.finish(r.task, r.ok, r.message);
     const std::string where = channel_ ? " [rank " + std::to_string(rank) + "]" : "";
-    progress_.event(std::string(r.ok ? "done   " : "FAILED ") + task_label(plan_, r.task) + where +
+    const char* what = r.ok ? "done   " : queue_.stopped() ? "stopped " : "FAILED ";
+    progress_.event(std::string(what) + task_label(plan_, r.task) + where +
                         ": " + r.message,
                     running_files());
     if (!r.ok) {
@@ -178,17 +182,27 @@ class Coordinator {
     }
   }
 
+  // the cores not in use shared among the tasks that can start now (one
+  // bed alone gets them all), unless --threads fixes them
+  int threads_for_next() const {
+    if (o_.threads > 0) return o_.threads;
+    const int starting = std::max(1, std::min(shape_.jobs - slots_->running(), queue_.ready()));
+    return std::max(1, (shape_.cores - slots_->threads_in_use()) / starting);
+  }
+
   void fill_local_slots() {
     while (slots_->running() < shape_.jobs) {
+      const int threads = threads_for_next();
       const std::optional<int> t = queue_.next();
       if (!t) return;
       std::string how;
-      const std::optional<TaskResult> now = slots_->start(*t, &how);
+      const std::optional<TaskResult> now = slots_->start(*t, &how, threads);
       if (now) {
         ended(*now, 0);
         continue;
       }
-      progress_.event("start  " + task_label(plan_, *t) + (channel_ ? " [rank 0]" : "") + ": " + how,
+      progress_.event("start  " + task_label(plan_, *t) + (channel_ ? " [rank 0]" : "") + ": " + how +
+                          " (" + std::to_string(threads) + (threads == 1 ? " thread)" : " threads)"),
                       running_files());
     }
   }

@@ -21,15 +21,23 @@ TaskQueue::TaskQueue(const SweepPlan& plan, const std::vector<bool>& selected,
   }
 }
 
+bool TaskQueue::can_start(std::size_t t) const {
+  if (stopped_ || !in_[t] || states_[t] != State::waiting) return false;
+  const int bed = plan_.tasks[t].bed;
+  if (bed < 0) return true;
+  const State b = states_[static_cast<std::size_t>(bed)];
+  return b == State::done || b == State::skipped;
+}
+
+int TaskQueue::ready() const {
+  int n = 0;
+  for (std::size_t t = 0; t < plan_.tasks.size(); ++t) n += can_start(t);
+  return n;
+}
+
 std::optional<int> TaskQueue::next() {
-  if (stopped_) return std::nullopt;
   for (std::size_t t = 0; t < plan_.tasks.size(); ++t) {
-    if (!in_[t] || states_[t] != State::waiting) continue;
-    const int bed = plan_.tasks[t].bed;
-    if (bed >= 0) {
-      const State b = states_[static_cast<std::size_t>(bed)];
-      if (b != State::done && b != State::skipped) continue;
-    }
+    if (!can_start(t)) continue;
     states_[t] = State::running;
     --waiting_;
     ++running_;
@@ -41,9 +49,14 @@ std::optional<int> TaskQueue::next() {
 void TaskQueue::finish(int task, bool ok, const std::string& message) {
   const auto t = static_cast<std::size_t>(task);
   if (states_[t] != State::running) return;
-  states_[t] = ok ? State::done : State::failed;
-  messages_[t] = message;
   --running_;
+  messages_[t] = message;
+  if (!ok && stopped_) {
+    // stopped with the sweep: not failed, it continues from its checkpoint
+    states_[t] = State::waiting;
+    return;
+  }
+  states_[t] = ok ? State::done : State::failed;
   if (ok || !plan_.tasks[t].is_bed()) return;
   for (int r : plan_.tasks[t].runs) {
     const auto c = static_cast<std::size_t>(r);
@@ -57,10 +70,8 @@ void TaskQueue::finish(int task, bool ok, const std::string& message) {
 void TaskQueue::stop() {
   stopped_ = true;
   for (std::size_t t = 0; t < states_.size(); ++t)
-    if (in_[t] && states_[t] == State::waiting) {
-      messages_[t] = "not started (the sweep was stopped)";
-    }
-  waiting_ = 0;
+    if (in_[t] && states_[t] == State::waiting) messages_[t] = "not started (the sweep was stopped)";
+  waiting_ = 0;  // what waits now is not started; settled once the running end
 }
 
 int TaskQueue::count(State s) const {

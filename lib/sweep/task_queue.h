@@ -22,7 +22,10 @@ class TaskQueue {
   /// The next task that can start now, marked running; nullopt when none
   /// can (all handed out, or the rest wait for a bed that is running).
   std::optional<int> next();
-  /// A running task ended. A failed bed fails the cases that need it.
+  /// Tasks that could start now.
+  int ready() const;
+  /// A running task ended. A failed bed fails the cases that need it; a
+  /// task that fails after stop() (it was stopped) goes back to waiting.
   void finish(int task, bool ok, const std::string& message);
   /// No task waits or runs.
   bool settled() const { return waiting_ == 0 && running_ == 0; }
@@ -39,6 +42,7 @@ class TaskQueue {
   int total() const { return total_; }
 
  private:
+  bool can_start(std::size_t task) const;
   const SweepPlan& plan_;
   std::vector<State> states_;
   std::vector<bool> in_;
