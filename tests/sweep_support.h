@@ -106,10 +106,11 @@ inline int wait_command(pid_t pid, double timeout_s) {
 
 /// `screwdem sweep tiny.toml --out OUT ARGS...` in `dir`, its output in
 /// dir/LOG; the exit status.
-inline int run_sweep(const fs::path& dir, const std::string& log, const std::vector<std::string>& args,
-                     double timeout_s = 120) {
-  std::vector<std::string> all = {SCREWDEM_CLI, "sweep", (dir / "tiny.toml").string(), "--out",
-                                  (dir / "out").string(), "--quiet"};
+inline int run_sweep(const fs::path& dir, const std::string& log,
+                     const std::vector<std::string>& args, double timeout_s = 120) {
+  std::vector<std::string> all = {
+      SCREWDEM_CLI,           "sweep",  (dir / "tiny.toml").string(), "--out",
+      (dir / "out").string(), "--quiet"};
   all.insert(all.end(), args.begin(), args.end());
   return wait_command(start_command(all, dir / log), timeout_s);
 }

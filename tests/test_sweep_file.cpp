@@ -66,8 +66,9 @@ TEST_CASE("a sweep file's mistakes are refused with its line", "[sweep]") {
                     Contains("the same in a case name"));
   CHECK_THROWS_WITH(read_sweep_text(head + "[parameters]\n\"feeder.rpm\" = [300]\n[sweep2]\n", f),
                     Contains("unknown key 'sweep2'"));
-  CHECK_THROWS_WITH(read_sweep_text("[sweep]\nbase = \"missing.toml\"\n[parameters]\n\"a\" = [1]\n", f),
-                    Contains("cannot open the base scene"));
+  CHECK_THROWS_WITH(
+      read_sweep_text("[sweep]\nbase = \"missing.toml\"\n[parameters]\n\"a\" = [1]\n", f),
+      Contains("cannot open the base scene"));
   CHECK_THROWS_WITH(read_sweep_text(head + "[parameters]\n\"feeder.rpm\" = [300]\n[report]\n"
                                            "compare_speed = 450\n",
                                     f),
@@ -75,7 +76,8 @@ TEST_CASE("a sweep file's mistakes are refused with its line", "[sweep]") {
   // checked against the scene when planned: the value's own line
   const SweepSpec bad_value = read_sweep_text(
       head + "[parameters]\n\"feeder.rpm\" = [300,\n  -5e9]\n\"contact.cohesion\" = [0]\n", f);
-  CHECK_THROWS_WITH(make_plan(bad_value, 2), Contains("bad.toml:5") && Contains("feeder.rpm\" = -5e+09") &&
+  CHECK_THROWS_WITH(make_plan(bad_value, 2), Contains("bad.toml:5") &&
+                                                 Contains("feeder.rpm\" = -5e+09") &&
                                                  Contains("the scene refuses it"));
   const SweepSpec bad_key =
       read_sweep_text(head + "[parameters]\n\"feeder.rmp\" = [300, 600]\n", f);

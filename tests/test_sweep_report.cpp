@@ -54,8 +54,10 @@ TEST_CASE("the report gives each design's working-range end and plots every view
   REQUIRE(ends.size() == 4);
   for (const WorkingRangeEnd& w : ends) {
     INFO(w.series << " " << w.speed);
-    if (w.speed == "300") CHECK(std::isnan(w.cohesion));
-    else CHECK(w.cohesion == (w.series == "A" ? 18 : 19));
+    if (w.speed == "300")
+      CHECK(std::isnan(w.cohesion));
+    else
+      CHECK(w.cohesion == (w.series == "A" ? 18 : 19));
     CHECK(w.highest_tested == 19);
   }
 
@@ -66,7 +68,8 @@ TEST_CASE("the report gives each design's working-range end and plots every view
   CHECK_THAT(md, Contains("| A | 600 | 18 |"));
   CHECK_THAT(md, Contains("| C | 600 | 19 |"));
   CHECK_THAT(md, Contains("| A | 300 | none up to 19"));
-  CHECK_THAT(md, Contains("| [screw=C_cohesion=17_rpm=300](cases/screw=C_cohesion=17_rpm=300/) | C | 17 | 300 | not run |"));
+  CHECK_THAT(md, Contains("| [screw=C_cohesion=17_rpm=300](cases/screw=C_cohesion=17_rpm=300/) | C "
+                          "| 17 | 300 | not run |"));
   const std::string csv = test::slurp(files.csv);
   CHECK_THAT(csv, Contains("screw=A_cohesion=18_rpm=600,A,18,600,completed,stable arch,0,"));
   h5::Handle f = h5::open_file(files.h5);

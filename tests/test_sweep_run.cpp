@@ -25,7 +25,8 @@ void check_results(const fs::path& out) {
   CHECK_THAT(csv, Contains("cohesion=5_rpm=600,5,600,completed"));
   h5::Handle f = h5::open_file((out / "results.h5").string());
   CHECK(h5::read_strings(f.id(), "/cases/case").size() == 4);
-  CHECK(h5::read_doubles(f.id(), "/cases/parameter_rpm") == std::vector<double>{300, 600, 300, 600});
+  CHECK(h5::read_doubles(f.id(), "/cases/parameter_rpm") ==
+        std::vector<double>{300, 600, 300, 600});
   const std::vector<double> torque = h5::read_doubles(f.id(), "/cases/mean_drive_torque");
   REQUIRE(torque.size() == 4);
   for (double t : torque) CHECK(std::isfinite(t));
@@ -34,11 +35,15 @@ void check_results(const fs::path& out) {
   CHECK_THAT(md, Contains("# Sweep tiny"));
   CHECK_THAT(md, Contains("| [cohesion=0_rpm=300](cases/cohesion=0_rpm=300/) |"));
   // every bed settled once
-  for (const char* bed : {"beds/cohesion=0", "beds/cohesion=5"}) CHECK(fs::exists(out / bed / "settled.h5"));
+  for (const char* bed : {"beds/cohesion=0", "beds/cohesion=5"})
+    CHECK(fs::exists(out / bed / "settled.h5"));
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     CHECK(fs::exists(out / "flowrate_vs_cohesion.png"));
     CHECK(fs::exists(out / "flowrate_vs_cohesion_all.png"));
-    CHECK_THAT(md, Contains("![Mean flowrate against cohesion per design at 600 rpm](flowrate_vs_cohesion.png)"));
+    CHECK_THAT(
+        md,
+        Contains(
+            "![Mean flowrate against cohesion per design at 600 rpm](flowrate_vs_cohesion.png)"));
   } else {
     WARN("gnuplot is not installed: the sweep's plots are not checked");
   }
@@ -51,7 +56,8 @@ TEST_CASE("a 2 x 2 sweep runs here two at a time, each speed from its shared bed
   REQUIRE(run_sweep(dir, "first.log", {"--jobs", "2", "--threads", "1"}) == 0);
   const std::string log = slurp(dir / "first.log");
   INFO(log);
-  CHECK_THAT(log, Contains("4 cases, 2 shared beds; 6 to run, 0 finished before; 2 at a time here"));
+  CHECK_THAT(log,
+             Contains("4 cases, 2 shared beds; 6 to run, 0 finished before; 2 at a time here"));
   CHECK(count_of(log, "start  bed") == 2);
   CHECK(count_of(log, "start  case") == 4);
   CHECK_THAT(log, Contains("start  case cohesion=5_rpm=600: starting from"));
@@ -84,14 +90,16 @@ bool wait_for_files(const std::vector<fs::path>& files) {
   return false;
 }
 
-TEST_CASE("a sweep stopped by SIGTERM and then killed continues from its checkpoints, skipping "
-          "finished work",
-          "[sweep]") {
+TEST_CASE(
+    "a sweep stopped by SIGTERM and then killed continues from its checkpoints, skipping "
+    "finished work",
+    "[sweep]") {
   const fs::path dir = tiny_sweep_dir("killed");
   const fs::path out = dir / "out";
-  const std::vector<std::string> sweep = {SCREWDEM_CLI, "sweep",  (dir / "tiny.toml").string(),
+  const std::vector<std::string> sweep = {SCREWDEM_CLI, "sweep",      (dir / "tiny.toml").string(),
                                           "--out",      out.string(), "--quiet",
-                                          "--jobs",     "1",          "--threads", "1"};
+                                          "--jobs",     "1",          "--threads",
+                                          "1"};
   // one task at a time, beds first. SIGTERM during the first bed: it writes
   // a checkpoint, nothing else starts, the sweep says so and ends
   pid_t pid = start_command(sweep, dir / "stopped.log");
@@ -128,7 +136,8 @@ TEST_CASE("a sweep stopped by SIGTERM and then killed continues from its checkpo
   REQUIRE(run_sweep(dir, "resumed.log", {"--jobs", "1", "--threads", "1"}) == 0);
   const std::string log = slurp(dir / "resumed.log");
   INFO(log);
-  CHECK_THAT(log, Contains("3 to run, 3 finished before") || Contains("2 to run, 4 finished before"));
+  CHECK_THAT(log,
+             Contains("3 to run, 3 finished before") || Contains("2 to run, 4 finished before"));
   // the beds and the first case are not run again
   CHECK(count_of(log, "start  bed") == 0);
   CHECK(count_of(log, "start  case cohesion=0_rpm=300") == 0);
@@ -147,12 +156,10 @@ TEST_CASE("under mpirun -n 2 the ranks share the sweep's cases", "[sweep][mpi]")
     return;
   }
   const fs::path dir = tiny_sweep_dir("mpi");
-  const std::vector<std::string> args = {"mpirun",        "--allow-run-as-root",
-                                         "--oversubscribe", "-n",
-                                         "2",             SCREWDEM_CLI,
-                                         "sweep",         (dir / "tiny.toml").string(),
-                                         "--out",         (dir / "out").string(),
-                                         "--quiet"};
+  const std::vector<std::string> args = {
+      "mpirun", "--allow-run-as-root",  "--oversubscribe", "-n",
+      "2",      SCREWDEM_CLI,           "sweep",           (dir / "tiny.toml").string(),
+      "--out",  (dir / "out").string(), "--quiet"};
   const int rc = wait_command(start_command(args, dir / "mpi.log"), 180);
   const std::string log = slurp(dir / "mpi.log");
   INFO(log);

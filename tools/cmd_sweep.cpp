@@ -41,9 +41,10 @@ void print_list(const SweepPlan& plan, const std::string& out) {
   }
   double work = 0;
   for (const SweepTask& t : plan.tasks) work += t.work;
-  std::printf("estimated work: %.3g particle-steps (divide by a measured particle-steps/s, e.g. "
-              "from a case's summary.json, for the time)\n",
-              work);
+  std::printf(
+      "estimated work: %.3g particle-steps (divide by a measured particle-steps/s, e.g. "
+      "from a case's summary.json, for the time)\n",
+      work);
   std::printf("job arrays: --bed 0..%zd first (optional), then --case 0..%zu\n",
               static_cast<std::ptrdiff_t>(plan.beds) - 1, plan.cases() - 1);
 }
@@ -60,10 +61,11 @@ int finish(const SweepPlan& plan, const SweepArgs& a, const SweepOutcome& o, boo
   if (report) print_report(write_sweep_report(plan, a.out));
   for (const std::string& f : o.failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
   if (!o.ok()) {
-    std::fprintf(stderr,
-                 "screwdem sweep: %d done, %d finished before, %d failed, %d not started%s; run the "
-                 "same command again to continue (finished tasks are skipped, stopped ones resume)\n",
-                 o.done, o.skipped, o.failed, o.not_started, o.stopped ? " (stopped)" : "");
+    std::fprintf(
+        stderr,
+        "screwdem sweep: %d done, %d finished before, %d failed, %d not started%s; run the "
+        "same command again to continue (finished tasks are skipped, stopped ones resume)\n",
+        o.done, o.skipped, o.failed, o.not_started, o.stopped ? " (stopped)" : "");
     return 1;
   }
   std::printf("screwdem sweep: %d done, %d finished before\n", o.done, o.skipped);
@@ -143,17 +145,21 @@ void add_sweep_command(CLI::App& app) {
       "sweep", "Run every case of a sweep file (a product of scene values) and compare them");
   auto args = std::make_shared<SweepArgs>();
   cmd->add_option("sweep", args->file, "Sweep file (TOML, see docs/sweeps.md)")->required();
-  cmd->add_option("-o,--out", args->out,
-                  "Output folder (default: [sweep] output, or NAME-sweep); a second run continues it");
+  cmd->add_option(
+      "-o,--out", args->out,
+      "Output folder (default: [sweep] output, or NAME-sweep); a second run continues it");
   cmd->add_option("-j,--jobs", args->jobs,
                   "Tasks at a time on this machine (on each rank under mpirun); 0: as many as the "
                   "cores allow");
-  cmd->add_option("-t,--threads", args->threads, "Threads per task (0: the cores shared among the jobs)");
+  cmd->add_option("-t,--threads", args->threads,
+                  "Threads per task (0: the cores shared among the jobs)");
   cmd->add_flag("-q,--quiet", args->quiet, "No live progress line (task lines are still printed)");
-  auto* list = cmd->add_flag("--list", args->list, "List the cases and shared beds with their numbers");
+  auto* list =
+      cmd->add_flag("--list", args->list, "List the cases and shared beds with their numbers");
   auto* one = cmd->add_option("--case", args->case_index,
                               "Run only case I (a job-array element), its bed first if needed");
-  auto* bed = cmd->add_option("--bed", args->bed_index, "Run only shared bed I (a job-array element)");
+  auto* bed =
+      cmd->add_option("--bed", args->bed_index, "Run only shared bed I (a job-array element)");
   auto* report = cmd->add_flag("--report", args->report_only,
                                "Only write the table, plots and report of what has finished");
   one->excludes(bed)->excludes(list)->excludes(report);

@@ -178,11 +178,13 @@ Handle open_dataset(std::int64_t parent, const std::string& name) {
   return set;
 }
 
-void write_strings(std::int64_t parent, const std::string& name, const std::vector<std::string>& texts) {
+void write_strings(std::int64_t parent, const std::string& name,
+                   const std::vector<std::string>& texts) {
   std::size_t width = 1;
   for (const std::string& t : texts) width = std::max(width, t.size());
   std::string packed(width * texts.size(), '\0');
-  for (std::size_t k = 0; k < texts.size(); ++k) packed.replace(k * width, texts[k].size(), texts[k]);
+  for (std::size_t k = 0; k < texts.size(); ++k)
+    packed.replace(k * width, texts[k].size(), texts[k]);
   Handle type(H5Tcopy(H5T_C_S1));
   check(H5Tset_size(type.id(), width), "string type");
   const hsize_t rows = texts.size();
@@ -191,7 +193,8 @@ void write_strings(std::int64_t parent, const std::string& name, const std::vect
                         H5P_DEFAULT));
   if (!set.valid()) throw Error("HDF5: cannot create " + name);
   if (!texts.empty())
-    check(H5Dwrite(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()), "writing " + name);
+    check(H5Dwrite(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()),
+          "writing " + name);
 }
 
 void write_attribute(std::int64_t object, const std::string& name, const std::string& text) {
@@ -303,7 +306,8 @@ std::vector<std::string> read_strings(std::int64_t file, const std::string& path
   const auto rows = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id()));
   std::string packed(width * rows, '\0');
   if (rows > 0)
-    check(H5Dread(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()), "reading " + path);
+    check(H5Dread(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()),
+          "reading " + path);
   std::vector<std::string> out;
   for (std::size_t k = 0; k < rows; ++k) {
     std::string t = packed.substr(k * width, width);

@@ -68,7 +68,8 @@ Handle create_group(std::int64_t parent, const std::string& name);
 void write_string(std::int64_t parent, const std::string& name, const std::string& text);
 /// Write strings as a dataset of fixed-length strings of shape [n] (a table's
 /// text column); read them back.
-void write_strings(std::int64_t parent, const std::string& name, const std::vector<std::string>& texts);
+void write_strings(std::int64_t parent, const std::string& name,
+                   const std::vector<std::string>& texts);
 std::vector<std::string> read_strings(std::int64_t file, const std::string& path);
 /// Write a string attribute on an object.
 void write_attribute(std::int64_t object, const std::string& name, const std::string& text);

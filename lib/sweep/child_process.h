@@ -15,8 +15,8 @@ namespace screwdem {
 
 /// How a child ended.
 struct ChildExit {
-  int code = -1;    ///< exit status (-1: killed by a signal)
-  int signal = 0;   ///< the signal that killed it (0: none)
+  int code = -1;                 ///< exit status (-1: killed by a signal)
+  int signal = 0;                ///< the signal that killed it (0: none)
   std::string describe() const;  ///< "exit status 1", "killed by signal 9"
 };
 

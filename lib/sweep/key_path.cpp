@@ -58,13 +58,16 @@ KeyPath parse_key_path(std::string_view text) {
       s.element = true;
       bool digits = true;
       for (char c : inside) digits = digits && std::isdigit(static_cast<unsigned char>(c));
-      if (digits) s.index = std::stoul(inside);
-      else s.name = inside;
+      if (digits)
+        s.index = std::stoul(inside);
+      else
+        s.name = inside;
       at = close + 1;
     }
     p.segments.push_back(std::move(s));
     if (at == text.size()) break;
-    if (text[at] != '.') bad(std::string("'") + text[at] + "' at character " + std::to_string(at + 1));
+    if (text[at] != '.')
+      bad(std::string("'") + text[at] + "' at character " + std::to_string(at + 1));
     ++at;
   }
   return p;
@@ -82,7 +85,8 @@ void set_at(toml::table& root, const KeyPath& path, const toml::node& value) {
     toml::node* n = t->get(s.key);
     if (s.element) {
       toml::array* a = n ? n->as_array() : nullptr;
-      if (!a) throw Error("'" + s.key + "' is not an array of tables ([[" + s.key + "]]) in the scene");
+      if (!a)
+        throw Error("'" + s.key + "' is not an array of tables ([[" + s.key + "]]) in the scene");
       toml::table* e = element(*a, s);
       if (last) {
         const toml::table* v = value.as_table();

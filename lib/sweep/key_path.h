@@ -3,12 +3,12 @@
 // tables by its index or by its `name`), so a sweep can set any scene value.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace screwdem {
 
@@ -16,9 +16,9 @@ namespace screwdem {
 /// the element, by index or by the value of its `name` key.
 struct KeySegment {
   std::string key;
-  bool element = false;               ///< "key[...]"
-  std::optional<std::size_t> index;   ///< "key[2]"
-  std::string name;                   ///< "key[screw]"
+  bool element = false;              ///< "key[...]"
+  std::optional<std::size_t> index;  ///< "key[2]"
+  std::string name;                  ///< "key[screw]"
 };
 
 struct KeyPath {

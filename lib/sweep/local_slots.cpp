@@ -69,8 +69,7 @@ std::optional<TaskResult> LocalSlots::start(int task, std::string* how, int thre
     const std::string dir = task_dir(plan_, task, out_);
     std::error_code ec;
     fs::create_directories(dir, ec);
-    auto lock = std::make_unique<FileLock>((fs::path(dir) / "lock").string(), true,
-                                           wait_for_locks_,
+    auto lock = std::make_unique<FileLock>((fs::path(dir) / "lock").string(), true, wait_for_locks_,
                                            dir + " is being run by another process");
     TaskStart start = prepare_task(plan_, task, out_);
     if (how) *how = start.describe();
@@ -100,8 +99,7 @@ std::vector<TaskResult> LocalSlots::poll() {
       continue;
     }
     TaskResult r = read_task_result(plan_, running_[k].task, out_);
-    if (!r.ok && (e->signal || e->code != 0) &&
-        r.message.rfind("no summary.json", 0) == 0)
+    if (!r.ok && (e->signal || e->code != 0) && r.message.rfind("no summary.json", 0) == 0)
       r.message = "screwdem run " + e->describe() + " (see " + running_[k].start.log + ")";
     ended.push_back(std::move(r));
     running_.erase(running_.begin() + static_cast<std::ptrdiff_t>(k));

@@ -22,7 +22,8 @@ RankMessage decode_message(const std::string& wire, int from) {
   m.from = from;
   const std::size_t a = wire.find(' ');
   const std::size_t b = a == std::string::npos ? a : wire.find(' ', a + 1);
-  if (b == std::string::npos) throw Error("sweep: a malformed message from rank " + std::to_string(from));
+  if (b == std::string::npos)
+    throw Error("sweep: a malformed message from rank " + std::to_string(from));
   m.kind = wire.substr(0, a);
   m.task = std::stoi(wire.substr(a + 1, b - a - 1));
   m.text = wire.substr(b + 1);

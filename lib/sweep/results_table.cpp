@@ -69,10 +69,12 @@ ResultsTable collect_results(const SweepPlan& plan, const std::string& out) {
     row.folder = task.folder;
     for (std::size_t p = 0; p < plan.spec.parameters.size(); ++p) {
       row.values.push_back(plan.value(task, p));
-      const toml::node& v = *plan.spec.parameters[p].values.get(static_cast<std::size_t>(task.values[p]));
+      const toml::node& v =
+          *plan.spec.parameters[p].values.get(static_cast<std::size_t>(task.values[p]));
       row.numbers.push_back(v.is_number() ? v.value<double>().value() : kNaN);
     }
-    const std::optional<RunSummaryFile> s = RunSummaryFile::read((fs::path(out) / task.folder / "summary.json").string());
+    const std::optional<RunSummaryFile> s =
+        RunSummaryFile::read((fs::path(out) / task.folder / "summary.json").string());
     row.status = s ? s->text("status") : "not run";
     if (s && s->completed()) {
       row.regime = s->text("regime");
@@ -87,7 +89,9 @@ ResultsTable collect_results(const SweepPlan& plan, const std::string& out) {
     row.bed_wall_time = kNaN;
     if (task.bed >= 0)
       if (const auto b = RunSummaryFile::read(
-              (fs::path(out) / plan.tasks[static_cast<std::size_t>(task.bed)].folder / "summary.json").string()))
+              (fs::path(out) / plan.tasks[static_cast<std::size_t>(task.bed)].folder /
+               "summary.json")
+                  .string()))
         row.bed_wall_time = b->number("wall_time_s");
     table.rows.push_back(std::move(row));
   }
@@ -142,8 +146,10 @@ void write_results_h5(const ResultsTable& table, const SweepPlan& plan, const st
         texts.push_back(r.values[p]);
       }
       const std::string name = "parameter_" + table.labels[p];
-      if (numeric) h5::write_array(cases.id(), name, h5::Type::f64, 1, numbers.data(), numbers.size());
-      else h5::write_strings(cases.id(), name, texts);
+      if (numeric)
+        h5::write_array(cases.id(), name, h5::Type::f64, 1, numbers.data(), numbers.size());
+      else
+        h5::write_strings(cases.id(), name, texts);
       h5::Handle set = h5::open_dataset(cases.id(), name);
       h5::write_attribute(set.id(), "key_path", table.paths[p]);
     }

@@ -16,12 +16,12 @@ struct CaseRow {
   std::vector<double> numbers;      ///< per parameter, the value as a number (NaN: not one)
   std::string status;               ///< completed, interrupted, failed, not run
   std::string regime;
-  double flowrate = 0;                ///< particles/s over the steady period
-  double flowrate_kg = 0;             ///< kg/s
-  double flowrate_per_blade_area = 0; ///< particles/(s m^2)
-  double drive_torque = 0;            ///< N m, mean (NaN: not measured)
-  double wall_time = 0;               ///< s, the case's own run
-  double bed_wall_time = 0;           ///< s, its shared bed's (once for all its speeds)
+  double flowrate = 0;                 ///< particles/s over the steady period
+  double flowrate_kg = 0;              ///< kg/s
+  double flowrate_per_blade_area = 0;  ///< particles/(s m^2)
+  double drive_torque = 0;             ///< N m, mean (NaN: not measured)
+  double wall_time = 0;                ///< s, the case's own run
+  double bed_wall_time = 0;            ///< s, its shared bed's (once for all its speeds)
   bool finished() const { return status == "completed"; }
 };
 

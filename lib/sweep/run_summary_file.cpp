@@ -49,8 +49,10 @@ struct Reader {
     while (at < s.size()) {
       const char c = s[at];
       if (quoted) {
-        if (c == '\\') ++at;
-        else if (c == '"') quoted = false;
+        if (c == '\\')
+          ++at;
+        else if (c == '"')
+          quoted = false;
       } else if (c == '"') {
         quoted = true;
       } else if (c == '[') {

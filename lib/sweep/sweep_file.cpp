@@ -34,9 +34,12 @@ struct Entry {
 };
 void flatten(const toml::table& t, const std::string& prefix, std::vector<Entry>& out) {
   for (auto&& [k, v] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-    if (const toml::table* sub = v.as_table(); sub && !sub->is_inline()) flatten(*sub, key, out);
-    else out.push_back({key, &v});
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = v.as_table(); sub && !sub->is_inline())
+      flatten(*sub, key, out);
+    else
+      out.push_back({key, &v});
   }
 }
 std::vector<Entry> entries(const toml::table& t) {
@@ -77,8 +80,8 @@ const SweepParameter* SweepSpec::parameter(const std::string& key) const {
 std::string sanitise_name(std::string_view text) {
   std::string out;
   for (char c : text) {
-    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-' ||
-                    c == '_';
+    const bool ok =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-' || c == '_';
     out += ok ? c : '-';
   }
   return out;
@@ -100,7 +103,8 @@ std::string value_label(const toml::node& value) {
   if (const auto* a = value.as_array())
     for (const toml::node& e : *a) out += (out.empty() ? "" : "x") + value_label(e);
   if (const auto* t = value.as_table())
-    for (auto&& [k, v] : *t) out += (out.empty() ? "" : "x") + std::string(k.str()) + "-" + value_label(v);
+    for (auto&& [k, v] : *t)
+      out += (out.empty() ? "" : "x") + std::string(k.str()) + "-" + value_label(v);
   return out;
 }
 
@@ -117,7 +121,8 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
   TomlTable sweep = root.table("sweep");
   spec.name = sweep.text("name", fs::path(file).stem().string());
   if (spec.name.empty() || sanitise_name(spec.name) != spec.name)
-    sweep.fail("name", "expected a name of letters, digits and . _ + - only, got \"" + spec.name + "\"");
+    sweep.fail("name",
+               "expected a name of letters, digits and . _ + - only, got \"" + spec.name + "\"");
   const std::string base = sweep.text("base", "builtin");
   spec.output = sweep.text("output", "");
   spec.checkpoint_interval = sweep.number("checkpoint_interval", -1.0, Range::any());
@@ -165,7 +170,8 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
         if (!a || a->empty())
           throw Error(at + "expected a non-empty array of the values to run, e.g. [0, 5, 10]");
         p.values = *a;
-        for (const toml::node& v : *a) p.value_lines.push_back(line_of(v) > 0 ? line_of(v) : p.line);
+        for (const toml::node& v : *a)
+          p.value_lines.push_back(line_of(v) > 0 ? line_of(v) : p.line);
         for (std::size_t i = 0; i < a->size(); ++i)
           for (std::size_t j = 0; j < i; ++j)
             if (value_label((*a)[i]) == value_label((*a)[j]))
@@ -181,7 +187,8 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
   spec.settings = read_values("set", false);
   spec.parameters = read_values("parameters", true);
   if (spec.parameters.empty())
-    root.fail("parameters", "a sweep needs a [parameters] table with at least one key path to vary");
+    root.fail("parameters",
+              "a sweep needs a [parameters] table with at least one key path to vary");
   for (const SweepParameter& p : spec.parameters)
     for (const SweepParameter& s : spec.settings)
       if (p.path.text == s.path.text)
@@ -216,7 +223,8 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
         if (spec.parameters[i].label == spec.parameters[j].label)
           throw Error(spec.where(spec.parameters[i].line) + ": parameters.\"" +
                       spec.parameters[i].path.text + "\": its label \"" + spec.parameters[i].label +
-                      "\" is also that of \"" + spec.parameters[j].path.text + "\"; give one in [labels]");
+                      "\" is also that of \"" + spec.parameters[j].path.text +
+                      "\"; give one in [labels]");
   }
 
   // what the plots use
@@ -240,7 +248,8 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
       if (speeds.size() != sp->values.size())
         rep.fail("speed", "the speed parameter's values must be numbers");
       const bool given = spec.report.compare_speed >= 0;
-      if (given && std::find(speeds.begin(), speeds.end(), spec.report.compare_speed) == speeds.end())
+      if (given &&
+          std::find(speeds.begin(), speeds.end(), spec.report.compare_speed) == speeds.end())
         rep.fail("compare_speed", "expected one of the values of " + spec.report.speed);
       if (!given) {
         // the study compares its designs at 600 rpm; else the middle speed

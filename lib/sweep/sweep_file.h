@@ -4,30 +4,24 @@
 //
 //   [sweep]
 //   name = "study"                        # default: the file's stem
-//   base = "../scenes/study-A.toml"       # relative to this file; "builtin" (default): the built-in scene
-//   output = "study-sweep"                # default output folder (default: NAME-sweep)
-//   checkpoint_interval = 1.0             # s of simulated time (default: a tenth of [run] duration)
-//   share_beds = true                     # speeds of one bed start from one settled bed
-//   [set]                                 # the same in every case
-//   "run.duration" = 20.0
-//   [parameters]                          # varied; the first varies slowest
-//   "feeder.screw" = ["A", "B", "C"]
-//   "contact.cohesion" = [0, 17, 18, 19, 20]
-//   "feeder.rpm" = [300, 600, 900]
-//   [labels]                              # short names in case names and tables (default: the last key)
-//   "feeder.screw" = "screw"
-//   [report]                              # which parameters the plots use
-//   design = "feeder.screw"
-//   cohesion = "contact.cohesion"
-//   speed = "feeder.rpm"
+//   base = "../scenes/study-A.toml"       # relative to this file; "builtin" (default): the
+//   built-in scene output = "study-sweep"                # default output folder (default:
+//   NAME-sweep) checkpoint_interval = 1.0             # s of simulated time (default: a tenth of
+//   [run] duration) share_beds = true                     # speeds of one bed start from one
+//   settled bed [set]                                 # the same in every case "run.duration"
+//   = 20.0 [parameters]                          # varied; the first varies slowest "feeder.screw"
+//   = ["A", "B", "C"] "contact.cohesion" = [0, 17, 18, 19, 20] "feeder.rpm" = [300, 600, 900]
+//   [labels]                              # short names in case names and tables (default: the last
+//   key) "feeder.screw" = "screw" [report]                              # which parameters the
+//   plots use design = "feeder.screw" cohesion = "contact.cohesion" speed = "feeder.rpm"
 //   compare_speed = 600                   # rpm of the study's comparison plot
 #pragma once
+
+#include <toml++/toml.h>
 
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "sweep/key_path.h"
 
@@ -36,8 +30,8 @@ namespace screwdem {
 /// One value set in every case ([set]) or one varied parameter ([parameters]).
 struct SweepParameter {
   KeyPath path;
-  std::string label;   ///< short name: case names, table columns ("cohesion")
-  toml::array values;  ///< [set]: one value; [parameters]: the values in order
+  std::string label;             ///< short name: case names, table columns ("cohesion")
+  toml::array values;            ///< [set]: one value; [parameters]: the values in order
   std::vector<int> value_lines;  ///< line of each value in the sweep file
   int line = 0;                  ///< line of the key in the sweep file
 };
@@ -46,7 +40,7 @@ struct SweepParameter {
 /// speed (each "" when not varied).
 struct SweepReportSpec {
   std::string design, cohesion, speed;  ///< key paths
-  double compare_speed = -1;            ///< value of `speed` for the comparison plot (-1: the middle one)
+  double compare_speed = -1;  ///< value of `speed` for the comparison plot (-1: the middle one)
 };
 
 struct SweepSpec {
@@ -54,10 +48,10 @@ struct SweepSpec {
   std::string folder;  ///< its folder, absolute: relative paths in values start here
   std::string text;    ///< the sweep file's text (copied into the output)
   std::string name;
-  std::string base_file;    ///< absolute path of the base scene ("" for the built-in one)
-  std::string base_label;   ///< the base scene as said in messages and the report
-  std::string base_text;    ///< the base scene's text
-  std::string output;       ///< default output folder ("" : NAME-sweep)
+  std::string base_file;            ///< absolute path of the base scene ("" for the built-in one)
+  std::string base_label;           ///< the base scene as said in messages and the report
+  std::string base_text;            ///< the base scene's text
+  std::string output;               ///< default output folder ("" : NAME-sweep)
   double checkpoint_interval = -1;  ///< s (< 0: a tenth of the run duration)
   bool share_beds = true;
   std::vector<SweepParameter> settings;    ///< [set], in file order

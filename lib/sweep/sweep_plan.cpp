@@ -79,8 +79,7 @@ SceneFacts read_facts(const std::string& text, const std::string& file) {
     f.fill_time = std::max(f.fill_time, end);
   }
   // a guess for the time left: falling and settling take about 0.1 s more
-  if (s.settle_enabled)
-    f.settle_time = std::min(s.settle.max_time, s.settle.min_time + 0.1);
+  if (s.settle_enabled) f.settle_time = std::min(s.settle.max_time, s.settle.min_time + 0.1);
   return f;
 }
 
@@ -129,7 +128,8 @@ void parallel_for(std::size_t n, int threads, F f) {
 
 std::string SweepPlan::value(const SweepTask& t, std::size_t p) const {
   const int v = t.values[p];
-  return v < 0 ? std::string() : value_label(*spec.parameters[p].values.get(static_cast<std::size_t>(v)));
+  return v < 0 ? std::string()
+               : value_label(*spec.parameters[p].values.get(static_cast<std::size_t>(v)));
 }
 
 SweepPlan make_plan(const SweepSpec& spec, int threads) {
@@ -138,12 +138,14 @@ SweepPlan make_plan(const SweepSpec& spec, int threads) {
   const std::size_t np = spec.parameters.size();
 
   // the base scene, its paths absolute, with [set] applied
-  toml::table base = parse_toml(spec.base_text, spec.base_file.empty() ? "<built-in scene>" : spec.base_file);
+  toml::table base =
+      parse_toml(spec.base_text, spec.base_file.empty() ? "<built-in scene>" : spec.base_file);
   if (!spec.base_file.empty()) {
     const std::string folder = fs::path(spec.base_file).parent_path().string();
     for (auto&& [k, v] : base) absolutise(v, k.str(), folder);
   }
-  auto apply = [&](toml::table& t, const SweepParameter& p, std::size_t value, const char* section) {
+  auto apply = [&](toml::table& t, const SweepParameter& p, std::size_t value,
+                   const char* section) {
     std::unique_ptr<toml::node> v = clone(*p.values.get(value));
     absolutise(*v, p.path.leaf(), spec.folder);
     try {
@@ -181,7 +183,8 @@ SweepPlan make_plan(const SweepSpec& spec, int threads) {
   std::vector<SweepTask> runs(n);
   for (std::size_t c = 0; c < n; ++c) {
     toml::table t = base;
-    for (std::size_t p = 0; p < np; ++p) apply(t, spec.parameters[p], static_cast<std::size_t>(index[c][p]), "parameters");
+    for (std::size_t p = 0; p < np; ++p)
+      apply(t, spec.parameters[p], static_cast<std::size_t>(index[c][p]), "parameters");
     SweepTask& r = runs[c];
     r.values = index[c];
     r.name = case_name(r.values);
@@ -214,9 +217,9 @@ SweepPlan make_plan(const SweepSpec& spec, int threads) {
         try {
           read_facts(to_toml_text(t), check_file);
         } catch (const Error& e) {
-          throw Error(spec.where(par.value_lines[v]) + ": parameters.\"" + par.path.text + "\" = " +
-                      value_label(*par.values.get(v)) + ": the scene refuses it: " +
-                      without_location(e.what(), check_file));
+          throw Error(spec.where(par.value_lines[v]) + ": parameters.\"" + par.path.text +
+                      "\" = " + value_label(*par.values.get(v)) +
+                      ": the scene refuses it: " + without_location(e.what(), check_file));
         }
       }
     }
@@ -265,18 +268,21 @@ SweepPlan make_plan(const SweepSpec& spec, int threads) {
   parallel_for(beds.size(), threads, [&](std::size_t b) {
     bed_facts[b] = read_facts(to_toml_text(bed_tables[b]), check_file);
     if (bed_facts[b].bed_hash != facts[static_cast<std::size_t>(beds[b].runs.front())].bed_hash)
-      throw Error("internal error: the bed " + beds[b].name + " differs from its cases beyond speeds, run duration and output");
+      throw Error("internal error: the bed " + beds[b].name +
+                  " differs from its cases beyond speeds, run duration and output");
   });
 
   // the tasks: beds, then cases; texts with a header that says what they are
   // (the sweep file by its name only, so that the text, which a resumed sweep
   // compares, is the same from any folder)
   auto header = [&](const SweepTask& t) {
-    std::string h = "# " + std::string(t.is_bed() ? "bed" : "case") + " " + t.name + " of the sweep '" + spec.name +
-                    "' (" + fs::path(spec.file).filename().string() +
+    std::string h = "# " + std::string(t.is_bed() ? "bed" : "case") + " " + t.name +
+                    " of the sweep '" + spec.name + "' (" +
+                    fs::path(spec.file).filename().string() +
                     "); written by screwdem sweep, do not edit\n";
     for (std::size_t p = 0; p < np; ++p)
-      if (t.values[p] >= 0) h += "#   " + spec.parameters[p].path.text + " = " + plan.value(t, p) + "\n";
+      if (t.values[p] >= 0)
+        h += "#   " + spec.parameters[p].path.text + " = " + plan.value(t, p) + "\n";
     return h;
   };
   plan.beds = beds.size();
@@ -297,7 +303,8 @@ SweepPlan make_plan(const SweepSpec& spec, int threads) {
     t.dt = f.dt;
     t.particles = f.particles;
     t.run_duration = f.run_duration;
-    t.work = f.particles * (f.run_duration + (t.bed < 0 ? 0.5 * f.fill_time + f.settle_time : 0.0)) / f.dt;
+    t.work = f.particles *
+             (f.run_duration + (t.bed < 0 ? 0.5 * f.fill_time + f.settle_time : 0.0)) / f.dt;
     plan.tasks.push_back(std::move(t));
     plan.tasks.back().scene_text = header(plan.tasks.back()) + to_toml_text(tables[c]);
   }

@@ -21,13 +21,14 @@ struct SweepTask {
   std::string name;
   std::string folder;      ///< relative to the sweep's output folder: cases/NAME, beds/NAME
   std::string scene_text;  ///< its scene file (case.toml)
-  std::vector<int> values; ///< per parameter, the index of its value (-1: varies among a bed's cases)
-  int bed = -1;            ///< runs: task index of the bed they start from (-1: none)
-  std::vector<int> runs;   ///< beds: task indices of the runs that start from it
-  double dt = 0;           ///< s
-  double particles = 0;    ///< particles the scene fills
-  double run_duration = 0; ///< s with the bodies turning
-  double work = 0;         ///< particle-steps, estimated (for the time left)
+  std::vector<int>
+      values;    ///< per parameter, the index of its value (-1: varies among a bed's cases)
+  int bed = -1;  ///< runs: task index of the bed they start from (-1: none)
+  std::vector<int> runs;    ///< beds: task indices of the runs that start from it
+  double dt = 0;            ///< s
+  double particles = 0;     ///< particles the scene fills
+  double run_duration = 0;  ///< s with the bodies turning
+  double work = 0;          ///< particle-steps, estimated (for the time left)
   bool is_bed() const { return kind == Kind::bed; }
 };
 

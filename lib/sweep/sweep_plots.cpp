@@ -56,7 +56,8 @@ std::vector<Curve> curves(const ResultsTable& t, const Roles& roles,
     const std::string k = title(r);
     auto [it, added] = at.try_emplace(k, out.size());
     if (added) out.push_back({k, {}});
-    out[it->second].points.emplace_back(r.numbers[static_cast<std::size_t>(roles.cohesion)], r.flowrate);
+    out[it->second].points.emplace_back(r.numbers[static_cast<std::size_t>(roles.cohesion)],
+                                        r.flowrate);
   }
   return out;
 }
@@ -89,7 +90,8 @@ std::vector<WorkingRangeEnd> working_range_ends(const SweepPlan& plan, const Res
   std::map<std::pair<std::string, std::string>, std::size_t> at;
   for (const CaseRow& r : t.rows) {
     if (!r.finished()) continue;
-    const std::string speed = roles.speed >= 0 ? r.values[static_cast<std::size_t>(roles.speed)] : "";
+    const std::string speed =
+        roles.speed >= 0 ? r.values[static_cast<std::size_t>(roles.speed)] : "";
     auto [it, added] = at.try_emplace({roles.series(t, r), speed}, out.size());
     if (added)
       out.push_back({roles.series(t, r), speed, std::numeric_limits<double>::quiet_NaN(),
@@ -102,8 +104,8 @@ std::vector<WorkingRangeEnd> working_range_ends(const SweepPlan& plan, const Res
   return out;
 }
 
-std::vector<SweepFigure> plot_sweep(const SweepPlan& plan, const ResultsTable& t, const std::string& out,
-                                    std::vector<std::string>& notes) {
+std::vector<SweepFigure> plot_sweep(const SweepPlan& plan, const ResultsTable& t,
+                                    const std::string& out, std::vector<std::string>& notes) {
   std::vector<SweepFigure> figures;
   const Roles roles(plan);
   if (roles.cohesion < 0) {
@@ -111,7 +113,8 @@ std::vector<SweepFigure> plot_sweep(const SweepPlan& plan, const ResultsTable& t
     return figures;
   }
   const std::string& name = plan.spec.name;
-  auto draw = [&](const std::string& file, const std::string& caption, const std::function<void(const std::string&)>& f) {
+  auto draw = [&](const std::string& file, const std::string& caption,
+                  const std::function<void(const std::string&)>& f) {
     try {
       f((fs::path(out) / file).string());
       figures.push_back({file, caption});
@@ -128,7 +131,8 @@ std::vector<SweepFigure> plot_sweep(const SweepPlan& plan, const ResultsTable& t
   std::ostringstream speed_text;
   speed_text << compare;
   const std::string at_speed = roles.speed >= 0 ? " at " + speed_text.str() + " rpm" : "";
-  if (comparison.empty()) notes.push_back("no finished case to plot");
+  if (comparison.empty())
+    notes.push_back("no finished case to plot");
   else
     draw("flowrate_vs_cohesion.png", "Mean flowrate against cohesion per design" + at_speed,
          [&](const std::string& png) {
@@ -139,15 +143,20 @@ std::vector<SweepFigure> plot_sweep(const SweepPlan& plan, const ResultsTable& t
   if (roles.speed >= 0) {
     std::vector<std::string> designs;
     for (const CaseRow& r : t.rows)
-      if (std::find(designs.begin(), designs.end(), series(r)) == designs.end()) designs.push_back(series(r));
+      if (std::find(designs.begin(), designs.end(), series(r)) == designs.end())
+        designs.push_back(series(r));
     for (const std::string& d : designs) {
       const std::vector<Curve> cs = curves(
           t, roles, [&](const CaseRow& r) { return series(r) == d; },
-          [&](const CaseRow& r) { return r.values[static_cast<std::size_t>(roles.speed)] + " rpm"; });
+          [&](const CaseRow& r) {
+            return r.values[static_cast<std::size_t>(roles.speed)] + " rpm";
+          });
       if (cs.empty()) continue;
       const std::string file = "flowrate_vs_cohesion_" + sanitise_name(d) + ".png";
       draw(file, "Design " + d + ": mean flowrate against cohesion at each speed",
-           [&](const std::string& png) { plot_curves(png, name + ": " + d + " at each speed", cs); });
+           [&](const std::string& png) {
+             plot_curves(png, name + ": " + d + " at each speed", cs);
+           });
     }
   }
 
@@ -158,35 +167,43 @@ std::vector<SweepFigure> plot_sweep(const SweepPlan& plan, const ResultsTable& t
     for (const WorkingRangeEnd& w : ends) {
       if (std::find(series_names.begin(), series_names.end(), w.series) == series_names.end())
         series_names.push_back(w.series);
-      if (std::isfinite(w.cohesion) && std::find(speeds.begin(), speeds.end(), w.speed) == speeds.end())
+      if (std::isfinite(w.cohesion) &&
+          std::find(speeds.begin(), speeds.end(), w.speed) == speeds.end())
         speeds.push_back(w.speed);
     }
-    if (speeds.empty()) notes.push_back("no case stopped in a stable arch: no working-range plot");
-    else draw("working_range.png", "Working-range end: the lowest cohesion with a stable arch (no point: none up to the highest cohesion run)",
-         [&](const std::string& png) {
-           std::ostringstream data, gp;
-           for (const std::string& sp : speeds) {
+    if (speeds.empty())
+      notes.push_back("no case stopped in a stable arch: no working-range plot");
+    else
+      draw("working_range.png",
+           "Working-range end: the lowest cohesion with a stable arch (no point: none up to the "
+           "highest cohesion run)",
+           [&](const std::string& png) {
+             std::ostringstream data, gp;
+             for (const std::string& sp : speeds) {
+               for (std::size_t k = 0; k < series_names.size(); ++k)
+                 for (const WorkingRangeEnd& w : ends)
+                   if (w.series == series_names[k] && w.speed == sp && std::isfinite(w.cohesion))
+                     data << k << " " << w.cohesion << "\n";
+               data << "\n\n";
+             }
+             gp << "set terminal pngcairo size 1000,600 noenhanced font 'Sans,11'\n"
+                << "set output " << gnuplot_quoted(png) << "\n"
+                << "set title " << gnuplot_quoted(name + ": lowest cohesion with a stable arch")
+                << "\n"
+                << "set ylabel 'cohesion (|mg|)'\nset xlabel 'design'\nset grid\nset key outside\n"
+                << "set xrange [-0.5:" << static_cast<double>(series_names.size()) - 0.5 << "]\n"
+                << "set yrange [0:*]\nset xtics (";
              for (std::size_t k = 0; k < series_names.size(); ++k)
-               for (const WorkingRangeEnd& w : ends)
-                 if (w.series == series_names[k] && w.speed == sp && std::isfinite(w.cohesion))
-                   data << k << " " << w.cohesion << "\n";
-             data << "\n\n";
-           }
-           gp << "set terminal pngcairo size 1000,600 noenhanced font 'Sans,11'\n"
-              << "set output " << gnuplot_quoted(png) << "\n"
-              << "set title " << gnuplot_quoted(name + ": lowest cohesion with a stable arch") << "\n"
-              << "set ylabel 'cohesion (|mg|)'\nset xlabel 'design'\nset grid\nset key outside\n"
-              << "set xrange [-0.5:" << static_cast<double>(series_names.size()) - 0.5 << "]\n"
-              << "set yrange [0:*]\nset xtics (";
-           for (std::size_t k = 0; k < series_names.size(); ++k)
-             gp << (k ? ", " : "") << gnuplot_quoted(series_names[k]) << " " << k;
-           gp << ")\nplot ";
-           for (std::size_t s = 0; s < speeds.size(); ++s)
-             gp << (s ? ", " : "") << "$DATA index " << s << " using ($1 + " << (static_cast<double>(s) - 0.5 * static_cast<double>(speeds.size() - 1)) * 0.1
-                << "):2 with points pt 7 ps 2 title " << gnuplot_quoted(speeds[s].empty() ? "all" : speeds[s] + " rpm");
-           gp << "\n";
-           run_gnuplot(gp.str(), data.str(), png, "the working-range plot");
-         });
+               gp << (k ? ", " : "") << gnuplot_quoted(series_names[k]) << " " << k;
+             gp << ")\nplot ";
+             for (std::size_t s = 0; s < speeds.size(); ++s)
+               gp << (s ? ", " : "") << "$DATA index " << s << " using ($1 + "
+                  << (static_cast<double>(s) - 0.5 * static_cast<double>(speeds.size() - 1)) * 0.1
+                  << "):2 with points pt 7 ps 2 title "
+                  << gnuplot_quoted(speeds[s].empty() ? "all" : speeds[s] + " rpm");
+             gp << "\n";
+             run_gnuplot(gp.str(), data.str(), png, "the working-range plot");
+           });
   }
   return figures;
 }

@@ -24,7 +24,7 @@ struct WorkingRangeEnd {
 std::vector<WorkingRangeEnd> working_range_ends(const SweepPlan& plan, const ResultsTable& table);
 
 struct SweepFigure {
-  std::string file;     ///< PNG, relative to the sweep's folder
+  std::string file;  ///< PNG, relative to the sweep's folder
   std::string caption;
 };
 

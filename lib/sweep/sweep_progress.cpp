@@ -21,9 +21,13 @@ double read_fraction(const std::string& file) {
 
 std::string format_duration(double s) {
   char buf[64];
-  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
-  else std::snprintf(buf, sizeof buf, "%d h %02d min", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+  if (s < 90)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%d h %02d min", static_cast<int>(s / 3600),
+                  static_cast<int>(s / 60) % 60);
   return buf;
 }
 
@@ -61,9 +65,11 @@ std::string SweepProgress::line(const std::vector<std::pair<int, std::string>>& 
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = wall > 0 ? (done - start_work_) / wall : 0;
-  const int finished = queue_.count(TaskQueue::State::done) + queue_.count(TaskQueue::State::skipped);
+  const int finished =
+      queue_.count(TaskQueue::State::done) + queue_.count(TaskQueue::State::skipped);
   char buf[256];
-  std::snprintf(buf, sizeof buf, "sweep %s: %d/%d tasks done, %d running, %d failed, %.1f%% of the work",
+  std::snprintf(buf, sizeof buf,
+                "sweep %s: %d/%d tasks done, %d running, %d failed, %.1f%% of the work",
                 plan_.spec.name.c_str(), finished, queue_.total(), queue_.running(),
                 queue_.count(TaskQueue::State::failed), 100.0 * fraction);
   std::string s = buf;

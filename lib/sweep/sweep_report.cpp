@@ -25,7 +25,8 @@ std::string number(double v, const char* fmt = "%.4g") {
 }
 
 std::string markdown_cell(std::string s) {
-  for (std::size_t at = 0; (at = s.find('|', at)) != std::string::npos; at += 2) s.replace(at, 1, "\\|");
+  for (std::size_t at = 0; (at = s.find('|', at)) != std::string::npos; at += 2)
+    s.replace(at, 1, "\\|");
   return s;
 }
 
@@ -66,31 +67,36 @@ SweepReportFiles write_sweep_report(const SweepPlan& plan, const std::string& ou
       md << " `" << s.path.text << " = " << value_label(*s.values.get(0)) << "`";
     md << "\n";
   }
-  for (const SweepFigure& f : figures) md << "\n## " << f.caption << "\n\n![" << f.caption << "](" << f.file << ")\n";
+  for (const SweepFigure& f : figures)
+    md << "\n## " << f.caption << "\n\n![" << f.caption << "](" << f.file << ")\n";
 
   const std::vector<WorkingRangeEnd> ends = working_range_ends(plan, table);
   if (!ends.empty()) {
-    md << "\n## Working range\n\nThe lowest cohesion at which the flow stopped in a stable arch.\n\n"
-       << "| design | speed (rpm) | lowest cohesion with a stable arch (\\|mg\\|) |\n| --- | --- | --- |\n";
+    md << "\n## Working range\n\nThe lowest cohesion at which the flow stopped in a stable "
+          "arch.\n\n"
+       << "| design | speed (rpm) | lowest cohesion with a stable arch (\\|mg\\|) |\n| --- | --- | "
+          "--- |\n";
     for (const WorkingRangeEnd& w : ends)
       md << "| " << markdown_cell(w.series) << " | " << (w.speed.empty() ? "-" : w.speed) << " | "
-         << (std::isfinite(w.cohesion) ? number(w.cohesion)
-                                       : "none up to " + number(w.highest_tested) + " (flows at every cohesion run)")
+         << (std::isfinite(w.cohesion)
+                 ? number(w.cohesion)
+                 : "none up to " + number(w.highest_tested) + " (flows at every cohesion run)")
          << " |\n";
   }
 
   md << "\n## All cases\n\n| case |";
   for (const std::string& l : table.labels) md << " " << l << " |";
-  md << " status | regime | flowrate (1/s) | per blade area (1/(s m^2)) | torque (N m) | wall (s) |\n|";
+  md << " status | regime | flowrate (1/s) | per blade area (1/(s m^2)) | torque (N m) | wall (s) "
+        "|\n|";
   for (std::size_t k = 0; k < table.labels.size() + 7; ++k) md << " --- |";
   md << "\n";
   double wall = 0;
   for (const CaseRow& r : table.rows) {
     md << "| [" << r.name << "](" << r.folder << "/) |";
     for (const std::string& v : r.values) md << " " << markdown_cell(v) << " |";
-    md << " " << r.status << " | " << (r.regime.empty() ? "-" : r.regime) << " | " << number(r.flowrate, "%.0f")
-       << " | " << number(r.flowrate_per_blade_area) << " | " << number(r.drive_torque, "%.3g") << " | "
-       << number(r.wall_time, "%.1f") << " |\n";
+    md << " " << r.status << " | " << (r.regime.empty() ? "-" : r.regime) << " | "
+       << number(r.flowrate, "%.0f") << " | " << number(r.flowrate_per_blade_area) << " | "
+       << number(r.drive_torque, "%.3g") << " | " << number(r.wall_time, "%.1f") << " |\n";
     if (std::isfinite(r.wall_time)) wall += r.wall_time;
   }
   for (std::size_t b = 0; b < plan.beds; ++b)

@@ -77,9 +77,10 @@ std::unique_ptr<FileLock> lock_sweep(const SweepRunOptions& o) {
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) throw Error(o.out + ": cannot create the sweep's folder: " + ec.message());
-  return std::make_unique<FileLock>(
-      (fs::path(o.out) / "sweep.lock").string(), !o.job_array, false,
-      o.out + ": another screwdem sweep is running in this folder (wait for it, or give another --out)");
+  return std::make_unique<FileLock>((fs::path(o.out) / "sweep.lock").string(), !o.job_array, false,
+                                    o.out +
+                                        ": another screwdem sweep is running in this folder (wait "
+                                        "for it, or give another --out)");
 }
 
 SweepOutcome outcome_of(const SweepPlan& plan, const TaskQueue& q) {
@@ -89,13 +90,19 @@ SweepOutcome outcome_of(const SweepPlan& plan, const TaskQueue& q) {
     const int t = static_cast<int>(k);
     if (!q.takes_part(t)) continue;
     switch (q.state(t)) {
-      case TaskQueue::State::done: ++o.done; break;
-      case TaskQueue::State::skipped: ++o.skipped; break;
+      case TaskQueue::State::done:
+        ++o.done;
+        break;
+      case TaskQueue::State::skipped:
+        ++o.skipped;
+        break;
       case TaskQueue::State::failed:
         ++o.failed;
         o.failures.push_back(plan.tasks[k].name + ": " + q.message(t));
         break;
-      default: ++o.not_started; break;
+      default:
+        ++o.not_started;
+        break;
     }
   }
   return o;
@@ -120,15 +127,16 @@ class Coordinator {
 
   SweepOutcome run() {
     SweepSignals signals;
-    const std::string threads = o_.threads > 0 ? std::to_string(o_.threads) +
-                                                      (o_.threads == 1 ? " thread each" : " threads each")
-                                                : "sharing " + std::to_string(shape_.cores) + " cores";
-    std::printf("sweep %s: %zu cases, %zu shared beds; %d to run, %d finished before; %d at a "
-                "time here, %s%s\n",
-                plan_.spec.name.c_str(), plan_.cases(), plan_.beds,
-                queue_.count(TaskQueue::State::waiting), queue_.count(TaskQueue::State::skipped),
-                shape_.jobs, threads.c_str(),
-                channel_ ? (", " + std::to_string(channel_->size()) + " MPI ranks").c_str() : "");
+    const std::string threads =
+        o_.threads > 0
+            ? std::to_string(o_.threads) + (o_.threads == 1 ? " thread each" : " threads each")
+            : "sharing " + std::to_string(shape_.cores) + " cores";
+    std::printf(
+        "sweep %s: %zu cases, %zu shared beds; %d to run, %d finished before; %d at a "
+        "time here, %s%s\n",
+        plan_.spec.name.c_str(), plan_.cases(), plan_.beds, queue_.count(TaskQueue::State::waiting),
+        queue_.count(TaskQueue::State::skipped), shape_.jobs, threads.c_str(),
+        channel_ ? (", " + std::to_string(channel_->size()) + " MPI ranks").c_str() : "");
     std::fflush(stdout);
     bool stopping = false;
     while (true) {
@@ -139,7 +147,8 @@ class Coordinator {
         for (auto& [rank, n] : remote_running_)
           if (n > 0) channel_->send(rank, {0, "terminate", -1, ""});
         progress_.event("sweep " + plan_.spec.name + ": stopping (signal " +
-                            std::to_string(g_stop.load()) + "): the running tasks write checkpoints",
+                            std::to_string(g_stop.load()) +
+                            "): the running tasks write checkpoints",
                         running_files());
       }
       for (const TaskResult& r : slots_->poll()) ended(r, 0);
@@ -168,8 +177,7 @@ class Coordinator {
     queue_.finish(r.task, r.ok, r.message);
     const std::string where = channel_ ? " [rank " + std::to_string(rank) + "]" : "";
     const char* what = r.ok ? "done   " : queue_.stopped() ? "stopped " : "FAILED ";
-    progress_.event(std::string(what) + task_label(plan_, r.task) + where +
-                        ": " + r.message,
+    progress_.event(std::string(what) + task_label(plan_, r.task) + where + ": " + r.message,
                     running_files());
     if (!r.ok) {
       // the cases of a failed bed will not run
@@ -177,7 +185,8 @@ class Coordinator {
         if (queue_.takes_part(c) && queue_.state(c) == TaskQueue::State::failed &&
             queue_.message(c).rfind("its bed", 0) == 0 && !reported_[c]) {
           reported_[c] = true;
-          progress_.event("FAILED " + task_label(plan_, c) + ": " + queue_.message(c), running_files());
+          progress_.event("FAILED " + task_label(plan_, c) + ": " + queue_.message(c),
+                          running_files());
         }
     }
   }
@@ -201,8 +210,9 @@ class Coordinator {
         ended(*now, 0);
         continue;
       }
-      progress_.event("start  " + task_label(plan_, *t) + (channel_ ? " [rank 0]" : "") + ": " + how +
-                          " (" + std::to_string(threads) + (threads == 1 ? " thread)" : " threads)"),
+      progress_.event("start  " + task_label(plan_, *t) + (channel_ ? " [rank 0]" : "") + ": " +
+                          how + " (" + std::to_string(threads) +
+                          (threads == 1 ? " thread)" : " threads)"),
                       running_files());
     }
   }

@@ -28,7 +28,7 @@ struct SweepRunOptions {
 
 struct SweepOutcome {
   int done = 0, skipped = 0, failed = 0, not_started = 0;
-  bool stopped = false;  ///< by SIGINT or SIGTERM
+  bool stopped = false;               ///< by SIGINT or SIGTERM
   std::vector<std::string> failures;  ///< "name: why"
   bool ok() const { return failed == 0 && not_started == 0 && !stopped; }
 };

@@ -42,10 +42,14 @@ std::string first_difference(const std::string& a, const std::string& b) {
 
 std::string TaskStart::describe() const {
   switch (how) {
-    case How::skip: return "finished before, skipped";
-    case How::resume: return "resuming from its checkpoint";
-    case How::from_bed: return "starting from " + settled;
-    case How::fresh: break;
+    case How::skip:
+      return "finished before, skipped";
+    case How::resume:
+      return "resuming from its checkpoint";
+    case How::from_bed:
+      return "starting from " + settled;
+    case How::fresh:
+      break;
   }
   return "starting";
 }
@@ -106,10 +110,10 @@ TaskStart prepare_task(const SweepPlan& plan, int task, const std::string& out) 
 
 std::vector<std::string> run_command(const std::string& screwdem, const TaskStart& start,
                                      int threads) {
-  std::vector<std::string> argv = {screwdem, "run",       start.scene_file,
-                                   "--out",  start.dir,   "--threads",
-                                   std::to_string(threads), "--quiet",
-                                   "--progress-file", start.progress};
+  std::vector<std::string> argv = {
+      screwdem,          "run",         start.scene_file,        "--out",
+      start.dir,         "--threads",   std::to_string(threads), "--quiet",
+      "--progress-file", start.progress};
   if (start.how == TaskStart::How::resume) argv.push_back("--resume");
   if (start.how == TaskStart::How::from_bed) argv.insert(argv.end(), {"--from", start.settled});
   return argv;

@@ -16,8 +16,10 @@ TaskQueue::TaskQueue(const SweepPlan& plan, const std::vector<bool>& selected,
   for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
     if (!in_[t]) continue;
     ++total_;
-    if (finished[t]) states_[t] = State::skipped;
-    else ++waiting_;
+    if (finished[t])
+      states_[t] = State::skipped;
+    else
+      ++waiting_;
   }
 }
 
@@ -70,7 +72,8 @@ void TaskQueue::finish(int task, bool ok, const std::string& message) {
 void TaskQueue::stop() {
   stopped_ = true;
   for (std::size_t t = 0; t < states_.size(); ++t)
-    if (in_[t] && states_[t] == State::waiting) messages_[t] = "not started (the sweep was stopped)";
+    if (in_[t] && states_[t] == State::waiting)
+      messages_[t] = "not started (the sweep was stopped)";
   waiting_ = 0;  // what waits now is not started; settled once the running end
 }
 
