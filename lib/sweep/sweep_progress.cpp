@@ -105,7 +105,8 @@ void SweepProgress::event(const std::string& text,
 }
 
 void SweepProgress::finish() {
-  if (drawn_) std::fprintf(stderr, "\n");
+  if (drawn_) std::fprintf(stderr, "\r\033[K");  // the final line goes to stdout instead
+  std::fflush(stderr);
   drawn_ = false;
 }
 

@@ -24,6 +24,7 @@ class SweepProgress {
   void tick(const std::vector<std::pair<int, std::string>>& running);
   /// A task started or ended: `line` printed on stdout (then the live line again).
   void event(const std::string& line, const std::vector<std::pair<int, std::string>>& running);
+  /// Clear the live line.
   void finish();
   /// The progress line now.
   std::string line(const std::vector<std::pair<int, std::string>>& running) const;

@@ -160,8 +160,8 @@ class Coordinator {
     }
     if (channel_)
       for (int r = 1; r < channel_->size(); ++r) channel_->send(r, {0, "stop", -1, ""});
-    progress_.event(progress_.line({}), {});
     progress_.finish();
+    std::printf("%s\n", progress_.line({}).c_str());
     return outcome_of(plan_, queue_);
   }
 
