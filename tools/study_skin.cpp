@@ -52,7 +52,7 @@ struct Outcome {
   double wall = 0, kinetic = 0, list_per_particle = 0;
 };
 
-Outcome collapse(const SkinStudy& o, double skin) {
+Outcome collapse(const SkinStudy& o, double skin, double nudge = 0.0) {
   const int side = static_cast<int>(std::ceil(std::sqrt(o.particles / 20.0)));
   const int layers = (o.particles + side * side - 1) / (side * side);
   const Scene scene = read_scene_text(bed_scene(skin, side, layers), "<study skin>");
@@ -65,6 +65,7 @@ Outcome collapse(const SkinStudy& o, double skin) {
     sim.add_particle(0, Vec3(0.0005 + d * (ix + 0.5), 0.0005 + d * (iy + 0.5), d * (iz + 0.5)) + 2e-4 * jitter,
                      Vec3::Zero());
   }
+  sim.state().particles.position[0].x() += nudge;  // the control run: chaos from one tiny change
   sim.refresh();
   Outcome r;
   const auto t0 = std::chrono::steady_clock::now();
@@ -110,8 +111,18 @@ void run_skin_study(const SkinStudy& o) {
                       o.particles * r.steps / r.wall / 1e6, largest_move(r.particles, runs[0].particles),
                       std::abs(r.kinetic - runs[0].kinetic) / runs[0].kinetic});
   }
+  // the control: the first skin again with one particle moved by 1e-12 m.
+  // A dense collapse is chaotic: rounding differences grow to this size by
+  // themselves, so a skin whose differences are no larger changed nothing.
+  const Outcome control = collapse(o, o.skins_mm[0] * 1e-3, 1e-12);
+  t.rows.push_back({o.skins_mm[0], static_cast<double>(control.rebuilds), control.list_per_particle,
+                    control.wall, o.particles * control.steps / control.wall / 1e6,
+                    largest_move(control.particles, runs[0].particles),
+                    std::abs(control.kinetic - runs[0].kinetic) / runs[0].kinetic});
   t.print();
-  std::printf("(max_shift and kinetic_rel_diff: against the first skin)\n");
+  std::printf(
+      "(max_shift and kinetic_rel_diff: against the first skin; the last row is the first skin "
+      "again with one particle moved by 1e-12 m at the start: the chaos floor)\n");
   std::filesystem::create_directories(o.out);
   t.write_csv(o.out + "/skin.csv");
   t.plot(o.out + "/skin.png", 0, {1, 3});

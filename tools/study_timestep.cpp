@@ -137,7 +137,8 @@ void run_timestep_study(const TimestepStudy& o) {
   t.print();
   std::filesystem::create_directories(o.out);
   t.write_csv(o.out + "/timestep.csv");
-  t.plot(o.out + "/timestep.png", 7, {3, 5, 6});
+  // cost as steps per contact (proportional to 1 / dt): wall times on a shared machine are noisy
+  t.plot(o.out + "/timestep.png", 2, {3, 5, 6});
   std::printf("wrote %s/timestep.csv\n", o.out.c_str());
 }
 
