@@ -72,7 +72,7 @@ TEST_CASE("unknown names and syntax errors are refused clearly", "[scene_file]")
 }
 
 TEST_CASE("a time step just below the stable limit runs, just above it is refused",
-          "[scene_file]") {
+          "[scene_file][hard]") {
   const Scene ok = read_scene_text(kBase + "[time_step]\nrayleigh_fraction = 0.499\n", "ok.toml");
   CHECK(ok.dt < 0.5 * ok.rayleigh_time);
   const std::string e = error_of(kBase + "[time_step]\nrayleigh_fraction = 0.501\n");

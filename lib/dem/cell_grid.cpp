@@ -35,7 +35,8 @@ std::uint32_t CellGrid::cell_of(const Vec3& p) const {
   Int3 c;
   for (int k = 0; k < 3; ++k) {
     const double f = (p[k] - origin_[k]) * inv_width_[k];
-    const int i = f < 0 ? 0 : (f >= dims_[k] ? dims_[k] - 1 : static_cast<int>(f));
+    // written so that NaN lands in cell 0 (an int cast of NaN is undefined)
+    const int i = !(f >= 0) ? 0 : (f >= dims_[k] ? dims_[k] - 1 : static_cast<int>(f));
     c[k] = i;
   }
   return linear(c);

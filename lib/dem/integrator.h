@@ -10,8 +10,15 @@ namespace screwdem {
 /// x += dt v. `gravity` in m/s^2 (a scene without gravity uses the
 /// instantiation without it). Updates State-level bookkeeping through the
 /// return value: the largest squared displacement since the last neighbour
-/// rebuild, m^2.
-double kick_drift(Particles& p, double dt, const Vec3& gravity, bool with_gravity, int threads);
+/// rebuild, m^2, and whether every position and velocity is still finite (a
+/// non-finite position must stop the step before the sinks, which would
+/// count it as lost, and before the cell grid, which cannot bin it).
+struct DriftResult {
+  double max_displacement2 = 0;
+  bool finite = true;
+};
+DriftResult kick_drift(Particles& p, double dt, const Vec3& gravity, bool with_gravity,
+                       int threads);
 
 /// Second half of a step: v += dt/2 (F/m + g), w += dt/2 T/I. Returns false
 /// if any velocity became non-finite (the caller names the particle).

@@ -91,6 +91,11 @@ Simulation::Simulation(const Scene& scene, State state, int threads)
     }
   }
   if (!why.empty()) throw Error("the saved state does not fit scene '" + scene.name + "': " + why);
+  // non-finite values are reported by the first step (inside the job, which
+  // then saves what it has); deep overlaps are worth a warning at the start
+  if (std::all_of(s.particles.position.begin(), s.particles.position.end(),
+                  [](const Vec3& x) { return x.allFinite(); }))
+    warn_deep_wall_overlaps();
 }
 
 void Simulation::add_particle(int type, const Vec3& position, const Vec3& velocity,
@@ -101,6 +106,8 @@ void Simulation::add_particle(int type, const Vec3& position, const Vec3& veloci
 }
 
 void Simulation::refresh() {
+  check_state("refresh");
+  warn_deep_wall_overlaps();
   state_.rebuild_needed = true;
   update_neighbours(scene_, state_, grid_, active_threads());
   forces_(scene_, state_, workspace_, active_threads());
@@ -119,10 +126,13 @@ void Simulation::step() {
   const int threads = active_threads();
 
   // 1. integrate, first half: kick with F(t), drift to x(t + dt)
-  state_.max_displacement2 = std::max(
-      state_.max_displacement2, kick_drift(state_.particles, dt, scene_.gravity, gravity, threads));
+  const DriftResult drift = kick_drift(state_.particles, dt, scene_.gravity, gravity, threads);
+  state_.max_displacement2 = std::max(state_.max_displacement2, drift.max_displacement2);
   ++state_.step;
   state_.time = static_cast<double>(state_.step) * dt;
+  // a non-finite particle (an edited or restored state) stops here, before
+  // the sinks would remove it as lost and the cell grid could not bin it
+  if (!drift.finite) check_state("integrate, first half");
 
   // 2. bodies: prescribed motion to t + dt
   move_bodies();
@@ -192,6 +202,37 @@ void Simulation::advance_phase() {
   if (state_.phase == Phase::run &&
       state_.time - state_.phase_start >= scene_.run_duration - 0.5 * scene_.dt)
     start_phase(Phase::done);
+}
+
+void Simulation::warn_deep_wall_overlaps() {
+  const Particles& p = state_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    for (const WallPart& wp : scene_.wall_parts) {
+      if (!wp.reach.near(p.position[i], r)) continue;
+      const Body& body = scene_.bodies[wp.body];
+      WallSample w;
+      if (!query_wall(body, state_.poses[wp.body], *body.parts[wp.part], p.position[i], r, w))
+        continue;
+      const double overlap = r - w.distance;
+      if (overlap <= kDeepOverlapFraction * r) continue;
+      if (std::find(warned_.begin(), warned_.end(), p.id[i]) != warned_.end()) break;
+      warned_.push_back(p.id[i]);
+      // the Hertz energy stored is what pushes it out: its exit speed is at
+      // most sqrt(2 U / m) (less with damping); nothing caps it (docs/physics.md)
+      const PairCoefficients& c = scene_.wall_pair(static_cast<int>(p.type[i]), wp.body);
+      const double u = hertz_energy(c.e_star, c.r_star, overlap);
+      std::ostringstream m;
+      m << "particle id " << p.id[i] << " overlaps wall '" << body.name << "' ("
+        << body.part_names[wp.part] << ") by " << overlap * 1e3 << " mm, "
+        << overlap / r << " of its radius, at step " << state_.step << " (t = " << state_.time
+        << " s); the stored Hertz energy " << u << " J pushes it out at up to "
+        << std::sqrt(2 * u / p.mass[i]) << " m/s";
+      warnings_.push_back(m.str());
+      std::fprintf(stderr, "warning: %s\n", m.str().c_str());
+      break;
+    }
+  }
 }
 
 void Simulation::check_state(const char* stage) const {

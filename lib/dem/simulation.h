@@ -1,7 +1,9 @@
 // One run: a Scene, its State, and the step as a flat list of named stages.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "dem/cell_grid.h"
 #include "dem/forces.h"
@@ -47,8 +49,17 @@ class Simulation {
   void add_particle(int type, const Vec3& position, const Vec3& velocity,
                     const Vec3& angular_velocity = Vec3::Zero());
   /// Rebuild neighbour lists and forces for the state as it is now (after
-  /// particles or the state were edited from outside).
+  /// particles or the state were edited from outside). Throws Error naming
+  /// the particle when a position, velocity or force is not finite; warns
+  /// (once per particle) when a particle overlaps a wall by more than
+  /// kDeepOverlapFraction of its radius.
   void refresh();
+  /// Overlap with a wall, as a fraction of the radius, above which a particle
+  /// added or restored gets a warning: no fill places one there, and the
+  /// Hertz energy it stores throws it out fast.
+  static constexpr double kDeepOverlapFraction = 0.5;
+  /// The warnings given so far (each also printed on stderr).
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   void set_up(int threads);
@@ -56,6 +67,7 @@ class Simulation {
   void advance_phase();
   void move_bodies();
   void check_state(const char* stage) const;
+  void warn_deep_wall_overlaps();
 
   const Scene& scene_;
   State state_;
@@ -65,6 +77,8 @@ class Simulation {
   int threads_ = 1;
   std::uint64_t settle_check_every_ = 1;
   double last_ke_ = 0;
+  std::vector<std::string> warnings_;
+  std::vector<std::uint64_t> warned_;  // particle ids warned about a deep overlap
 };
 
 /// The number of threads "0 = all cores" means here.
