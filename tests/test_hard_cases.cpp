@@ -53,8 +53,10 @@ std::string short_design_file() {
 // the screw wall (blade level set + exact shaft) turning at `rpm` about +x, in
 // a box domain; with `casing` the study's 40 mm tube round it
 std::string screw_scene(double rpm, bool casing) {
+  // without a casing, room for a particle thrown off the rim
+  const std::string w = casing ? "0.03" : "0.06";
   std::string s =
-      "[domain]\nmin = [-0.05, -0.03, -0.03]\nmax = [0.05, 0.03, 0.03]\n"
+      "[domain]\nmin = [-0.05, -" + w + ", -" + w + "]\nmax = [0.05, " + w + ", " + w + "]\n" +
       "[[walls]]\nname = \"screw\"\nmaterial = \"glass\"\nshape = \"screw\"\ndesign = \"" +
       short_design_file() +
       "\"\nvoxel_size = 2e-4\n"
@@ -97,61 +99,70 @@ double part_overlap(const Scene& scene, const State& st, int part, const Vec3& x
 // (a) What it catches: a contact missed or lost at speed (the wall list or the
 // swept reach of a turning part not refreshed, a too-thin level-set band, a
 // sign error inside the 2 mm blade) lets the sphere tunnel: its centre then
-// crosses the blade's mid-surface, which with the casing's 1 mm tip clearance
-// it cannot do otherwise.
+// crosses the blade's mid-surface inside the tip radius. With the casing's
+// 1 mm tip clearance it cannot cross at all; without it, a sphere that hits
+// the rim edge itself may be deflected over the rim, beyond the tip radius.
 TEST_CASE("a 5 m/s particle hitting the blade rim of a screw at 900 rpm never passes through",
           "[hard]") {
   TestEffects fx;
   fx.gravity = fx.damping = fx.friction = fx.rolling = true;
-  const Scene scene = test::make_scene(fx, screw_scene(-900, true));
+  const Scene cased = test::make_scene(fx, screw_scene(-900, true));
+  const Scene open = test::make_scene(fx, screw_scene(-900, false));
   const ScrewDesign d = read_design_file(short_design_file());
   const BladeProfile blade = blade_profiles(d).front();
-  INFO("dt " << scene.dt << " s (" << scene.dt / scene.rayleigh_time << " t_R)");
-  int shots = 0;
+  const double tip = 0.019;
+  INFO("dt " << cased.dt << " s (" << cased.dt / cased.rayleigh_time << " t_R)");
+  int shots = 0, over_the_rim = 0;
+  const auto shoot = [&](const Scene& scene, double side, double r, double phi, double slant) {
+    Simulation sim(scene, 1);
+    const State& st = sim.state();
+    const double theta0 = blade.body_angle(phi), mid0 = blade.axial(phi);
+    // start 1 mm (axially) clear of the face, moving at 5 m/s toward it
+    const double s0 = mid0 + side * (0.5 * d.blade_thickness + kR / 0.9 + 1e-3);
+    const Vec3 x0 = world_of(scene, st, d, r, theta0, s0);
+    const Vec3 tangential = Vec3::UnitX().cross(x0).normalized();
+    const Vec3 v0 = 5.0 * (-side * Vec3::UnitX() + slant * tangential).normalized();
+    sim.add_particle(0, x0, v0);
+    sim.refresh();
+    double theta_prev = theta0, unwrapped = theta0, deepest = 0, now = side;
+    for (int k = 0; k < 400; ++k) {
+      sim.step();
+      REQUIRE(st.particles.size() == 1);
+      const Vec3& x = st.particles.position[0];
+      const Cyl c = body_cyl(scene, st, x);
+      unwrapped += wrap_pi(c.theta - theta_prev);
+      theta_prev = c.theta;
+      // the same flight's mid-surface at the particle's angle
+      const double offset = c.s - blade.axial(phi + d.hand() * (unwrapped - theta0));
+      deepest = std::max(deepest, part_overlap(scene, st, 0, x));
+      INFO("side " << side << ", r " << r * 1e3 << " mm, phi " << phi << ", slant " << slant
+                   << ", step " << st.step << ": axial offset from the mid-surface " << offset * 1e3
+                   << " mm at r = " << c.r * 1e3 << " mm");
+      // a change of side only over the rim, never through the blade
+      if (offset * now < 0) {
+        REQUIRE(c.r > tip);
+        now = -now;
+        ++over_the_rim;
+      }
+    }
+    INFO("deepest blade overlap " << deepest * 1e3 << " mm");
+    // it did hit the blade, with a Hertz overlap (about 0.25 mm at 5 m/s, less
+    // on the slant), and bounced away
+    CHECK(deepest > 0.02e-3);
+    CHECK(deepest < 0.5e-3);
+    ++shots;
+  };
   // into both faces, 2 mm and 1 mm inside the rim (the casing allows 18 mm at
   // most), at several places along the turn, straight and slanted
   for (double side : {-1.0, 1.0})
-    for (double r : {0.017, 0.018})
-      for (double phi : {2.0, 4.0, 6.5})
-        for (double slant : {0.0, 0.5}) {
-          Simulation sim(scene, 1);
-          const State& st = sim.state();
-          const double theta0 = blade.body_angle(phi), mid0 = blade.axial(phi);
-          // start 1 mm (axially) clear of the face, moving at 5 m/s toward it
-          const double s0 = mid0 + side * (0.5 * d.blade_thickness + kR / 0.9 + 1e-3);
-          const Vec3 x0 = world_of(scene, st, d, r, theta0, s0);
-          const Vec3 tangential = Vec3::UnitX().cross(x0).normalized();
-          const Vec3 v0 = 5.0 * (-side * Vec3::UnitX() + slant * tangential).normalized();
-          sim.add_particle(0, x0, v0);
-          sim.refresh();
-          const double offset0 = s0 - mid0;
-          double theta_prev = theta0, unwrapped = theta0, deepest = 0, min_offset = 1;
-          for (int k = 0; k < 400; ++k) {
-            sim.step();
-            REQUIRE(st.particles.size() == 1);
-            const Vec3& x = st.particles.position[0];
-            const Cyl c = body_cyl(scene, st, x);
-            unwrapped += wrap_pi(c.theta - theta_prev);
-            theta_prev = c.theta;
-            // the same flight's mid-surface at the particle's angle
-            const double phi_now = phi + d.hand() * (unwrapped - theta0);
-            const double offset = c.s - blade.axial(phi_now);
-            min_offset = std::min(min_offset, offset * side);
-            deepest = std::max(deepest, part_overlap(scene, st, 0, x));
-            INFO("side " << side << ", r " << r * 1e3 << " mm, phi " << phi << ", slant " << slant
-                         << ", step " << st.step << ": axial offset from the mid-surface "
-                         << offset * 1e3 << " mm (start " << offset0 * 1e3 << ")");
-            REQUIRE(offset * side > 0);
-          }
-          INFO("deepest blade overlap " << deepest * 1e3 << " mm, closest axial offset "
-                                        << min_offset * 1e3 << " mm");
-          // it did hit the blade, with a Hertz overlap (about 0.25 mm at 5 m/s),
-          // and bounced away
-          CHECK(deepest > 0.05e-3);
-          CHECK(deepest < 0.5e-3);
-          ++shots;
-        }
-  CHECK(shots == 24);
+    for (double phi : {2.0, 4.0, 6.5}) {
+      for (double r : {0.017, 0.018})
+        for (double slant : {0.0, 0.5}) shoot(cased, side, r, phi, slant);
+      // no casing: onto the rim edge itself, centres 0.5 to 1.5 mm beyond it
+      for (double r : {0.0195, 0.020, 0.0205}) shoot(open, side, r, phi, 0.0);
+    }
+  INFO(over_the_rim << " times a shot went over the rim");
+  CHECK(shots == 42);
 }
 
 // (b) What it catches: a level set whose value or gradient jumps near the
@@ -246,6 +257,8 @@ TEST_CASE("a particle created overlapping a wall by 0.6 r is pushed out, bounded
     CHECK_THAT(sim.warnings()[0], Contains("particle id 0") && Contains("1.2 mm"));
     sim.refresh();
     CHECK(sim.warnings().size() == 1);
+    // and at the start of a run from such a state (a restart)
+    CHECK(Simulation(scene, sim.state(), 1).warnings().size() == 1);
     // no damping: the exit speed is that of the stored Hertz energy; with
     // damping (c_n = 0.3) less. Nothing caps it (docs/physics.md).
     const double u = 8.0 / 15.0 * kEstar * std::sqrt(kR) * std::pow(overlap, 2.5);
@@ -353,6 +366,7 @@ TEST_CASE("a sphere held in the blade-shaft corner of a screw at 900 rpm feels a
   double min_blade = 1, min_shaft = 1, max_overlap = 0, slip = 0;
   for (int k = 0; k < 3000; ++k) {  // 33 ms, half a turn
     sim.step();
+    REQUIRE(st.particles.size() == 1);
     const Vec3& x = st.particles.position[0];
     if (k < 200) continue;  // 2 ms to settle into the corner
     force.push_back(st.particles.force[0]);
@@ -425,6 +439,7 @@ TEST_CASE("a sphere rolling down a static helicoid never gains mechanical energy
   double worst = -1, fastest = 0, slip = 0;
   for (int k = 0; k < 9000; ++k) {  // 0.1 s
     sim.step();
+    REQUIRE(st.particles.size() == 1);
     const auto& p = st.particles;
     const double e = contact_census(scene, st).energies.total();
     worst = std::max(worst, e - e0);
