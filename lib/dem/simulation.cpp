@@ -224,8 +224,8 @@ void Simulation::warn_deep_wall_overlaps() {
       const double u = hertz_energy(c.e_star, c.r_star, overlap);
       std::ostringstream m;
       m << "particle id " << p.id[i] << " overlaps wall '" << body.name << "' ("
-        << body.part_names[wp.part] << ") by " << overlap * 1e3 << " mm, "
-        << overlap / r << " of its radius, at step " << state_.step << " (t = " << state_.time
+        << body.part_names[wp.part] << ") by " << overlap * 1e3 << " mm, " << overlap / r
+        << " of its radius, at step " << state_.step << " (t = " << state_.time
         << " s); the stored Hertz energy " << u << " J pushes it out at up to "
         << std::sqrt(2 * u / p.mass[i]) << " m/s";
       warnings_.push_back(m.str());
