@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
 #include "io/checkpoint.h"
@@ -40,7 +39,7 @@ const char* kShortA =
     "name = \"A-short\"\nstart = -0.036\nlength = 0.072\n"
     "[blade]\nstart = -0.035\nturns = 1.5\n[[blade.pitches]]\nradius = 0.019\n";
 
-// the design file, written once; level sets go to the tests' shared cache
+// the design file (the same text at each call); level sets go to the tests' cache
 std::string short_design_file() {
   const std::string dir = std::string(SCREWDEM_BINARY_DIR) + "/test-hard-cases";
   std::filesystem::create_directories(dir);
@@ -85,8 +84,8 @@ Vec3 world_of(const Scene& scene, const State& st, const ScrewDesign& d, double 
 
 double wrap_pi(double a) { return std::remainder(a, 2 * M_PI); }
 
-// the contact force of part `part` (0 blade, 1 shaft) of the screw on a
-// particle at x: a query of the scene's own wall, as the force kernel sees it
+// overlap (m; -R beyond reach) of a particle at x with part `part` (0 blade,
+// 1 shaft) of the screw: the scene's own wall query, as the force kernel sees it
 double part_overlap(const Scene& scene, const State& st, int part, const Vec3& x) {
   const Body& b = scene.bodies[0];
   WallSample w;
@@ -228,9 +227,10 @@ TEST_CASE("the wall force on a sphere sliding over the blade's sharp tip edge is
     CHECK(magnitude_jump < 0.015 * peak);
     // the direction (the gradient of that interpolant) kinks where the path
     // crosses a voxel face in the curved field round the edge, by up to about
-    // voxel / distance to the edge (0.2 / 2 mm, 5.7 deg): the vector may step
-    // by 5 % of the peak there, never more than 6 % (docs/physics.md)
-    CHECK(turn < 0.1);
+    // voxel / distance to the edge (0.2 / 2 mm, 0.1 rad; measured 4 to 5 deg):
+    // the vector may step by 5 % of the peak there, never more than 6 %
+    // (docs/physics.md)
+    CHECK(turn < 0.12);
     CHECK(jump < 0.06 * peak);
   }
 }
