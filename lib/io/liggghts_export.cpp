@@ -258,18 +258,42 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
   // the front wall with the casing's opening, widening at 45 degrees through the slab
   {
     auto chains = [&](double x, double r, Chain& bottom, Chain& top) {
-      bottom = {Vec3(x, -yw, hf)};
-      if (hf < rc) {
-        // the opening above the floor: the circle from its left to its right crossing
-        const double phi0 = std::asin(hf / r);
-        for (int k = 0; k <= half; ++k) {
-          const double phi = (M_PI - phi0) - (M_PI - 2 * phi0) * k / half;
-          bottom.emplace_back(x, r * std::cos(phi), r * std::sin(phi));
-        }
-      }
-      bottom.emplace_back(x, yw, hf);
+      bottom.clear();
       top.clear();
-      for (const Vec3& p : bottom) top.emplace_back(x, p.y(), H);
+      if (hf >= r) {  // the opening is under the floor: a plain wall
+        bottom = {Vec3(x, -yw, hf), Vec3(x, yw, hf)};
+        top = {Vec3(x, -yw, H), Vec3(x, yw, H)};
+        return;
+      }
+      // the circle from its left to its right crossing of the floor, joined to
+      // the wall's outline by rays from the axis: strips from the circle
+      // straight up would be too thin near the floor for LIGGGHTS (it aborts
+      // on slivers); the two rays nearest the top corners are moved onto them
+      const double phi0 = std::asin(hf / r);
+      std::vector<double> phi(half + 1);
+      for (int k = 0; k <= half; ++k) phi[k] = (M_PI - phi0) - (M_PI - 2 * phi0) * k / half;
+      const auto nearest = [&phi](double a, int lo, int hi) {
+        int best = lo;
+        for (int k = lo; k <= hi; ++k)
+          if (std::abs(phi[k] - a) < std::abs(phi[best] - a)) best = k;
+        return best;
+      };
+      const int kl = nearest(std::atan2(H, -yw), 1, half - 2);
+      const int kr = nearest(std::atan2(H, yw), kl + 1, half - 1);
+      phi[kl] = std::atan2(H, -yw);
+      phi[kr] = std::atan2(H, yw);
+      for (int k = 0; k <= half; ++k) {
+        const double c = std::cos(phi[k]), sn = std::sin(phi[k]);
+        bottom.emplace_back(x, r * c, r * sn);
+        if (k == 0 || k == half)
+          top.emplace_back(x, k == 0 ? -yw : yw, hf);
+        else if (k == kl || k == kr)
+          top.emplace_back(x, k == kl ? -yw : yw, H);
+        else if (k < kl || k > kr)
+          top.emplace_back(x, std::copysign(yw, c), yw * sn / std::abs(c));  // on a side
+        else
+          top.emplace_back(x, H * c / sn, H);  // on the top edge
+      }
     };
     Chain fb, ft, bb, bt;
     chains(0.0, rc, fb, ft);
@@ -522,11 +546,12 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
 
   d << "# the screw turns at " << fmt(std::abs(motion.speed) * 60 / (2 * M_PI)) << " rpm, right-handed about "
     << (r.axis_sign < 0 ? "-x" : "+x") << ", conveying toward the outlet at +x\n";
+  // + 0.0: no "-0" in the deck
+  const Vec3 axis = static_cast<double>(r.axis_sign) * motion.axis_direction + Vec3::Zero();
   if (r.period > 0)
     d << "fix turn all move/mesh mesh screw rotate origin " << fmt(motion.axis_origin.x()) << " "
       << fmt(motion.axis_origin.y()) << " " << fmt(motion.axis_origin.z()) << " axis "
-      << fmt(r.axis_sign * motion.axis_direction.x()) << " " << fmt(r.axis_sign * motion.axis_direction.y())
-      << " " << fmt(r.axis_sign * motion.axis_direction.z()) << " period " << fmt(r.period) << "\n";
+      << fmt(axis.x()) << " " << fmt(axis.y()) << " " << fmt(axis.z()) << " period " << fmt(r.period) << "\n";
   std::string deletes;
   for (std::size_t k = 0; k < s.outlets.size(); ++k)
     deletes += "delete_atoms region outlet" + std::to_string(k) + " compress no\n";

@@ -1,0 +1,260 @@
+// The LIGGGHTS export: the deck names the commands and values the scene
+// maps to, the walls are closed outward solids whose inner faces are
+// screwdem's surfaces, the damping maps onto LIGGGHTS's restitution without
+// changing the rebound, and what cannot be exported is refused by name.
+// None of it needs LIGGGHTS installed.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/error.h"
+#include "dem/contact_law.h"
+#include "dem/simulation.h"
+#include "io/checkpoint.h"
+#include "io/liggghts_export.h"
+#include "io/scene_file.h"
+#include "mesh_edges.h"
+#include "support.h"
+
+using namespace screwdem;
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// the reduced feeder's walls and laws with a coarse blade, so the level set is quick
+std::string feeder_text(const std::string& sense, bool cohesion) {
+  return "[scene]\nname = \"export-test\"\nthreads = 1\n"
+         "[effects]\ncohesion = " +
+         std::string(cohesion ? "true" : "false") +
+         "\n"
+         "[[materials]]\nname = \"powder\"\n[[materials]]\nname = \"steel\"\n"
+         "[contact]\nnormal_damping = 0.3\nsliding_friction = 0.3\nrolling_friction = 0.01\n"
+         "cohesion = 5.0\n"
+         "[[particle_types]]\nname = \"particle\"\nmaterial = \"powder\"\ndiameter = 0.004\n"
+         "[feeder]\nbin_length = 0.072\nbin_width = 0.060\nbin_height = 0.100\n"
+         "casing_length = 0.072\nwall_material = \"steel\"\nscrew = \"A\"\nvoxel_size = 0.0004\n"
+         "facets_per_turn = 32\nparticles = 300\npour_depth = 0.03\nrefill = false\n"
+         "rpm = 600\nsense = \"" +
+         sense + "\"\n[run]\nduration = 0.05\n";
+}
+
+SceneSetup feeder(const std::string& sense = "conveying", bool cohesion = true) {
+  setenv("SCREWDEM_CACHE", (std::string(SCREWDEM_BINARY_DIR) + "/test-cache").c_str(), 1);
+  return read_setup_text(feeder_text(sense, cohesion), "export-test.toml");
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string scratch(const std::string& name) {
+  const fs::path p = fs::path(SCREWDEM_BINARY_DIR) / "test-liggghts" / name;
+  fs::remove_all(p);
+  return p.string();
+}
+
+double signed_volume(const TriangleMesh& m) {
+  double v = 0;
+  for (std::size_t t = 0; t < m.size(); ++t)
+    v += m.corner(t, 0).dot(m.corner(t, 1).cross(m.corner(t, 2)));
+  return v / 6;
+}
+
+// generalised winding number: 1 inside a closed outward mesh, 0 outside
+double winding(const TriangleMesh& m, const Vec3& p) {
+  double w = 0;
+  for (std::size_t t = 0; t < m.size(); ++t) {
+    const Vec3 a = m.corner(t, 0) - p, b = m.corner(t, 1) - p, c = m.corner(t, 2) - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    w += 2 * std::atan2(a.dot(b.cross(c)),
+                        la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb);
+  }
+  return w / (4 * M_PI);
+}
+
+// the rebound of LIGGGHTS's damped Hertz contact (m* = E* = R* = 1, v = 1):
+// F = -(4/3) x^1.5 - 2 sqrt(5/6) |beta| sqrt(2 sqrt(x)) v, RK4 to separation
+double liggghts_rebound(double e) {
+  const double l = std::log(e), beta = -l / std::sqrt(l * l + M_PI * M_PI);
+  auto acc = [beta](double x, double v) {
+    const double xp = std::max(x, 0.0);
+    return -(4.0 / 3.0) * std::pow(xp, 1.5) - 2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(2 * std::sqrt(xp)) * v;
+  };
+  double x = 0, v = 1;
+  const double h = 1e-4;
+  do {
+    const double k1x = v, k1v = acc(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
+    x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  } while (x > 0);
+  return -v;
+}
+
+}  // namespace
+
+TEST_CASE("liggghts_restitution gives LIGGGHTS the damping screwdem uses", "[liggghts]") {
+  for (double c_n : {0.05, 0.1, 0.3, 0.5, 0.7}) {
+    CAPTURE(c_n);
+    const double e = liggghts_restitution(c_n);
+    REQUIRE(e > 0);
+    REQUIRE(e < 1);
+    // LIGGGHTS's beta from that restitution is c_n sqrt(0.9)
+    const double l = std::log(e);
+    CHECK(-l / std::sqrt(l * l + M_PI * M_PI) == Approx(c_n * std::sqrt(0.9)).epsilon(1e-12));
+    // and the Hertz contact it damps rebounds as screwdem's does
+    CHECK(liggghts_rebound(e) == Approx(restitution_of_damping(c_n)).epsilon(0.01));
+  }
+  CHECK(liggghts_restitution(0.0) == Approx(1.0));
+  CHECK_THROWS_WITH(liggghts_restitution(1.1), Contains("normal damping c_n = 1.1"));
+  CHECK_THROWS_WITH(liggghts_restitution(-0.1), Contains("normal damping c_n = -0.1"));
+}
+
+TEST_CASE("feeder_meshes are closed, outward and leave the hollow empty", "[liggghts]") {
+  const SceneSetup setup = feeder();
+  const double t = 0.001;
+  const std::vector<ExportedMesh> meshes = feeder_meshes(setup, t, 32);
+  std::vector<std::string> names;
+  for (const ExportedMesh& m : meshes) names.push_back(m.name);
+  CHECK(names == std::vector<std::string>{"bin_floor", "bin_back", "bin_front", "bin_side_y_min",
+                                          "bin_side_y_max", "casing_trough", "casing_tube", "screw"});
+  for (const ExportedMesh& m : meshes) {
+    CAPTURE(m.name);
+    const test::EdgeReport edges = test::check_edges(m.mesh);
+    CAPTURE(edges.first_problem);
+    CHECK(edges.closed());
+    CHECK(signed_volume(m.mesh) > 0);
+  }
+  // points in the bin, trough and tube are inside no wall; points just
+  // behind each of screwdem's surfaces are inside one
+  auto inside_walls = [&](const Vec3& p) {
+    int n = 0;
+    for (const ExportedMesh& m : meshes)
+      if (m.name != "screw" && winding(m.mesh, p) > 0.5) ++n;
+    return n;
+  };
+  const double h = 0.5 * t;
+  for (const Vec3& p : {Vec3(-0.036, 0, 0.05), Vec3(-0.070, -0.028, 0.001), Vec3(-0.002, 0.028, 0.099),
+                        Vec3(-0.036, 0, -0.019), Vec3(-0.036, 0.019, -0.001), Vec3(0.036, 0, 0.019),
+                        Vec3(0.036, 0, -0.019), Vec3(0.071, 0.013, 0.013), Vec3(0.001, 0, 0.019)}) {
+    CAPTURE(p.transpose());
+    CHECK(inside_walls(p) == 0);
+  }
+  for (const Vec3& p : {Vec3(-0.036, 0.025, -h), Vec3(-0.072 - h, 0, 0.05), Vec3(-0.072 - h, 0, -0.015),
+                        Vec3(h, 0.025, 0.05), Vec3(-0.036, -0.030 - h, 0.05), Vec3(-0.036, 0.030 + h, 0.05),
+                        Vec3(-0.036, 0, -0.020 - h), Vec3(0.036, 0, 0.020 + h), Vec3(0.036, 0, -0.020 - h)}) {
+    CAPTURE(p.transpose());
+    CHECK(inside_walls(p) == 1);
+  }
+  // the screw turned by a quarter turn keeps its shape
+  const std::vector<ExportedMesh> turned = feeder_meshes(setup, t, 32, M_PI / 2);
+  CHECK(signed_volume(turned.back().mesh) == Approx(signed_volume(meshes.back().mesh)).epsilon(1e-9));
+  CHECK(turned.back().mesh.vertices[5].x() == Approx(meshes.back().mesh.vertices[5].x()));
+}
+
+TEST_CASE("the deck names the laws, materials, walls, motion and outlet of the scene", "[liggghts]") {
+  const SceneSetup setup = feeder();
+  LiggghtsExportOptions o;
+  o.out_dir = scratch("deck");
+  const LiggghtsExport r = export_liggghts(setup, o);
+  const std::string deck = read_text(r.deck);
+  CHECK(r.particles == 300);
+  CHECK(r.dt == Approx(setup.scene.dt));
+  CHECK(r.run_steps == static_cast<std::uint64_t>(std::llround(0.05 / setup.scene.dt)));
+  CHECK(r.period == Approx(0.1));
+  CHECK(r.meshes.size() == 8);
+  for (const std::string& m : r.meshes) CHECK(fs::file_size(m) > 0);
+  CHECK_THAT(deck, Contains("atom_style granular"));
+  CHECK_THAT(deck, Contains("pair_style gran model hertz tangential history cohesion sjkr rolling_friction cdt\n"));
+  CHECK_THAT(deck, Contains("fix walls all wall/gran model hertz tangential history cohesion sjkr rolling_friction "
+                            "cdt mesh n_meshes 8 meshes bin_floor bin_back"));
+  CHECK_THAT(deck, Contains("fix m1 all property/global youngsModulus peratomtype 100000000 100000000\n"));
+  CHECK_THAT(deck, Contains("fix m2 all property/global poissonsRatio peratomtype 0.3 0.3\n"));
+  const std::string e = std::to_string(liggghts_restitution(0.3)).substr(0, 6);
+  CHECK_THAT(deck, Contains("coefficientRestitution peratomtypepair 2 " + e));
+  CHECK_THAT(deck, Contains("coefficientFriction peratomtypepair 2 0.3 0.3 0.3 0.3\n"));
+  CHECK_THAT(deck, Contains("coefficientRollingFriction peratomtypepair 2 0.01 0.01 0.01 0.01\n"));
+  CHECK_THAT(deck, Contains("cohesionEnergyDensity peratomtypepair 2 "));
+  CHECK_THAT(deck, Contains("fix screw all mesh/surface file screw.stl type 2\n"));
+  CHECK_THAT(deck, Contains("fix gravity all gravity 9.81 vector 0 0 -1\n"));
+  CHECK_THAT(deck, Contains("insert/rate/region"));
+  CHECK_THAT(deck, Contains("delete_atoms region outlet0"));
+  // the screw turns right-handed about +x or -x, whichever the scene's speed is
+  const Motion& m = setup.scene.bodies[setup.feeder.screw_body].motion;
+  const std::string axis = m.speed > 0 ? "axis 1 0 0" : "axis -1 0 0";
+  CHECK_THAT(deck, Contains("fix turn all move/mesh mesh screw rotate origin 0 0 0 " + axis + " period 0.1\n"));
+  CHECK(r.axis_sign == (m.speed > 0 ? 1 : -1));
+
+  // the reverse sense turns the other way; without cohesion there is no sjkr
+  const SceneSetup back = feeder("reverse", false);
+  o.out_dir = scratch("reverse");
+  const LiggghtsExport rb = export_liggghts(back, o);
+  const std::string deck_b = read_text(rb.deck);
+  CHECK(rb.axis_sign == -r.axis_sign);
+  CHECK_THAT(deck_b, Contains("pair_style gran model hertz tangential history rolling_friction cdt\n"));
+  CHECK_THAT(deck_b, !Contains("sjkr"));
+  CHECK_THAT(deck_b, !Contains("cohesionEnergyDensity"));
+}
+
+TEST_CASE("a bed from a checkpoint becomes the deck's data file", "[liggghts]") {
+  const SceneSetup setup = feeder();
+  Simulation sim(setup.scene, 1);
+  for (int k = 0; k < 100; ++k) sim.step();
+  const std::size_t n = sim.state().particles.size();
+  REQUIRE(n > 0);
+  const std::string dir = scratch("bed");
+  fs::create_directories(dir);
+  const std::string bed = dir + "/settled.h5";
+  write_checkpoint(bed, setup.scene, sim.state(), JobCounters{}, 1, "settled");
+  LiggghtsExportOptions o;
+  o.out_dir = dir + "/deck";
+  o.bed = bed;
+  const LiggghtsExport r = export_liggghts(setup, o);
+  CHECK(r.particles == n);
+  const std::string deck = read_text(r.deck), data = read_text(r.data);
+  CHECK_THAT(deck, Contains("read_data bed.data\n"));
+  CHECK_THAT(deck, !Contains("insert/rate/region"));
+  CHECK_THAT(data, Contains(std::to_string(n) + " atoms\n2 atom types\n"));
+  // one line per particle in Atoms and in Velocities
+  std::istringstream lines(data);
+  std::string line;
+  std::size_t rows = 0;
+  while (std::getline(lines, line))
+    if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0])) && line.find("atom") == std::string::npos)
+      ++rows;
+  CHECK(rows == 2 * n);
+}
+
+TEST_CASE("what cannot be exported is refused by name", "[liggghts]") {
+  const SceneSetup setup = feeder();
+  LiggghtsExportOptions o;
+  o.out_dir = scratch("bad");
+  o.cohesion = "maybe";
+  CHECK_THROWS_WITH(export_liggghts(setup, o), Contains("cohesion 'maybe'"));
+  CHECK_THROWS_WITH(feeder_meshes(setup, 0.0, 32), Contains("wall thickness 0"));
+  CHECK_THROWS_WITH(feeder_meshes(setup, 0.001, 31), Contains("facets per turn 31"));
+  o.cohesion = "auto";
+  o.bed = scratch("missing") + "/settled.h5";
+  CHECK_THROWS_WITH(export_liggghts(setup, o), Contains("settled.h5"));
+  o.bed.clear();
+  o.out_dir = "/proc/screwdem-cannot-write-here";
+  CHECK_THROWS_WITH(export_liggghts(setup, o), Contains("/proc/screwdem-cannot-write-here"));
+
+  const SceneSetup plain = read_setup_text(
+      test::scene_text({}, "[[walls]]\nname = \"floor\"\nmaterial = \"glass\"\nshape = \"plane\"\n"
+                           "point = [0, 0, 0]\nnormal = [0, 0, 1]\n[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\n"),
+      "plain.toml");
+  o.out_dir = scratch("plain");
+  CHECK_THROWS_WITH(export_liggghts(plain, o), Contains("has no [feeder] table"));
+  CHECK_THROWS_WITH(feeder_meshes(plain, 0.001, 32), Contains("has no [feeder] table"));
+}

@@ -1,0 +1,208 @@
+#!/usr/bin/env bash
+# screwdem against LIGGGHTS-PUBLIC 3.8 on the same rotating-screw feeder:
+# one settled bed of the reduced feeder (data/scenes/feeder-reduced.toml,
+# refill off so both codes convey the same particles), exported with
+# `screwdem export liggghts`, then the same steps with the screw turning in
+# both codes, alternating, repeated; prints particle-steps/s per core
+# (median), their ratio, the discharge and the peak memory per particle.
+# A longer flow run per code gives the flowrate (the outlet is two pitches
+# down the casing, so the first particles leave after about two turns).
+#
+#   tools/peer/compare_liggghts.sh [--steps N] [--repeats R] [--flow-time S]
+#                                  [--np2 auto|yes|no] [--work DIR]
+#
+# Installs liggghts and time with apt-get if missing (as root). Runs on as
+# many cores as it is given: timings on a shared machine are noisy, so the
+# two codes alternate within each repeat and the table shows medians.
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/../.." && pwd)
+screwdem=${SCREWDEM:-$root/build/release/bin/screwdem}
+steps=3000 repeats=3 flow_time=0.3 np2=auto work=$root/build/peer-compare
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --steps) steps=$2; shift 2 ;;
+    --repeats) repeats=$2; shift 2 ;;
+    --flow-time) flow_time=$2; shift 2 ;;
+    --np2) np2=$2; shift 2 ;;
+    --work) work=$2; shift 2 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    *) echo "compare_liggghts: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+[[ -x $screwdem ]] || { echo "compare_liggghts: build screwdem first ($screwdem)" >&2; exit 1; }
+
+# ------------------------------------------------------------ packages
+need=()
+command -v liggghts >/dev/null || need+=(liggghts)
+[[ -x /usr/bin/time ]] || need+=(time)
+if ((${#need[@]})); then
+  echo "installing ${need[*]} (apt-get)"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get install -y "${need[@]}" >/dev/null 2>&1 || { apt-get update >/dev/null && apt-get install -y "${need[@]}" >/dev/null; }
+fi
+# Open MPI refuses root unless told
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+mkdir -p "$work"
+cd "$work"
+
+# ------------------------------------------------------------ scenes
+# the reduced feeder without refill and measurements; [run] duration and
+# [output] may differ from the bed's scene (checkpoint.h, bed_hash)
+scene() {  # scene DURATION STEADY_AFTER OUT
+  awk -v dur="$1" '
+    /^\[measure/ || /^\[\[measure/ || /^\[output\]/ { skip = 1 }
+    /^\[/ && !/^\[measure/ && !/^\[\[measure/ && !/^\[output\]/ { skip = 0 }
+    skip { next }
+    /^refill *=/ { print "refill = false"; next }
+    /^duration *=/ { print "duration = " dur; next }
+    { print }' "$root/data/scenes/feeder-reduced.toml" > "$3"
+  cat >> "$3" <<EOF
+
+[measure]
+flowrate_window = $(awk -v d="$1" 'BEGIN { print d / 10 }')
+steady_after = $2
+arch_time = $2
+
+[output]
+snapshot_interval = 0
+series_interval = 0.01
+checkpoint_at_settle = true
+EOF
+}
+
+dt=$("$screwdem" export liggghts "$root/data/scenes/feeder-reduced.toml" --out deck-probe --facets-per-turn 16 |
+  sed -n 's/.*dt = \([0-9.e+-]*\) s.*/\1/p')
+time_run=$(awk -v n="$steps" -v dt="$dt" 'BEGIN { printf "%.9g", n * dt }')
+scene 0.001 0.0005 bed.toml
+scene "$time_run" "$(awk -v t="$time_run" 'BEGIN { print t / 2 }')" time.toml
+if [[ $flow_time != 0 ]]; then scene "$flow_time" "$(awk -v t="$flow_time" 'BEGIN { print t / 2 }')" flow.toml; fi
+
+if [[ ! -f bed/settled.h5 ]]; then
+  echo "settling the bed (screwdem, once; kept in $work/bed)"
+  "$screwdem" run bed.toml --out bed -q > bed.log 2>&1
+fi
+particles=$(sed -n 's/.*"particles": \([0-9]*\).*/\1/p' bed/summary.json | head -1)
+
+export_deck() {  # DIR DURATION
+  "$screwdem" export liggghts time.toml --bed bed/settled.h5 --out "$1" --duration "$2" > "$1.export.log"
+}
+export_deck deck-time "$time_run"
+[[ $flow_time != 0 ]] && export_deck deck-flow "$flow_time"
+
+# ------------------------------------------------------------ runs
+# each run leaves NAME.rate (particle-steps/s in the stepping loop),
+# NAME.wall (s, whole process), NAME.rss (kB), NAME.out (discharged) and
+# NAME.lost (particles lost), NAME.steps
+rss_of() { sed -n 's/.*Maximum resident set size (kbytes): \([0-9]*\).*/\1/p' "$1"; }
+wall_of() { awk -F': ' '/Elapsed \(wall clock\)/ { n = split($2, a, ":"); s = 0; for (i = 1; i <= n; i++) s = s * 60 + a[i]; print s }' "$1"; }
+
+run_screwdem() {  # NAME THREADS SCENE
+  local name=$1
+  rm -rf "$name"
+  /usr/bin/time -v -o "$name.time" "$screwdem" run "$3" --from bed/settled.h5 --out "$name" -t "$2" -q \
+    > "$name.log" 2>&1
+  local j=$name/summary.json
+  sed -n 's/.*"particle_steps_per_second": \([0-9.e+-]*\).*/\1/p' "$j" > "$name.rate"
+  sed -n 's/.*"discharged": \([0-9]*\).*/\1/p' "$j" | head -1 > "$name.out"
+  sed -n 's/.*"lost": \([0-9]*\).*/\1/p' "$j" | head -1 > "$name.lost"
+  sed -n 's/.*"mean_flowrate_particles_per_s": \([0-9.e+-]*\).*/\1/p' "$j" | head -1 > "$name.flow"
+  local total bed_steps
+  total=$(sed -n 's/.*"steps": \([0-9]*\).*/\1/p' "$j" | head -1)
+  bed_steps=$(sed -n 's/.*"steps": \([0-9]*\).*/\1/p' bed/summary.json | head -1)
+  echo $((total - bed_steps + 1)) > "$name.steps"  # the bed's run phase took one step already
+  rss_of "$name.time" > "$name.rss"
+  wall_of "$name.time" > "$name.wall"
+}
+
+run_liggghts() {  # NAME NP DECK
+  local name=$1 launch=(liggghts)
+  [[ $2 -gt 1 ]] && launch=(mpirun -np "$2" --bind-to none liggghts)
+  # screen output to a file: with -screen none LIGGGHTS 3.8 crashes reading an STL
+  (cd "$3" && /usr/bin/time -v -o "../$name.time" "${launch[@]}" -in in.feeder -log "../$name.log" \
+     > "../$name.stdout" 2>&1) || { echo "liggghts failed, see $work/$name.log" >&2; return 1; }
+  # "Loop time of T on P procs for N steps with A atoms", one per run command
+  awk '/^Loop time of/ { t += $4; ps += $9 * $12 } END { printf "%.6g\n", ps / t }' "$name.log" > "$name.rate"
+  awk '/^Loop time of/ { n += $9 } END { print n }' "$name.log" > "$name.steps"
+  awk '/^Deleted [0-9]+ atoms/ { s += $2 } END { print s + 0 }' "$name.log" > "$name.out"
+  local last
+  last=$(awk '/^Loop time of/ { a = $12 } END { print a }' "$name.log")
+  echo $((particles - last - $(cat "$name.out"))) > "$name.lost"
+  # the flowrate over the second half: deletions after half of the chunks
+  awk -v every="$(sed -n 's/^variable outlet_every index //p' "$3/in.feeder")" \
+      -v total="$(sed -n 's/^variable run_steps index //p' "$3/in.feeder")" -v dt="$dt" '
+    /^Loop time of/ { step += $9 }
+    /^Deleted [0-9]+ atoms/ { if (step > total / 2) s += $2 }
+    END { printf "%.6g\n", s / ((total - int(total / 2)) * dt) }' "$name.log" > "$name.flow"
+  rss_of "$name.time" > "$name.rss"
+  wall_of "$name.time" > "$name.wall"
+}
+
+can_np2=0
+if [[ $np2 != no ]]; then
+  if (cd deck-time && OMPI_MCA_rmaps_base_oversubscribe=1 timeout 60 mpirun -np 2 --bind-to none liggghts \
+        -in in.feeder -var run_steps 10 -log none > /dev/null 2>&1); then
+    can_np2=1
+  elif [[ $np2 == yes ]]; then
+    echo "compare_liggghts: mpirun -np 2 liggghts does not run here" >&2; exit 1
+  fi
+fi
+
+echo "timing: $particles particles, $steps steps (dt = $dt s), $repeats repeats, alternating"
+for ((r = 1; r <= repeats; r++)); do
+  run_screwdem "sd1-$r" 1 time.toml
+  run_liggghts "lg1-$r" 1 deck-time
+  run_screwdem "sd2-$r" 2 time.toml
+  ((can_np2)) && run_liggghts "lg2-$r" 2 deck-time
+  echo "  repeat $r: screwdem 1t $(cat "sd1-$r.rate"), 2t $(cat "sd2-$r.rate"); liggghts 1p $(cat "lg1-$r.rate")" \
+    "$( ((can_np2)) && echo "2p $(cat "lg2-$r.rate")")  particle-steps/s"
+done
+if [[ $flow_time != 0 ]]; then
+  echo "flow: $flow_time s with the screw turning, screwdem 2 threads, liggghts $((can_np2 ? 2 : 1)) process(es)"
+  run_screwdem sd-flow 2 flow.toml
+  run_liggghts lg-flow $((can_np2 ? 2 : 1)) deck-flow
+fi
+
+# ------------------------------------------------------------ table
+median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+med() { for ((r = 1; r <= repeats; r++)); do cat "$1-$r.$2"; done | median; }
+base=$(med lg1 rate)
+row() {  # LABEL PREFIX CORES
+  local rate wall
+  rate=$(med "$2" rate)
+  wall=$(med "$2" wall)
+  awk -v l="$1" -v r="$rate" -v c="$3" -v b="$base" -v s="$(cat "$2-1.steps")" -v w="$wall" -v p="$particles" \
+      -v rss="$(med "$2" rss)" -v out="$(cat "$2-1.out")" -v lost="$(cat "$2-1.lost")" \
+    'BEGIN { printf "| %-22s | %5d | %6d | %10.3g | %10.3g | %6.2f | %6.1f | %6.2f | %4d | %4d |\n",
+             l, c, s, r, r / c, (r / c) / b, w, rss / p, out, lost }'
+}
+echo
+echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; $(date -u +%F)"
+echo "scene: feeder-reduced, refill off, from one settled bed of $particles particles"
+echo
+echo "| code                   | cores | steps  | p-steps/s  | per core   | x lg1  | wall s | kB/p   | out  | lost |"
+echo "| ---------------------- | ----- | ------ | ---------- | ---------- | ------ | ------ | ------ | ---- | ---- |"
+row "screwdem, 1 thread" sd1 1
+row "screwdem, 2 threads" sd2 2
+row "LIGGGHTS, 1 process" lg1 1
+((can_np2)) && row "LIGGGHTS, mpirun -np 2" lg2 2
+echo
+awk -v a="$(med sd1 rate)" -v b="$(med sd2 rate)" -v c="$base" -v d="$( ((can_np2)) && med lg2 rate || echo 0)" 'BEGIN {
+  printf "screwdem per core / LIGGGHTS per core (1 core each): %.2f\n", a / c
+  printf "screwdem 2 threads / 1 thread: %.2f", b / a
+  if (d > 0) printf "; LIGGGHTS 2 processes / 1: %.2f", d / c
+  printf "\n" }'
+if [[ $flow_time != 0 ]]; then
+  echo
+  echo "| flow run ($flow_time s turning) | steps | discharged | lost | flowrate, second half (1/s) | p-steps/s |"
+  echo "| ------------------------------- | ----- | ---------- | ---- | ---------------------------- | --------- |"
+  for n in sd-flow lg-flow; do
+    printf "| %-31s | %5s | %10s | %4s | %28.4g | %9.3g |\n" "$([[ $n == sd-flow ]] && echo screwdem || echo LIGGGHTS)" \
+      "$(cat $n.steps)" "$(cat $n.out)" "$(cat $n.lost)" "$(cat $n.flow)" "$(cat $n.rate)"
+  done
+fi
+echo
+echo "p-steps/s: particle-steps per second in the stepping loop (screwdem: summary.json, after the scene"
+echo "is loaded; LIGGGHTS: its Loop time lines); wall s: the whole process; kB/p: peak RSS / particles"
+echo "(/usr/bin/time -v; for mpirun the largest process); out, lost: particles discharged and lost"
