@@ -559,8 +559,10 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
     << "# (each deletion prints \"Deleted N atoms\": the discharge)\n"
     << "variable chunks equal floor(${run_steps}/${outlet_every})\n"
     << "variable rest equal ${run_steps}-${chunks}*${outlet_every}\n"
+    << "# (a loop of no chunks is illegal: -var run_steps below outlet_every skips it)\n"
+    << "if \"${chunks} == 0\" then \"jump SELF conveyed\"\n"
     << "label conveying\nvariable chunk loop ${chunks}\nrun ${outlet_every}\n"
-    << deletes << "next chunk\njump SELF conveying\n"
+    << deletes << "next chunk\njump SELF conveying\nlabel conveyed\n"
     << "if \"${rest} > 0\" then \"run ${rest}\"";
   for (std::size_t k = 0; k < s.outlets.size(); ++k)
     d << " \"delete_atoms region outlet" << k << " compress no\"";

@@ -18,7 +18,7 @@ set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 screwdem=${SCREWDEM:-$root/build/release/bin/screwdem}
-steps=3000 repeats=3 flow_time=0.3 np2=auto work=$root/build/peer-compare
+steps=3000 repeats=3 flow_time=0.4 np2=auto work=$root/build/peer-compare
 while [[ $# -gt 0 ]]; do
   case $1 in
     --steps) steps=$2; shift 2 ;;
@@ -72,17 +72,15 @@ checkpoint_at_settle = true
 EOF
 }
 
-dt=$("$screwdem" export liggghts "$root/data/scenes/feeder-reduced.toml" --out deck-probe --facets-per-turn 16 |
-  sed -n 's/.*dt = \([0-9.e+-]*\) s.*/\1/p')
-time_run=$(awk -v n="$steps" -v dt="$dt" 'BEGIN { printf "%.9g", n * dt }')
 scene 0.001 0.0005 bed.toml
-scene "$time_run" "$(awk -v t="$time_run" 'BEGIN { print t / 2 }')" time.toml
-if [[ $flow_time != 0 ]]; then scene "$flow_time" "$(awk -v t="$flow_time" 'BEGIN { print t / 2 }')" flow.toml; fi
-
 if [[ ! -f bed/settled.h5 ]]; then
   echo "settling the bed (screwdem, once; kept in $work/bed)"
   "$screwdem" run bed.toml --out bed -q > bed.log 2>&1
 fi
+dt=$(sed -n 's/.*"time_step_s": \([0-9.e+-]*\),.*/\1/p' bed/summary.json)
+time_run=$(awk -v n="$steps" -v dt="$dt" 'BEGIN { printf "%.12g", n * dt }')
+scene "$time_run" "$(awk -v t="$time_run" 'BEGIN { print t / 2 }')" time.toml
+if [[ $flow_time != 0 ]]; then scene "$flow_time" "$(awk -v t="$flow_time" 'BEGIN { print t / 2 }')" flow.toml; fi
 particles=$(sed -n 's/.*"particles": \([0-9]*\).*/\1/p' bed/summary.json | head -1)
 
 export_deck() {  # DIR DURATION
@@ -108,10 +106,10 @@ run_screwdem() {  # NAME THREADS SCENE
   sed -n 's/.*"discharged": \([0-9]*\).*/\1/p' "$j" | head -1 > "$name.out"
   sed -n 's/.*"lost": \([0-9]*\).*/\1/p' "$j" | head -1 > "$name.lost"
   sed -n 's/.*"mean_flowrate_particles_per_s": \([0-9.e+-]*\).*/\1/p' "$j" | head -1 > "$name.flow"
-  local total bed_steps
-  total=$(sed -n 's/.*"steps": \([0-9]*\).*/\1/p' "$j" | head -1)
-  bed_steps=$(sed -n 's/.*"steps": \([0-9]*\).*/\1/p' bed/summary.json | head -1)
-  echo $((total - bed_steps + 1)) > "$name.steps"  # the bed's run phase took one step already
+  # steps with the screw turning: from the bed's start of the run phase to the end
+  awk -v dt="$dt" '/"run_start_s"/ { gsub(/[^0-9.e+-]/, "", $2); a = $2 }
+    /"simulated_time_s"/ { gsub(/[^0-9.e+-]/, "", $2); b = $2 }
+    END { printf "%d\n", (b - a) / dt + 0.5 }' "$j" > "$name.steps"
   rss_of "$name.time" > "$name.rss"
   wall_of "$name.time" > "$name.wall"
 }
