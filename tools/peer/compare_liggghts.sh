@@ -5,11 +5,15 @@
 # `screwdem export liggghts`, then the same steps with the screw turning in
 # both codes, alternating, repeated; prints particle-steps/s per core
 # (median), their ratio, the discharge and the peak memory per particle.
-# A longer flow run per code gives the flowrate (the outlet is two pitches
+# A longer flow run per code, on whichever of its two configurations ran
+# faster, gives the flowrate (the outlet is two pitches
 # down the casing, so the first particles leave after about two turns).
 #
+# A bed of --small particles, run once in each code, gives the memory each
+# particle adds (the peak RSS difference over the particle difference).
+#
 #   tools/peer/compare_liggghts.sh [--steps N] [--repeats R] [--flow-time S]
-#                                  [--np2 auto|yes|no] [--work DIR]
+#                                  [--small N] [--np2 auto|yes|no] [--work DIR]
 #
 # Installs liggghts and time with apt-get if missing (as root). Runs on as
 # many cores as it is given: timings on a shared machine are noisy, so the
@@ -18,15 +22,16 @@ set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 screwdem=${SCREWDEM:-$root/build/release/bin/screwdem}
-steps=3000 repeats=3 flow_time=0.4 np2=auto work=$root/build/peer-compare
+steps=2000 repeats=3 flow_time=0.4 small=1000 np2=auto work=$root/build/peer-compare
 while [[ $# -gt 0 ]]; do
   case $1 in
     --steps) steps=$2; shift 2 ;;
     --repeats) repeats=$2; shift 2 ;;
     --flow-time) flow_time=$2; shift 2 ;;
+    --small) small=$2; shift 2 ;;
     --np2) np2=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "compare_liggghts: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -50,13 +55,14 @@ cd "$work"
 # ------------------------------------------------------------ scenes
 # the reduced feeder without refill and measurements; [run] duration and
 # [output] may differ from the bed's scene (checkpoint.h, bed_hash)
-scene() {  # scene DURATION STEADY_AFTER OUT
-  awk -v dur="$1" '
+scene() {  # scene DURATION STEADY_AFTER OUT [PARTICLES]
+  awk -v dur="$1" -v np="${4:-}" '
     /^\[measure/ || /^\[\[measure/ || /^\[output\]/ { skip = 1 }
     /^\[/ && !/^\[measure/ && !/^\[\[measure/ && !/^\[output\]/ { skip = 0 }
     skip { next }
     /^refill *=/ { print "refill = false"; next }
     /^duration *=/ { print "duration = " dur; next }
+    /^particles *=/ && np != "" { print "particles = " np; next }
     { print }' "$root/data/scenes/feeder-reduced.toml" > "$3"
   cat >> "$3" <<EOF
 
@@ -83,8 +89,9 @@ scene "$time_run" "$(awk -v t="$time_run" 'BEGIN { print t / 2 }')" time.toml
 if [[ $flow_time != 0 ]]; then scene "$flow_time" "$(awk -v t="$flow_time" 'BEGIN { print t / 2 }')" flow.toml; fi
 particles=$(sed -n 's/.*"particles": \([0-9]*\).*/\1/p' bed/summary.json | head -1)
 
-export_deck() {  # DIR DURATION
-  "$screwdem" export liggghts time.toml --bed bed/settled.h5 --out "$1" --duration "$2" > "$1.export.log"
+export_deck() {  # DIR DURATION [SCENE BED]
+  "$screwdem" export liggghts "${3:-time.toml}" --bed "${4:-bed}/settled.h5" --out "$1" --duration "$2" \
+    > "$1.export.log"
 }
 export_deck deck-time "$time_run"
 [[ $flow_time != 0 ]] && export_deck deck-flow "$flow_time"
@@ -96,10 +103,10 @@ export_deck deck-time "$time_run"
 rss_of() { sed -n 's/.*Maximum resident set size (kbytes): \([0-9]*\).*/\1/p' "$1"; }
 wall_of() { awk -F': ' '/Elapsed \(wall clock\)/ { n = split($2, a, ":"); s = 0; for (i = 1; i <= n; i++) s = s * 60 + a[i]; print s }' "$1"; }
 
-run_screwdem() {  # NAME THREADS SCENE
+run_screwdem() {  # NAME THREADS SCENE [BED]
   local name=$1
   rm -rf "$name"
-  /usr/bin/time -v -o "$name.time" "$screwdem" run "$3" --from bed/settled.h5 --out "$name" -t "$2" -q \
+  /usr/bin/time -v -o "$name.time" "$screwdem" run "$3" --from "${4:-bed}/settled.h5" --out "$name" -t "$2" -q \
     > "$name.log" 2>&1
   local j=$name/summary.json
   sed -n 's/.*"particle_steps_per_second": \([0-9.e+-]*\).*/\1/p' "$j" > "$name.rate"
@@ -114,8 +121,8 @@ run_screwdem() {  # NAME THREADS SCENE
   wall_of "$name.time" > "$name.wall"
 }
 
-run_liggghts() {  # NAME NP DECK
-  local name=$1 launch=(liggghts)
+run_liggghts() {  # NAME NP DECK [PARTICLES]
+  local name=$1 launch=(liggghts) n0=${4:-$particles}
   [[ $2 -gt 1 ]] && launch=(mpirun -np "$2" --bind-to none liggghts)
   # screen output to a file: with -screen none LIGGGHTS 3.8 crashes reading an STL
   (cd "$3" && /usr/bin/time -v -o "../$name.time" "${launch[@]}" -in in.feeder -log "../$name.log" \
@@ -126,7 +133,7 @@ run_liggghts() {  # NAME NP DECK
   awk '/^Deleted [0-9]+ atoms/ { s += $2 } END { print s + 0 }' "$name.log" > "$name.out"
   local last
   last=$(awk '/^Loop time of/ { a = $12 } END { print a }' "$name.log")
-  echo $((particles - last - $(cat "$name.out"))) > "$name.lost"
+  echo $((n0 - last - $(cat "$name.out"))) > "$name.lost"
   # the flowrate over the second half: deletions after half of the chunks
   awk -v every="$(sed -n 's/^variable outlet_every index //p' "$3/in.feeder")" \
       -v total="$(sed -n 's/^variable run_steps index //p' "$3/in.feeder")" -v dt="$dt" '
@@ -156,15 +163,29 @@ for ((r = 1; r <= repeats; r++)); do
   echo "  repeat $r: screwdem 1t $(cat "sd1-$r.rate"), 2t $(cat "sd2-$r.rate"); liggghts 1p $(cat "lg1-$r.rate")" \
     "$( ((can_np2)) && echo "2p $(cat "lg2-$r.rate")")  particle-steps/s"
 done
+median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+med() { for ((r = 1; r <= repeats; r++)); do cat "$1-$r.$2"; done | median; }
+faster() { awk -v a="$(med "$1" rate)" -v b="$(med "$2" rate)" 'BEGIN { exit !(b > a) }'; }
 if [[ $flow_time != 0 ]]; then
-  echo "flow: $flow_time s with the screw turning, screwdem 2 threads, liggghts $((can_np2 ? 2 : 1)) process(es)"
-  run_screwdem sd-flow 2 flow.toml
-  run_liggghts lg-flow $((can_np2 ? 2 : 1)) deck-flow
+  # each code on the configuration that was faster here
+  sd_flow=1 lg_flow=1
+  faster sd1 sd2 && sd_flow=2
+  ((can_np2)) && faster lg1 lg2 && lg_flow=2
+  echo "flow: $flow_time s with the screw turning, screwdem $sd_flow thread(s), LIGGGHTS $lg_flow process(es)"
+  run_screwdem sd-flow $sd_flow flow.toml
+  run_liggghts lg-flow $lg_flow deck-flow
+fi
+if ((small > 0)); then
+  echo "memory: a bed of $small particles, 300 steps in each code"
+  scene 0.001 0.0005 bed-small.toml "$small"
+  [[ -f bed-small/settled.h5 ]] || "$screwdem" run bed-small.toml --out bed-small -q > bed-small.log 2>&1
+  scene "$(awk -v dt="$dt" 'BEGIN { printf "%.12g", 300 * dt }')" 0.001 time-small.toml "$small"
+  export_deck deck-small "$(awk -v dt="$dt" 'BEGIN { printf "%.12g", 300 * dt }')" time-small.toml bed-small
+  run_screwdem sd-small 1 time-small.toml bed-small
+  run_liggghts lg-small 1 deck-small "$small"
 fi
 
 # ------------------------------------------------------------ table
-median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
-med() { for ((r = 1; r <= repeats; r++)); do cat "$1-$r.$2"; done | median; }
 base=$(med lg1 rate)
 row() {  # LABEL PREFIX CORES
   local rate wall
@@ -196,9 +217,17 @@ if [[ $flow_time != 0 ]]; then
   echo "| flow run ($flow_time s turning) | steps | discharged | lost | flowrate, second half (1/s) | p-steps/s |"
   echo "| ------------------------------- | ----- | ---------- | ---- | ---------------------------- | --------- |"
   for n in sd-flow lg-flow; do
-    printf "| %-31s | %5s | %10s | %4s | %28.4g | %9.3g |\n" "$([[ $n == sd-flow ]] && echo screwdem || echo LIGGGHTS)" \
+    printf "| %-31s | %5s | %10s | %4s | %28.4g | %9.3g |\n" \
+      "$([[ $n == sd-flow ]] && echo "screwdem, $sd_flow thread(s)" || echo "LIGGGHTS, $lg_flow process(es)")" \
       "$(cat $n.steps)" "$(cat $n.out)" "$(cat $n.lost)" "$(cat $n.flow)" "$(cat $n.rate)"
   done
+fi
+if ((small > 0)); then
+  echo
+  awk -v a="$(med sd1 rss)" -v b="$(cat sd-small.rss)" -v c="$(med lg1 rss)" -v d="$(cat lg-small.rss)" \
+      -v n="$particles" -v m="$small" 'BEGIN {
+    printf "memory each particle adds (peak RSS at %d minus at %d particles, 1 core): screwdem %.2f kB, LIGGGHTS %.2f kB\n", n, m, (a - b) / (n - m), (c - d) / (n - m)
+    printf "peak RSS at %d particles: screwdem %.1f MB, LIGGGHTS %.1f MB\n", m, b / 1024, d / 1024 }'
 fi
 echo
 echo "p-steps/s: particle-steps per second in the stepping loop (screwdem: summary.json, after the scene"
