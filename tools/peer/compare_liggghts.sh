@@ -13,25 +13,32 @@
 # particle adds (the peak RSS difference over the particle difference).
 #
 #   tools/peer/compare_liggghts.sh [--steps N] [--repeats R] [--flow-time S]
-#                                  [--small N] [--np2 auto|yes|no] [--work DIR]
+#                                  [--small N] [--wait passive|active]
+#                                  [--np2 auto|yes|no] [--work DIR]
 #
 # Installs liggghts and time with apt-get if missing (as root). Runs on as
 # many cores as it is given: timings on a shared machine are noisy, so the
 # two codes alternate within each repeat and the table shows medians.
+# --wait passive (the default) makes waiting threads and processes sleep
+# or yield instead of spinning: OMP_WAIT_POLICY=passive for screwdem's
+# OpenMP threads, mpi_yield_when_idle for LIGGGHTS's Open MPI processes. On
+# a machine whose cores other jobs share, a spinning thread takes the core
+# its partner needs and two threads run slower than one.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 screwdem=${SCREWDEM:-$root/build/release/bin/screwdem}
-steps=2000 repeats=3 flow_time=0.4 small=1000 np2=auto work=$root/build/peer-compare
+steps=2000 repeats=3 flow_time=0.4 small=1000 wait=passive np2=auto work=$root/build/peer-compare
 while [[ $# -gt 0 ]]; do
   case $1 in
     --steps) steps=$2; shift 2 ;;
     --repeats) repeats=$2; shift 2 ;;
     --flow-time) flow_time=$2; shift 2 ;;
     --small) small=$2; shift 2 ;;
+    --wait) wait=$2; shift 2 ;;
     --np2) np2=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
     *) echo "compare_liggghts: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -48,6 +55,11 @@ if ((${#need[@]})); then
 fi
 # Open MPI refuses root unless told
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+case $wait in
+  passive) export OMP_WAIT_POLICY=passive OMPI_MCA_mpi_yield_when_idle=1 ;;
+  active) export OMP_WAIT_POLICY=active OMPI_MCA_mpi_yield_when_idle=0 ;;
+  *) echo "compare_liggghts: --wait passive or active" >&2; exit 2 ;;
+esac
 
 mkdir -p "$work"
 cd "$work"
@@ -131,8 +143,9 @@ run_liggghts() {  # NAME NP DECK [PARTICLES]
   awk '/^Loop time of/ { t += $4; ps += $9 * $12 } END { printf "%.6g\n", ps / t }' "$name.log" > "$name.rate"
   awk '/^Loop time of/ { n += $9 } END { print n }' "$name.log" > "$name.steps"
   awk '/^Deleted [0-9]+ atoms/ { s += $2 } END { print s + 0 }' "$name.log" > "$name.out"
+  # the count after the last run and deletion
   local last
-  last=$(awk '/^Loop time of/ { a = $12 } END { print a }' "$name.log")
+  last=$(awk '/^Loop time of/ { a = $12 } /^Deleted [0-9]+ atoms, new total/ { a = $NF } END { print a }' "$name.log")
   echo $((n0 - last - $(cat "$name.out"))) > "$name.lost"
   # the flowrate over the second half: deletions after half of the chunks
   awk -v every="$(sed -n 's/^variable outlet_every index //p' "$3/in.feeder")" \
@@ -154,6 +167,7 @@ if [[ $np2 != no ]]; then
   fi
 fi
 
+load0=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "timing: $particles particles, $steps steps (dt = $dt s), $repeats repeats, alternating"
 for ((r = 1; r <= repeats; r++)); do
   run_screwdem "sd1-$r" 1 time.toml
@@ -198,7 +212,8 @@ row() {  # LABEL PREFIX CORES
 }
 echo
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; $(date -u +%F)"
-echo "scene: feeder-reduced, refill off, from one settled bed of $particles particles"
+echo "scene: feeder-reduced, refill off, from one settled bed of $particles particles; waiting: $wait"
+echo "load average before the runs: $load0"
 echo
 echo "| code                   | cores | steps  | p-steps/s  | per core   | x lg1  | wall s | kB/p   | out  | lost |"
 echo "| ---------------------- | ----- | ------ | ---------- | ---------- | ------ | ------ | ------ | ---- | ---- |"
@@ -214,7 +229,8 @@ awk -v a="$(med sd1 rate)" -v b="$(med sd2 rate)" -v c="$base" -v d="$( ((can_np
   printf "\n" }'
 if [[ $flow_time != 0 ]]; then
   echo
-  echo "| flow run ($flow_time s turning) | steps | discharged | lost | flowrate, second half (1/s) | p-steps/s |"
+  printf "| %-31s | steps | discharged | lost | flowrate, second half (1/s) | p-steps/s |\n" \
+    "flow run, $flow_time s turning"
   echo "| ------------------------------- | ----- | ---------- | ---- | ---------------------------- | --------- |"
   for n in sd-flow lg-flow; do
     printf "| %-31s | %5s | %10s | %4s | %28.4g | %9.3g |\n" \
