@@ -86,7 +86,8 @@ double liggghts_rebound(double e) {
   const double l = std::log(e), beta = -l / std::sqrt(l * l + M_PI * M_PI);
   auto acc = [beta](double x, double v) {
     const double xp = std::max(x, 0.0);
-    return -(4.0 / 3.0) * std::pow(xp, 1.5) - 2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(2 * std::sqrt(xp)) * v;
+    return -(4.0 / 3.0) * std::pow(xp, 1.5) -
+           2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(2 * std::sqrt(xp)) * v;
   };
   double x = 0, v = 1;
   const double h = 1e-4;
@@ -127,7 +128,8 @@ TEST_CASE("feeder_meshes are closed, outward and leave the hollow empty", "[ligg
   std::vector<std::string> names;
   for (const ExportedMesh& m : meshes) names.push_back(m.name);
   CHECK(names == std::vector<std::string>{"bin_floor", "bin_back", "bin_front", "bin_side_y_min",
-                                          "bin_side_y_max", "casing_trough", "casing_tube", "screw"});
+                                          "bin_side_y_max", "casing_trough", "casing_tube",
+                                          "screw"});
   for (const ExportedMesh& m : meshes) {
     CAPTURE(m.name);
     const test::EdgeReport edges = test::check_edges(m.mesh);
@@ -144,25 +146,29 @@ TEST_CASE("feeder_meshes are closed, outward and leave the hollow empty", "[ligg
     return n;
   };
   const double h = 0.5 * t;
-  for (const Vec3& p : {Vec3(-0.036, 0, 0.05), Vec3(-0.070, -0.028, 0.001), Vec3(-0.002, 0.028, 0.099),
-                        Vec3(-0.036, 0, -0.019), Vec3(-0.036, 0.019, -0.001), Vec3(0.036, 0, 0.019),
-                        Vec3(0.036, 0, -0.019), Vec3(0.071, 0.013, 0.013), Vec3(0.001, 0, 0.019)}) {
+  for (const Vec3& p :
+       {Vec3(-0.036, 0, 0.05), Vec3(-0.070, -0.028, 0.001), Vec3(-0.002, 0.028, 0.099),
+        Vec3(-0.036, 0, -0.019), Vec3(-0.036, 0.019, -0.001), Vec3(0.036, 0, 0.019),
+        Vec3(0.036, 0, -0.019), Vec3(0.071, 0.013, 0.013), Vec3(0.001, 0, 0.019)}) {
     CAPTURE(p.transpose());
     CHECK(inside_walls(p) == 0);
   }
-  for (const Vec3& p : {Vec3(-0.036, 0.025, -h), Vec3(-0.072 - h, 0, 0.05), Vec3(-0.072 - h, 0, -0.015),
-                        Vec3(h, 0.025, 0.05), Vec3(-0.036, -0.030 - h, 0.05), Vec3(-0.036, 0.030 + h, 0.05),
-                        Vec3(-0.036, 0, -0.020 - h), Vec3(0.036, 0, 0.020 + h), Vec3(0.036, 0, -0.020 - h)}) {
+  for (const Vec3& p :
+       {Vec3(-0.036, 0.025, -h), Vec3(-0.072 - h, 0, 0.05), Vec3(-0.072 - h, 0, -0.015),
+        Vec3(h, 0.025, 0.05), Vec3(-0.036, -0.030 - h, 0.05), Vec3(-0.036, 0.030 + h, 0.05),
+        Vec3(-0.036, 0, -0.020 - h), Vec3(0.036, 0, 0.020 + h), Vec3(0.036, 0, -0.020 - h)}) {
     CAPTURE(p.transpose());
     CHECK(inside_walls(p) == 1);
   }
   // the screw turned by a quarter turn keeps its shape
   const std::vector<ExportedMesh> turned = feeder_meshes(setup, t, 32, M_PI / 2);
-  CHECK(signed_volume(turned.back().mesh) == Approx(signed_volume(meshes.back().mesh)).epsilon(1e-9));
+  CHECK(signed_volume(turned.back().mesh) ==
+        Approx(signed_volume(meshes.back().mesh)).epsilon(1e-9));
   CHECK(turned.back().mesh.vertices[5].x() == Approx(meshes.back().mesh.vertices[5].x()));
 }
 
-TEST_CASE("the deck names the laws, materials, walls, motion and outlet of the scene", "[liggghts]") {
+TEST_CASE("the deck names the laws, materials, walls, motion and outlet of the scene",
+          "[liggghts]") {
   const SceneSetup setup = feeder();
   LiggghtsExportOptions o;
   o.out_dir = scratch("deck");
@@ -175,10 +181,17 @@ TEST_CASE("the deck names the laws, materials, walls, motion and outlet of the s
   CHECK(r.meshes.size() == 8);
   for (const std::string& m : r.meshes) CHECK(fs::file_size(m) > 0);
   CHECK_THAT(deck, Contains("atom_style granular"));
-  CHECK_THAT(deck, Contains("pair_style gran model hertz tangential history cohesion sjkr rolling_friction cdt\n"));
-  CHECK_THAT(deck, Contains("fix walls all wall/gran model hertz tangential history cohesion sjkr rolling_friction "
-                            "cdt mesh n_meshes 8 meshes bin_floor bin_back"));
-  CHECK_THAT(deck, Contains("fix m1 all property/global youngsModulus peratomtype 100000000 100000000\n"));
+  CHECK_THAT(
+      deck,
+      Contains(
+          "pair_style gran model hertz tangential history cohesion sjkr rolling_friction cdt\n"));
+  CHECK_THAT(
+      deck,
+      Contains(
+          "fix walls all wall/gran model hertz tangential history cohesion sjkr rolling_friction "
+          "cdt mesh n_meshes 8 meshes bin_floor bin_back"));
+  CHECK_THAT(
+      deck, Contains("fix m1 all property/global youngsModulus peratomtype 100000000 100000000\n"));
   CHECK_THAT(deck, Contains("fix m2 all property/global poissonsRatio peratomtype 0.3 0.3\n"));
   const std::string e = std::to_string(liggghts_restitution(0.3)).substr(0, 6);
   CHECK_THAT(deck, Contains("coefficientRestitution peratomtypepair 2 " + e));
@@ -192,7 +205,8 @@ TEST_CASE("the deck names the laws, materials, walls, motion and outlet of the s
   // the screw turns right-handed about +x or -x, whichever the scene's speed is
   const Motion& m = setup.scene.bodies[setup.feeder.screw_body].motion;
   const std::string axis = m.speed > 0 ? "axis 1 0 0" : "axis -1 0 0";
-  CHECK_THAT(deck, Contains("fix turn all move/mesh mesh screw rotate origin 0 0 0 " + axis + " period 0.1\n"));
+  CHECK_THAT(deck, Contains("fix turn all move/mesh mesh screw rotate origin 0 0 0 " + axis +
+                            " period 0.1\n"));
   CHECK(r.axis_sign == (m.speed > 0 ? 1 : -1));
 
   // the reverse sense turns the other way; without cohesion there is no sjkr
@@ -201,7 +215,8 @@ TEST_CASE("the deck names the laws, materials, walls, motion and outlet of the s
   const LiggghtsExport rb = export_liggghts(back, o);
   const std::string deck_b = read_text(rb.deck);
   CHECK(rb.axis_sign == -r.axis_sign);
-  CHECK_THAT(deck_b, Contains("pair_style gran model hertz tangential history rolling_friction cdt\n"));
+  CHECK_THAT(deck_b,
+             Contains("pair_style gran model hertz tangential history rolling_friction cdt\n"));
   CHECK_THAT(deck_b, !Contains("sjkr"));
   CHECK_THAT(deck_b, !Contains("cohesionEnergyDensity"));
 }
@@ -230,7 +245,8 @@ TEST_CASE("a bed from a checkpoint becomes the deck's data file", "[liggghts]") 
   std::string line;
   std::size_t rows = 0;
   while (std::getline(lines, line))
-    if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0])) && line.find("atom") == std::string::npos)
+    if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0])) &&
+        line.find("atom") == std::string::npos)
       ++rows;
   CHECK(rows == 2 * n);
 }
@@ -251,8 +267,10 @@ TEST_CASE("what cannot be exported is refused by name", "[liggghts]") {
   CHECK_THROWS_WITH(export_liggghts(setup, o), Contains("/proc/screwdem-cannot-write-here"));
 
   const SceneSetup plain = read_setup_text(
-      test::scene_text({}, "[[walls]]\nname = \"floor\"\nmaterial = \"glass\"\nshape = \"plane\"\n"
-                           "point = [0, 0, 0]\nnormal = [0, 0, 1]\n[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\n"),
+      test::scene_text(
+          {},
+          "[[walls]]\nname = \"floor\"\nmaterial = \"glass\"\nshape = \"plane\"\n"
+          "point = [0, 0, 0]\nnormal = [0, 0, 1]\n[domain]\nmin = [-1, -1, -1]\nmax = [1, 1, 1]\n"),
       "plain.toml");
   o.out_dir = scratch("plain");
   CHECK_THROWS_WITH(export_liggghts(plain, o), Contains("has no [feeder] table"));

@@ -14,37 +14,49 @@ void add_export_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "Export a scene to another code's input");
   cmd->require_subcommand(1);
   auto* lg = cmd->add_subcommand(
-      "liggghts", "A feeder scene as a LIGGGHTS-PUBLIC 3.8 deck: STL walls, particles, materials, motion");
+      "liggghts",
+      "A feeder scene as a LIGGGHTS-PUBLIC 3.8 deck: STL walls, particles, materials, motion");
   auto scene_path = std::make_shared<std::string>();
   auto o = std::make_shared<LiggghtsExportOptions>();
   o->out_dir = "liggghts-deck";
-  lg->add_option("scene", *scene_path, "Scene file (TOML) with a [feeder] table; omitted: the built-in scene");
-  lg->add_option("-o,--out", o->out_dir, "Folder for in.feeder, the STL files and bed.data (created)")
+  lg->add_option("scene", *scene_path,
+                 "Scene file (TOML) with a [feeder] table; omitted: the built-in scene");
+  lg->add_option("-o,--out", o->out_dir,
+                 "Folder for in.feeder, the STL files and bed.data (created)")
       ->capture_default_str();
-  lg->add_option("--bed", o->bed,
-                 "Start from this settled bed (settled.h5 of [output] checkpoint_at_settle, same scene); "
-                 "omitted: the deck pours and settles the scene's fill");
-  lg->add_option("--cohesion", o->cohesion,
-                 "auto (sjkr when the scene has cohesion), off, or sjkr (LIGGGHTS has no constant force "
-                 "within a gap)")
+  lg->add_option(
+      "--bed", o->bed,
+      "Start from this settled bed (settled.h5 of [output] checkpoint_at_settle, same scene); "
+      "omitted: the deck pours and settles the scene's fill");
+  lg->add_option(
+        "--cohesion", o->cohesion,
+        "auto (sjkr when the scene has cohesion), off, or sjkr (LIGGGHTS has no constant force "
+        "within a gap)")
       ->capture_default_str();
-  lg->add_option("--wall-thickness", o->wall_thickness, "m, slab thickness of the walls (0: half the smallest radius)");
-  lg->add_option("--outlet-interval", o->outlet_interval, "s between deletions of particles at the outlet")
+  lg->add_option("--wall-thickness", o->wall_thickness,
+                 "m, slab thickness of the walls (0: half the smallest radius)");
+  lg->add_option("--outlet-interval", o->outlet_interval,
+                 "s between deletions of particles at the outlet")
       ->capture_default_str();
-  lg->add_option("--duration", o->duration, "s with the screw turning (default: the scene's [run] duration)");
-  lg->add_option("--facets-per-turn", o->facets_per_turn,
-                 "sides of circles and screw samples per turn (default: the scene's facets_per_turn)");
+  lg->add_option("--duration", o->duration,
+                 "s with the screw turning (default: the scene's [run] duration)");
+  lg->add_option(
+      "--facets-per-turn", o->facets_per_turn,
+      "sides of circles and screw samples per turn (default: the scene's facets_per_turn)");
   lg->callback([=]() {
     const SceneSetup setup = scene_path->empty()
                                  ? read_setup_text(builtin_scene_text(), "<built-in default scene>")
                                  : read_setup_file(*scene_path);
     const LiggghtsExport r = export_liggghts(setup, *o);
-    std::printf("screwdem export liggghts: scene '%s', %llu particles (%s), dt = %.4g s, %llu steps turning\n",
-                setup.scene.name.c_str(), static_cast<unsigned long long>(r.particles),
-                r.data.empty() ? "poured by the deck" : "from the bed", r.dt,
-                static_cast<unsigned long long>(r.run_steps));
+    std::printf(
+        "screwdem export liggghts: scene '%s', %llu particles (%s), dt = %.4g s, %llu steps "
+        "turning\n",
+        setup.scene.name.c_str(), static_cast<unsigned long long>(r.particles),
+        r.data.empty() ? "poured by the deck" : "from the bed", r.dt,
+        static_cast<unsigned long long>(r.run_steps));
     if (r.period > 0)
-      std::printf("  screw: fix move/mesh rotate, axis %sx, period %.6g s\n", r.axis_sign < 0 ? "-" : "+", r.period);
+      std::printf("  screw: fix move/mesh rotate, axis %sx, period %.6g s\n",
+                  r.axis_sign < 0 ? "-" : "+", r.period);
     for (const std::string& n : r.notes) std::printf("note: %s\n", n.c_str());
     std::printf("outputs:\n  %s\n", r.deck.c_str());
     if (!r.data.empty()) std::printf("  %s\n", r.data.c_str());

@@ -25,7 +25,8 @@ using Chain = std::vector<Vec3>;
 
 double signed_volume(const TriangleMesh& m) {
   double v = 0;
-  for (std::size_t t = 0; t < m.size(); ++t) v += m.corner(t, 0).dot(m.corner(t, 1).cross(m.corner(t, 2)));
+  for (std::size_t t = 0; t < m.size(); ++t)
+    v += m.corner(t, 0).dot(m.corner(t, 1).cross(m.corner(t, 2)));
   return v / 6.0;
 }
 
@@ -44,8 +45,8 @@ void add_quad(TriangleMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c
 // between a bottom and a top chain of the same length, n + 1 points, in
 // quads (bottom_i, bottom_i+1, top_i+1, top_i); the caps' outlines (bottom
 // forward, top backward) are joined point to point by the side quads.
-TriangleMesh strip_solid(const Chain& front_bottom, const Chain& front_top, const Chain& back_bottom,
-                         const Chain& back_top) {
+TriangleMesh strip_solid(const Chain& front_bottom, const Chain& front_top,
+                         const Chain& back_bottom, const Chain& back_top) {
   const std::size_t n = front_bottom.size();
   TriangleMesh m;
   // the loops: bottom 0..n-1, then top n-1..0
@@ -72,8 +73,8 @@ TriangleMesh strip_solid(const Chain& front_bottom, const Chain& front_top, cons
 }
 
 // the same cross-section (chains of (u, v) points) swept from s0 to s1
-TriangleMesh prism(const std::function<Vec3(double s, double u, double v)>& at, double s0, double s1,
-                   const std::vector<std::array<double, 2>>& bottom,
+TriangleMesh prism(const std::function<Vec3(double s, double u, double v)>& at, double s0,
+                   double s1, const std::vector<std::array<double, 2>>& bottom,
                    const std::vector<std::array<double, 2>>& top) {
   auto chain = [&](double s, const std::vector<std::array<double, 2>>& uv) {
     Chain c;
@@ -89,13 +90,15 @@ TriangleMesh revolve_x(const std::vector<std::array<double, 2>>& profile, int se
   const auto np = static_cast<std::uint32_t>(profile.size());
   for (int k = 0; k < segments; ++k) {
     const double phi = 2 * M_PI * k / segments;
-    for (const auto& p : profile) m.vertices.emplace_back(p[0], p[1] * std::cos(phi), p[1] * std::sin(phi));
+    for (const auto& p : profile)
+      m.vertices.emplace_back(p[0], p[1] * std::cos(phi), p[1] * std::sin(phi));
   }
   const auto id = [np, segments](std::uint32_t j, int k) {
     return static_cast<std::uint32_t>((k % segments) * static_cast<int>(np)) + j % np;
   };
   for (int k = 0; k < segments; ++k)
-    for (std::uint32_t j = 0; j < np; ++j) add_quad(m, id(j, k), id(j + 1, k), id(j + 1, k + 1), id(j, k + 1));
+    for (std::uint32_t j = 0; j < np; ++j)
+      add_quad(m, id(j, k), id(j + 1, k), id(j + 1, k + 1), id(j, k + 1));
   orient_outward(m);
   return m;
 }
@@ -103,7 +106,8 @@ TriangleMesh revolve_x(const std::vector<std::array<double, 2>>& profile, int se
 void append(TriangleMesh& to, const TriangleMesh& from) {
   const auto offset = static_cast<std::uint32_t>(to.vertices.size());
   to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
-  for (auto t : from.triangles) to.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (auto t : from.triangles)
+    to.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
 int body_named(const Scene& s, const std::string& name) {
@@ -127,7 +131,8 @@ const PairCoefficients* representative(const Scene& s, int a, int b, double& wei
     if (s.particle_types[i].material != a) continue;
     weight = s.particle_types[i].mass * g;
     for (std::size_t j = 0; j < s.particle_types.size(); ++j)
-      if (s.particle_types[j].material == b) return &s.pair(static_cast<int>(i), static_cast<int>(j));
+      if (s.particle_types[j].material == b)
+        return &s.pair(static_cast<int>(i), static_cast<int>(j));
     for (std::size_t k = 0; k < s.bodies.size(); ++k)
       if (s.bodies[k].material == b) return &s.wall_pair(static_cast<int>(i), static_cast<int>(k));
   }
@@ -196,20 +201,20 @@ void write_data(const std::string& path, const Scene& s, const Particles& p, con
   for (std::size_t i = 0; i < p.size(); ++i) {
     const ParticleType& t = s.particle_types[p.type[i]];
     f << i + 1 << " " << t.material + 1 << " " << 2 * p.radius[i] << " "
-      << s.materials[t.material].density << " " << p.position[i].x() << " " << p.position[i].y() << " "
-      << p.position[i].z() << "\n";
+      << s.materials[t.material].density << " " << p.position[i].x() << " " << p.position[i].y()
+      << " " << p.position[i].z() << "\n";
   }
   f << "\nVelocities\n\n";
   for (std::size_t i = 0; i < p.size(); ++i)
-    f << i + 1 << " " << p.velocity[i].x() << " " << p.velocity[i].y() << " " << p.velocity[i].z() << " "
-      << p.angular_velocity[i].x() << " " << p.angular_velocity[i].y() << " " << p.angular_velocity[i].z()
-      << "\n";
+    f << i + 1 << " " << p.velocity[i].x() << " " << p.velocity[i].y() << " " << p.velocity[i].z()
+      << " " << p.angular_velocity[i].x() << " " << p.angular_velocity[i].y() << " "
+      << p.angular_velocity[i].z() << "\n";
   if (!f) throw Error(path + ": cannot write the LIGGGHTS data file");
 }
 
 std::string region_block(const std::string& id, const Aabb& b) {
-  return "region " + id + " block " + fmt(b.lo.x()) + " " + fmt(b.hi.x()) + " " + fmt(b.lo.y()) + " " +
-         fmt(b.hi.y()) + " " + fmt(b.lo.z()) + " " + fmt(b.hi.z()) + " units box\n";
+  return "region " + id + " block " + fmt(b.lo.x()) + " " + fmt(b.hi.x()) + " " + fmt(b.lo.y()) +
+         " " + fmt(b.hi.y()) + " " + fmt(b.lo.z()) + " " + fmt(b.hi.z()) + " units box\n";
 }
 
 std::uint64_t steps_for(double time, double dt) {
@@ -221,26 +226,31 @@ constexpr std::uint64_t kPrimes[] = {15485863, 32452843, 49979687, 67867967, 860
 
 }  // namespace
 
-std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thickness, int facets_per_turn,
-                                        double screw_angle) {
+std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thickness,
+                                        int facets_per_turn, double screw_angle) {
   const FeederInfo& f = setup.feeder;
   const Scene& s = setup.scene;
   if (!f.present)
-    throw Error("scene '" + s.name + "' has no [feeder] table: only feeder scenes can be exported to LIGGGHTS");
+    throw Error("scene '" + s.name +
+                "' has no [feeder] table: only feeder scenes can be exported to LIGGGHTS");
   const int bin = body_named(s, "bin"), casing = body_named(s, "casing");
   for (std::size_t b = 0; b < s.bodies.size(); ++b)
-    if (static_cast<int>(b) != bin && static_cast<int>(b) != casing && static_cast<int>(b) != f.screw_body)
-      throw Error("wall '" + s.bodies[b].name +
-                  "' is not part of the feeder: only the feeder's bin, casing and screw can be exported to "
-                  "LIGGGHTS; remove the [[walls]] table to export");
+    if (static_cast<int>(b) != bin && static_cast<int>(b) != casing &&
+        static_cast<int>(b) != f.screw_body)
+      throw Error(
+          "wall '" + s.bodies[b].name +
+          "' is not part of the feeder: only the feeder's bin, casing and screw can be exported to "
+          "LIGGGHTS; remove the [[walls]] table to export");
   const double L = f.bin_length, W = f.bin_width, H = f.bin_height, hf = f.floor_height;
   const double rc = f.casing_radius, xe = f.casing_length, t = thickness;
   const double zb = std::min(hf, 0.0) - rc, yw = W / 2 + t;
   if (!(t > 0) || t >= 0.5 * rc || t >= xe || t >= W / 2 - rc)
-    throw Error("wall thickness " + fmt(t) + " m: it must be positive and smaller than half the casing radius, " +
+    throw Error("wall thickness " + fmt(t) +
+                " m: it must be positive and smaller than half the casing radius, " +
                 "the casing length and the bin's margin beside the casing");
   if (facets_per_turn < 8 || facets_per_turn % 2 != 0)
-    throw Error("facets per turn " + std::to_string(facets_per_turn) + ": give an even number, 8 or more");
+    throw Error("facets per turn " + std::to_string(facets_per_turn) +
+                ": give an even number, 8 or more");
   const int half = facets_per_turn / 2;
 
   std::vector<ExportedMesh> out;
@@ -249,11 +259,14 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
 
   // the floor either side of the slot, chamfered down and out at the slot's edge
   ExportedMesh floor{"bin_floor", bin, {}};
-  append(floor.mesh, prism(x_prism, -L - t, 0, {{rc + t, hf - t}, {yw, hf - t}}, {{rc, hf}, {yw, hf}}));
-  append(floor.mesh, prism(x_prism, -L - t, 0, {{-yw, hf - t}, {-rc - t, hf - t}}, {{-yw, hf}, {-rc, hf}}));
+  append(floor.mesh,
+         prism(x_prism, -L - t, 0, {{rc + t, hf - t}, {yw, hf - t}}, {{rc, hf}, {yw, hf}}));
+  append(floor.mesh,
+         prism(x_prism, -L - t, 0, {{-yw, hf - t}, {-rc - t, hf - t}}, {{-yw, hf}, {-rc, hf}}));
   out.push_back(floor);
   // the back wall, down past the trough's bottom, behind every wall it meets
-  out.push_back({"bin_back", bin, prism(x_prism, -L - t, -L, {{-yw, zb - t}, {yw, zb - t}}, {{-yw, H}, {yw, H}})});
+  out.push_back({"bin_back", bin,
+                 prism(x_prism, -L - t, -L, {{-yw, zb - t}, {yw, zb - t}}, {{-yw, H}, {yw, H}})});
 
   // the front wall with the casing's opening, widening at 45 degrees through the slab
   {
@@ -301,17 +314,21 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
     out.push_back({"bin_front", bin, strip_solid(fb, ft, bb, bt)});
   }
   // the sides, past the back and front walls and below the floor
-  out.push_back({"bin_side_y_min", bin,
-                 prism(y_prism, -yw, -W / 2, {{-L - t, hf - t}, {t, hf - t}}, {{-L - t, H}, {t, H}})});
-  out.push_back({"bin_side_y_max", bin,
-                 prism(y_prism, W / 2, yw, {{-L - t, hf - t}, {t, hf - t}}, {{-L - t, H}, {t, H}})});
+  out.push_back(
+      {"bin_side_y_min", bin,
+       prism(y_prism, -yw, -W / 2, {{-L - t, hf - t}, {t, hf - t}}, {{-L - t, H}, {t, H}})});
+  out.push_back(
+      {"bin_side_y_max", bin,
+       prism(y_prism, W / 2, yw, {{-L - t, hf - t}, {t, hf - t}}, {{-L - t, H}, {t, H}})});
   if (hf > 0) {
     // the trough's straight sides up to the floor, chamfered under its slot edge
     const double c = std::min(t, 0.5 * hf);
-    out.push_back({"bin_trough_side_y_min", bin,
-                   prism(x_prism, -L - t, 0, {{-rc - t, 0}, {-rc, 0}}, {{-rc - t, hf - c}, {-rc, hf}})});
-    out.push_back({"bin_trough_side_y_max", bin,
-                   prism(x_prism, -L - t, 0, {{rc, 0}, {rc + t, 0}}, {{rc, hf}, {rc + t, hf - c}})});
+    out.push_back(
+        {"bin_trough_side_y_min", bin,
+         prism(x_prism, -L - t, 0, {{-rc - t, 0}, {-rc, 0}}, {{-rc - t, hf - c}, {-rc, hf}})});
+    out.push_back(
+        {"bin_trough_side_y_max", bin,
+         prism(x_prism, -L - t, 0, {{rc, 0}, {rc + t, 0}}, {{rc, hf}, {rc + t, hf - c}})});
   }
 
   // the trough: the lower half of the casing under the bin, from behind the back wall;
@@ -328,7 +345,8 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
     out.push_back({"casing_trough", casing, prism(x_prism, -L - t, 0, outer, inner)});
   }
   // the tube to the outlet, its outside chamfered behind the front wall
-  out.push_back({"casing_tube", casing, revolve_x({{0, rc}, {xe, rc}, {xe, rc + t}, {t, rc + t}}, facets_per_turn)});
+  out.push_back({"casing_tube", casing,
+                 revolve_x({{0, rc}, {xe, rc}, {xe, rc + t}, {t, rc + t}}, facets_per_turn)});
 
   // the screw: shaft and blades, turned to the bed's angle
   {
@@ -337,7 +355,8 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
     ExportedMesh screw{"screw", f.screw_body, generate_screw_mesh(f.design, res).mesh};
     const Motion& m = s.bodies[f.screw_body].motion;
     if (screw_angle != 0) {
-      const Mat3 r = Eigen::AngleAxisd(screw_angle, m.axis_direction.normalized()).toRotationMatrix();
+      const Mat3 r =
+          Eigen::AngleAxisd(screw_angle, m.axis_direction.normalized()).toRotationMatrix();
       for (Vec3& v : screw.mesh.vertices) v = m.axis_origin + r * (v - m.axis_origin);
     }
     out.push_back(screw);
@@ -358,7 +377,8 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
   const Scene& s = setup.scene;
   const FeederInfo& f = setup.feeder;
   if (!f.present)
-    throw Error("scene '" + s.name + "' has no [feeder] table: only feeder scenes can be exported to LIGGGHTS");
+    throw Error("scene '" + s.name +
+                "' has no [feeder] table: only feeder scenes can be exported to LIGGGHTS");
   if (o.cohesion != "auto" && o.cohesion != "off" && o.cohesion != "sjkr")
     throw Error("cohesion '" + o.cohesion + "': give auto, off or sjkr");
   LiggghtsExport r;
@@ -376,8 +396,10 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
     bed = read_checkpoint(o.bed);
     adopt_bed(bed, s, o.bed);
     angle = bed.state.poses[f.screw_body].angle;
-    note("the bed's tangential contact histories are not exported: LIGGGHTS starts every contact of the bed with "
-         "zero tangential displacement");
+    note(
+        "the bed's tangential contact histories are not exported: LIGGGHTS starts every contact of "
+        "the bed with "
+        "zero tangential displacement");
   }
 
   // meshes
@@ -399,8 +421,10 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
     }
   }
   if (grown)
-    note("the simulation box is grown to hold the wall meshes: particles are lost a little farther out than "
-         "screwdem's domain");
+    note(
+        "the simulation box is grown to hold the wall meshes: particles are lost a little farther "
+        "out than "
+        "screwdem's domain");
 
   // steps
   r.dt = s.dt;
@@ -414,20 +438,31 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
   // contact laws
   const bool sjkr = s.effects.cohesion && o.cohesion != "off";
   if (s.effects.cohesion && !sjkr)
-    note("cohesion is off in the deck (--cohesion off) but on in the scene: run screwdem with [effects] "
-         "cohesion = false to compare like with like");
+    note(
+        "cohesion is off in the deck (--cohesion off) but on in the scene: run screwdem with "
+        "[effects] "
+        "cohesion = false to compare like with like");
   if (sjkr)
-    note("cohesion: LIGGGHTS has no constant force within a gap; cohesion sjkr pulls only in contact, in "
-         "proportion to the contact area, set to give k |m g| at the overlap under one particle's weight");
-  if (!s.effects.cohesion && o.cohesion == "sjkr") note("the scene has no cohesion: --cohesion sjkr has no effect");
+    note(
+        "cohesion: LIGGGHTS has no constant force within a gap; cohesion sjkr pulls only in "
+        "contact, in "
+        "proportion to the contact area, set to give k |m g| at the overlap under one particle's "
+        "weight");
+  if (!s.effects.cohesion && o.cohesion == "sjkr")
+    note("the scene has no cohesion: --cohesion sjkr has no effect");
   bool damping_t_off = false;
-  for (const ContactParameters& p : s.contact_parameters) damping_t_off = damping_t_off || p.tangential_damping == 0;
+  for (const ContactParameters& p : s.contact_parameters)
+    damping_t_off = damping_t_off || p.tangential_damping == 0;
   if (s.effects.damping)
-    note("tangential damping: LIGGGHTS uses the normal beta for both directions, so its tangential damping "
-         "is sqrt(0.75) c_n (sticking, at zero slip) where screwdem's is c_t (1 - x)^(1/4)");
+    note(
+        "tangential damping: LIGGGHTS uses the normal beta for both directions, so its tangential "
+        "damping "
+        "is sqrt(0.75) c_n (sticking, at zero slip) where screwdem's is c_t (1 - x)^(1/4)");
   if (s.effects.rolling_friction)
-    note("rolling friction cdt is mu_r R* |f_en| as in screwdem, without screwdem's cap that stops it reversing "
-         "the spin in one step, and without its normal (torsion) part");
+    note(
+        "rolling friction cdt is mu_r R* |f_en| as in screwdem, without screwdem's cap that stops "
+        "it reversing "
+        "the spin in one step, and without its normal (torsion) part");
 
   std::ostringstream d;
   std::string models = "model hertz tangential history";
@@ -438,25 +473,33 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
 
   d << "# LIGGGHTS-PUBLIC 3.8 input deck written by `screwdem export liggghts`\n"
     << "# scene '" << s.name << "' (" << s.source_file << "), SI units (m, s, kg, Pa, N)\n"
-    << "# run it in this folder: liggghts -in in.feeder   (or mpirun -np 2 liggghts -in in.feeder)\n"
+    << "# run it in this folder: liggghts -in in.feeder   (or mpirun -np 2 liggghts -in "
+       "in.feeder)\n"
     << "# every mapping from screwdem's laws and what differs: tools/peer/README.md in screwdem\n"
     << "# atom type k = screwdem material k-1:";
-  for (std::size_t k = 0; k < s.materials.size(); ++k) d << " " << k + 1 << " " << s.materials[k].name;
+  for (std::size_t k = 0; k < s.materials.size(); ++k)
+    d << " " << k + 1 << " " << s.materials[k].name;
   d << "\n\n"
-    << "# steps with the screw turning (" << fmt(duration) << " s / dt), and between deletions at the outlet\n"
+    << "# steps with the screw turning (" << fmt(duration)
+    << " s / dt), and between deletions at the outlet\n"
     << "variable run_steps index " << r.run_steps << "\n"
     << "variable outlet_every index " << r.outlet_every << "\n"
     << "variable thermo_every index " << steps_for(0.01, s.dt) << "\n";
   const double settle_chunk_time = 0.01;
   if (!from_bed) {
     const FillSpec& fill = s.fills.front();
-    const double fill_time = fill.start_time + static_cast<double>(fill.count) / fill.rate + fill.interval;
-    d << "# steps to pour the fill, then up to max chunks of settling (at least min), until the mean\n"
-      << "# kinetic energy per particle is below " << fmt(s.settle.kinetic_energy_per_particle) << " J\n"
+    const double fill_time =
+        fill.start_time + static_cast<double>(fill.count) / fill.rate + fill.interval;
+    d << "# steps to pour the fill, then up to max chunks of settling (at least min), until the "
+         "mean\n"
+      << "# kinetic energy per particle is below " << fmt(s.settle.kinetic_energy_per_particle)
+      << " J\n"
       << "variable fill_steps index " << steps_for(fill_time, s.dt) << "\n"
       << "variable settle_chunk index " << steps_for(settle_chunk_time, s.dt) << "\n"
-      << "variable settle_min_chunks index " << std::max<std::uint64_t>(1, steps_for(s.settle.min_time, settle_chunk_time)) << "\n"
-      << "variable settle_max_chunks index " << std::max<std::uint64_t>(1, steps_for(s.settle.max_time, settle_chunk_time)) << "\n";
+      << "variable settle_min_chunks index "
+      << std::max<std::uint64_t>(1, steps_for(s.settle.min_time, settle_chunk_time)) << "\n"
+      << "variable settle_max_chunks index "
+      << std::max<std::uint64_t>(1, steps_for(s.settle.max_time, settle_chunk_time)) << "\n";
   }
   d << "\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
     << "communicate single vel yes\nunits si\nprocessors 1 * 1\n\n";
@@ -465,7 +508,8 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
     write_data(data, s, bed.state.particles, box);
     r.data = data;
     r.particles = bed.state.particles.size();
-    d << "# the settled bed of " << o.bed << " (t = " << fmt(bed.state.time) << " s)\nread_data bed.data\n";
+    d << "# the settled bed of " << o.bed << " (t = " << fmt(bed.state.time)
+      << " s)\nread_data bed.data\n";
   } else {
     d << region_block("domain", box) << "create_box " << s.materials.size() << " domain\n";
   }
@@ -490,8 +534,8 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
     << "timestep " << fmt(s.dt) << "\n";
   if (s.effects.gravity && s.gravity.norm() > 0) {
     const Vec3 u = s.gravity.normalized();
-    d << "fix gravity all gravity " << fmt(s.gravity.norm()) << " vector " << fmt(u.x()) << " " << fmt(u.y()) << " "
-      << fmt(u.z()) << "\n";
+    d << "fix gravity all gravity " << fmt(s.gravity.norm()) << " vector " << fmt(u.x()) << " "
+      << fmt(u.y()) << " " << fmt(u.z()) << "\n";
   }
   d << "\n# walls: closed slabs behind screwdem's surfaces, and the screw (shaft and blades)\n";
   std::string ids;
@@ -500,9 +544,11 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
       << s.bodies[m.body].material + 1 << "\n";
     ids += " " + m.name;
   }
-  d << "fix walls all wall/gran " << models << " mesh n_meshes " << meshes.size() << " meshes" << ids << "\n\n"
+  d << "fix walls all wall/gran " << models << " mesh n_meshes " << meshes.size() << " meshes"
+    << ids << "\n\n"
     << "fix integrate all nve/sphere\n";
-  for (std::size_t k = 0; k < s.outlets.size(); ++k) d << region_block("outlet" + std::to_string(k), s.outlets[k].region);
+  for (std::size_t k = 0; k < s.outlets.size(); ++k)
+    d << region_block("outlet" + std::to_string(k), s.outlets[k].region);
   d << "compute rke all erotate/sphere\ncompute kin all ke\n"
     << "thermo_style custom step atoms c_kin c_rke cpu\nthermo ${thermo_every}\n"
     << "thermo_modify lost ignore norm no\ncompute_modify thermo_temp dynamic yes\n\n";
@@ -514,23 +560,25 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
       const FillSpec& fill = s.fills[k];
       const ParticleType& t = s.particle_types[fill.type];
       const std::string n = std::to_string(k);
-      d << "# fill '" << fill.name << "': " << fill.count << " particles poured at " << fmt(fill.rate)
-        << " per s in batches every " << fmt(fill.interval) << " s\n"
+      d << "# fill '" << fill.name << "': " << fill.count << " particles poured at "
+        << fmt(fill.rate) << " per s in batches every " << fmt(fill.interval) << " s\n"
         << "fix template" << n << " all particletemplate/sphere " << next_seed() << " atom_type "
-        << t.material + 1 << " density constant " << fmt(s.materials[t.material].density) << " radius constant "
-        << fmt(t.radius) << "\n"
-        << "fix distribution" << n << " all particledistribution/discrete " << next_seed() << " 1 template"
-        << n << " 1.0\n"
-        << region_block("fill" + n, fill.region) << "fix insert" << n << " all insert/rate/region seed "
-        << next_seed() << " distributiontemplate distribution" << n << " nparticles " << fill.count
-        << " particlerate " << fmt(fill.rate) << " insert_every " << steps_for(fill.interval, s.dt)
-        << " overlapcheck yes vel constant " << fmt(fill.velocity.x()) << " " << fmt(fill.velocity.y()) << " "
-        << fmt(fill.velocity.z()) << " region fill" << n << " ntry_mc 10000";
+        << t.material + 1 << " density constant " << fmt(s.materials[t.material].density)
+        << " radius constant " << fmt(t.radius) << "\n"
+        << "fix distribution" << n << " all particledistribution/discrete " << next_seed()
+        << " 1 template" << n << " 1.0\n"
+        << region_block("fill" + n, fill.region) << "fix insert" << n
+        << " all insert/rate/region seed " << next_seed() << " distributiontemplate distribution"
+        << n << " nparticles " << fill.count << " particlerate " << fmt(fill.rate)
+        << " insert_every " << steps_for(fill.interval, s.dt) << " overlapcheck yes vel constant "
+        << fmt(fill.velocity.x()) << " " << fmt(fill.velocity.y()) << " " << fmt(fill.velocity.z())
+        << " region fill" << n << " ntry_mc 10000";
       if (fill.start_time > 0) d << " start " << steps_for(fill.start_time, s.dt);
       d << "\n";
       r.particles += fill.count;
       if (fill.method != FillSpec::Method::pour)
-        note("fill '" + fill.name + "' places its particles at once in screwdem; the deck pours them");
+        note("fill '" + fill.name +
+             "' places its particles at once in screwdem; the deck pours them");
     }
     d << "run ${fill_steps}\n"
       << "variable ke_per_particle equal (c_kin+c_rke)/atoms\n"
@@ -541,17 +589,20 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
   }
   for (const FillSpec& fill : s.fills)
     if (fill.replenish)
-      note("fill '" + fill.name + "' refills in screwdem (refill = true); the deck does not: compare with "
+      note("fill '" + fill.name +
+           "' refills in screwdem (refill = true); the deck does not: compare with "
            "refill = false");
 
-  d << "# the screw turns at " << fmt(std::abs(motion.speed) * 60 / (2 * M_PI)) << " rpm, right-handed about "
-    << (r.axis_sign < 0 ? "-x" : "+x") << ", conveying toward the outlet at +x\n";
+  d << "# the screw turns at " << fmt(std::abs(motion.speed) * 60 / (2 * M_PI))
+    << " rpm, right-handed about " << (r.axis_sign < 0 ? "-x" : "+x")
+    << ", conveying toward the outlet at +x\n";
   // + 0.0: no "-0" in the deck
   const Vec3 axis = static_cast<double>(r.axis_sign) * motion.axis_direction + Vec3::Zero();
   if (r.period > 0)
     d << "fix turn all move/mesh mesh screw rotate origin " << fmt(motion.axis_origin.x()) << " "
       << fmt(motion.axis_origin.y()) << " " << fmt(motion.axis_origin.z()) << " axis "
-      << fmt(axis.x()) << " " << fmt(axis.y()) << " " << fmt(axis.z()) << " period " << fmt(r.period) << "\n";
+      << fmt(axis.x()) << " " << fmt(axis.y()) << " " << fmt(axis.z()) << " period "
+      << fmt(r.period) << "\n";
   std::string deletes;
   for (std::size_t k = 0; k < s.outlets.size(); ++k)
     deletes += "delete_atoms region outlet" + std::to_string(k) + " compress no\n";

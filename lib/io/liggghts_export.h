@@ -20,8 +20,8 @@ namespace screwdem {
 /// One wall of the export: a closed, outward oriented triangle mesh written
 /// as NAME.stl.
 struct ExportedMesh {
-  std::string name;  ///< file stem and LIGGGHTS fix id: bin_floor, casing_tube, screw, ...
-  int body = -1;     ///< index into Scene::bodies
+  std::string name;   ///< file stem and LIGGGHTS fix id: bin_floor, casing_tube, screw, ...
+  int body = -1;      ///< index into Scene::bodies
   TriangleMesh mesh;  ///< m
 };
 
@@ -57,24 +57,24 @@ struct LiggghtsExportOptions {
   /// or "sjkr". LIGGGHTS has no constant force within a gap; sjkr is set to
   /// give k |m g| at the overlap under one particle's weight (README).
   std::string cohesion = "auto";
-  double wall_thickness = 0;     ///< m, slab thickness (0: half the smallest particle radius)
+  double wall_thickness = 0;       ///< m, slab thickness (0: half the smallest particle radius)
   double outlet_interval = 0.005;  ///< s between deletions of the particles at the outlet
-  double duration = -1;          ///< s with the screw turning (< 0: the scene's [run] duration)
-  int facets_per_turn = 0;       ///< circles and screw (0: the scene's [feeder] facets_per_turn)
+  double duration = -1;            ///< s with the screw turning (< 0: the scene's [run] duration)
+  int facets_per_turn = 0;         ///< circles and screw (0: the scene's [feeder] facets_per_turn)
 };
 
 /// What was written.
 struct LiggghtsExport {
-  std::string deck;                ///< path of in.feeder
-  std::string data;                ///< path of bed.data ("" without a bed)
+  std::string deck;                 ///< path of in.feeder
+  std::string data;                 ///< path of bed.data ("" without a bed)
   std::vector<std::string> meshes;  ///< paths of the STL files
-  std::uint64_t particles = 0;     ///< in the bed, or to be poured
-  std::uint64_t run_steps = 0;     ///< steps with the screw turning
-  std::uint64_t outlet_every = 0;  ///< steps between deletions at the outlet
-  double dt = 0;                   ///< s
-  double period = 0;               ///< s per turn of the screw (0: it does not turn)
-  int axis_sign = 1;               ///< the screw turns right-handed about this sign times +x
-  std::vector<std::string> notes;  ///< what differs from the screwdem run, for the user
+  std::uint64_t particles = 0;      ///< in the bed, or to be poured
+  std::uint64_t run_steps = 0;      ///< steps with the screw turning
+  std::uint64_t outlet_every = 0;   ///< steps between deletions at the outlet
+  double dt = 0;                    ///< s
+  double period = 0;                ///< s per turn of the screw (0: it does not turn)
+  int axis_sign = 1;                ///< the screw turns right-handed about this sign times +x
+  std::vector<std::string> notes;   ///< what differs from the screwdem run, for the user
 };
 
 /// Write the deck, meshes and bed for a feeder scene. Throws Error naming
