@@ -12,7 +12,10 @@ target_compile_definitions(screwdem_tests PRIVATE
   SCREWDEM_BINARY_DIR="${PROJECT_BINARY_DIR}"
   SCREWDEM_CLI="$<TARGET_FILE:screwdem_cli>")
 add_dependencies(screwdem_tests screwdem_cli)
+# --warn NoTests: a ctest entry whose name matches no test case fails
+# instead of passing without running anything
 catch_discover_tests(screwdem_tests
+  EXTRA_ARGS --warn NoTests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES TIMEOUT 600)
 

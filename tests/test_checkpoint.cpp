@@ -304,7 +304,7 @@ TEST_CASE("after SIGKILL the CLI resumes from the last periodic checkpoint, bitw
                    read_checkpoint((ref / "checkpoint.h5").string()).state);
 }
 
-TEST_CASE("resuming refuses another scene and a missing checkpoint; a lost HDF5 file starts anew",
+TEST_CASE("resuming refuses another scene and a missing checkpoint, a lost HDF5 file starts anew",
           "[checkpoint]") {
   const fs::path dir = fresh_dir("refuse");
   RunOptions o = options(dir);

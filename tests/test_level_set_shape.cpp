@@ -228,7 +228,7 @@ TEST_CASE("the exterior band reaches a particle centre 2.5 mm from the wall", "[
   CHECK_FALSE(narrow.sample(p, reach, out));
 }
 
-TEST_CASE("points deep inside read as inside; far points and NaN as out of reach", "[level_set]") {
+TEST_CASE("points deep inside read as inside, far points and NaN as out of reach", "[level_set]") {
   const double h = 2e-4;
   LevelSetSettings s;
   s.voxel_size = h;

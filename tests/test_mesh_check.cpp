@@ -186,7 +186,7 @@ TEST_CASE("bad indices and non-finite vertices are reported, not crashed on", "[
   CHECK_THAT(check_mesh(TriangleMesh{}).problems.front(), Contains("no triangles"));
 }
 
-TEST_CASE("a closed shaft surrounds its axis; a cube beside the axis does not", "[mesh_check]") {
+TEST_CASE("a closed shaft surrounds its axis, a cube beside the axis does not", "[mesh_check]") {
   const TriangleMesh shaft = test::cylinder_mesh(0.006, 0, 0.036, 32);  // the study's shaft
   CHECK(check_encloses_axis(shaft, Vec3::Zero(), Vec3::UnitX()) == "");
   CHECK(check_encloses_axis(shaft, Vec3(0, 0.001, -0.002), Vec3(-2, 0, 0)) == "");

@@ -110,7 +110,7 @@ TEST_CASE("write and read back in each format keeps the mesh", "[mesh_io]") {
   CHECK(read_bytes(dir / "sphere_binary.stl").size() == 84 + 50 * sphere.size());
 }
 
-TEST_CASE("an OBJ of quads is triangulated and welded; materials are not opened", "[mesh_io]") {
+TEST_CASE("an OBJ of quads is triangulated and welded, materials are not opened", "[mesh_io]") {
   const fs::path dir = scratch("obj_quads");
   const std::string path = write_bytes(dir / "cube.obj",
                                        "# a unit cube in mm\nmtllib missing.mtl\no cube\n"

@@ -61,7 +61,7 @@ SdfCheckOptions small_options() {
 
 }  // namespace
 
-TEST_CASE("a cube's faces read exactly; its edges carry the interpolation error", "[sdf_check]") {
+TEST_CASE("a cube's faces read exactly, its edges carry the interpolation error", "[sdf_check]") {
   const Cube c;
   const LevelSetShape shape(LevelSet::from_mesh(c.mesh, c.settings));
   const MeshDistance exact(c.mesh);
@@ -232,7 +232,7 @@ TEST_CASE("a short screw blade: contacts read within a fraction of a voxel every
   }
 }
 
-TEST_CASE("the report prints and writes CSV; bad options are refused", "[sdf_check]") {
+TEST_CASE("the report prints and writes CSV, bad options are refused", "[sdf_check]") {
   const Cube c;
   const LevelSetShape shape(LevelSet::from_mesh(c.mesh, c.settings));
   const MeshDistance exact(c.mesh);

@@ -31,7 +31,9 @@ struct VoxelStudy {
   std::vector<double> voxels_mm{2.0, 1.0, 0.667, 0.4, 0.3, 0.2};
   int facets_per_turn = 128;
   double reach_mm = 2.44;     // radius + skin + cohesion range of the study's particles
-  double overlap_um = 10.0;   // overlap at which the force error is stated
+  // overlaps at which the force error is stated: a particle pressed lightly
+  // (a bed's weight: a few um) and one driven by the blade (100 um)
+  std::vector<double> overlaps_um{10.0, 100.0};
   std::size_t points = 4000;  // per region
   std::string out = "study-voxel";
 };
@@ -49,13 +51,15 @@ void run_voxel_study(const VoxelStudy& o) {
   const std::string cache = level_set_cache_dir();
   std::printf(
       "screwdem study voxel: blade of design '%s', %d facets per turn, %zu triangles; contacts "
-      "read the field out to %.2f mm; force error at an overlap of %.0f um; level sets from "
-      "the cache %s (built when missing)\n\n",
-      design.name.c_str(), o.facets_per_turn, blade.size(), o.reach_mm, o.overlap_um, cache.c_str());
+      "read the field out to %.2f mm; force errors at fixed overlaps (F ~ overlap^1.5); level "
+      "sets from the cache %s (built when missing)\n\n",
+      design.name.c_str(), o.facets_per_turn, blade.size(), o.reach_mm, cache.c_str());
   StudyTable t;
   t.title = "blade level set: contact-shell errors against cost, per voxel";
-  t.columns = {"voxel_mm", "dist_p99_um", "dist_max_um", "normal_p99_deg", "force_err_p99",
-               "sign_errors", "missed", "build_or_read_s", "grid_MiB", "ns_query_1thr"};
+  t.columns = {"voxel_mm", "dist_p99_um", "dist_max_um", "normal_p99_deg"};
+  for (double d : o.overlaps_um) t.columns.push_back("force_err_" + std::to_string(static_cast<int>(d)) + "um");
+  for (const char* c : {"sign_errors", "missed", "build_or_read_s", "grid_MiB", "ns_query_1thr"})
+    t.columns.push_back(c);
   for (double v : o.voxels_mm) {
     LevelSetSettings ls;
     ls.voxel_size = v * 1e-3;
@@ -72,17 +76,20 @@ void run_voxel_study(const VoxelStudy& o) {
     const SdfCheckReport r = check_sdf(shape, exact, regions, co);
     const SdfErrorStats& contact = r.region_shells.back().back();  // all regions, outermost shell
     const SdfErrorStats& all = r.regions.back();
-    t.rows.push_back({v, contact.distance_p99 * 1e6, contact.distance_max * 1e6, contact.angle_p99,
-                      force_error(o.overlap_um * 1e-6, contact.distance_p99),
-                      static_cast<double>(all.sign_errors), static_cast<double>(all.missed_contacts),
-                      seconds, (r.grid_bytes + r.table_bytes) / 1048576.0, r.ns_one_thread});
+    std::vector<double> row{v, contact.distance_p99 * 1e6, contact.distance_max * 1e6, contact.angle_p99};
+    for (double d : o.overlaps_um) row.push_back(force_error(d * 1e-6, contact.distance_p99));
+    for (double x : {static_cast<double>(all.sign_errors), static_cast<double>(all.missed_contacts), seconds,
+                     (r.grid_bytes + r.table_bytes) / 1048576.0, r.ns_one_thread})
+      row.push_back(x);
+    t.rows.push_back(row);
     std::printf("  %.3f mm done\n", v);
     std::fflush(stdout);
   }
   t.print();
   std::filesystem::create_directories(o.out);
   t.write_csv(o.out + "/voxel.csv");
-  t.plot(o.out + "/voxel.png", 8, {1, 4});
+  const int memory = static_cast<int>(t.columns.size()) - 2;
+  t.plot(o.out + "/voxel.png", memory, {1, 4, 5});
   std::printf("wrote %s/voxel.csv\n", o.out.c_str());
 }
 
@@ -138,7 +145,7 @@ void add_study_geometry_commands(CLI::App& study) {
   cmd->add_option("--voxels", v->voxels_mm, "Voxel sizes, mm")->capture_default_str();
   cmd->add_option("--facets-per-turn", v->facets_per_turn, "Blade mesh resolution")->capture_default_str();
   cmd->add_option("--points", v->points, "Sample points per region")->capture_default_str();
-  cmd->add_option("--overlap", v->overlap_um, "Overlap at which the force error is stated, um")->capture_default_str();
+  cmd->add_option("--overlaps", v->overlaps_um, "Overlaps at which the force error is stated, um")->capture_default_str();
   cmd->add_option("--out", v->out, "Folder for the CSV table and the plot")->capture_default_str();
   cmd->callback([v]() { run_voxel_study(*v); });
 
