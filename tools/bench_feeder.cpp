@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -89,7 +90,13 @@ State settled_bed(const SceneSetup& setup, const std::string& bed_file) {
 
 // steps with the series and measurements sampled as a run samples them
 double rate(const SceneSetup& setup, const State& bed, int threads, const FeederBenchOptions& o) {
-  Simulation sim(setup.scene, bed, threads);
+  State start = bed;
+  if (!setup.scene.effects.tangential_friction) {
+    // without friction a state keeps no tangential history
+    start.pairs.history.clear();
+    start.walls.history.clear();
+  }
+  Simulation sim(setup.scene, std::move(start), threads);
   ScrewContext screw;
   if (setup.feeder.present) {
     screw.screw_body = setup.feeder.screw_body;
