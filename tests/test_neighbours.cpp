@@ -104,3 +104,46 @@ TEST_CASE("tangential history survives rebuilds, reordering and removal of other
     }
   CHECK(checked > 50);
 }
+
+namespace {
+
+// a loose lattice of 4 mm particles collapsing under gravity with every
+// effect on, for `time` s, with the neighbour skin `skin` (m)
+Particles collapse_with_skin(double skin, double time) {
+  test::TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
+  const Scene scene = test::make_scene(
+      fx, "[contact]\ncohesion = 5\n[neighbours]\nskin = " + std::to_string(skin) +
+              "\n[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\n"
+              "min = [0, 0, 0]\nmax = [0.041, 0.041, 0.1]\n");
+  Simulation sim(scene, 1);
+  Random rng(7);
+  for (int k = 0; k < 1000; ++k) {
+    const int ix = k % 10, iy = (k / 10) % 10, iz = k / 100;
+    const Vec3 shake(rng.uniform(-1, 1), rng.uniform(-1, 1), 0);
+    sim.add_particle(0, Vec3(0.0025 + 0.004 * ix, 0.0025 + 0.004 * iy, 0.002 + 0.004 * iz) + 2e-4 * shake,
+                     Vec3::Zero());
+  }
+  sim.refresh();
+  while (sim.state().time < time) sim.step();
+  return sim.state().particles;
+}
+
+}  // namespace
+
+TEST_CASE("the skin changes the rebuilds, not the result: histories keep their sign when a pair is listed the other way",
+          "[neighbours]") {
+  // every skin finds every contact, so runs differ only by the rounding of
+  // sums in another order (1e-14 m here). A tangential history carried
+  // across a rebuild without turning its sign when the pair's order in the
+  // half list flips reversed friction forces: 0.5 mm apart after 0.01 s
+  const Particles a = collapse_with_skin(1e-4, 0.01), b = collapse_with_skin(8e-4, 0.01);
+  REQUIRE(a.size() == b.size());
+  std::vector<std::size_t> at(a.size() + 1);
+  for (std::size_t i = 0; i < b.size(); ++i) at[b.id[i]] = i;
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, (a.position[i] - b.position[at[a.id[i]]]).norm());
+  INFO("largest difference of a particle's position between the skins: " << worst << " m");
+  CHECK(worst < 1e-9);
+}

@@ -14,6 +14,7 @@
 #include "dem/sources.h"
 #include "io/scene_file.h"
 #include "tools/commands.h"
+#include "tools/lattice_bed.h"
 
 namespace screwdem::cli {
 namespace {
@@ -27,42 +28,15 @@ struct CoreBenchOptions {
   bool one_thread = false;  // time only one thread
 };
 
-// a box bin holding a jittered cubic lattice of 4 mm particles, columns of
-// `side` x `side`; gravity compresses it into a dense bed
-std::string bed_scene(const Effects& fx, int side, int layers, double cohesion) {
-  auto b = [](bool v) { return v ? "true" : "false"; };
-  const double d = 0.004, w = side * d + 0.001, h = layers * d + 0.01;
-  char buf[4096];
-  std::snprintf(buf, sizeof buf,
-                "[scene]\nname = \"bench-bed\"\n"
-                "[effects]\ngravity = %s\ndamping = %s\ntangential_friction = %s\n"
-                "rolling_friction = %s\ncohesion = %s\n"
-                "[[materials]]\nname = \"powder\"\n"
-                "[[particle_types]]\nname = \"p\"\nmaterial = \"powder\"\ndiameter = 0.004\n"
-                "[contact]\ncohesion = %g\n"
-                "[[walls]]\nname = \"bin\"\nmaterial = \"powder\"\nshape = \"box\"\n"
-                "min = [0, 0, 0]\nmax = [%g, %g, %g]\n"
-                "[settle]\nenabled = false\n",
-                b(fx.gravity), b(fx.damping), b(fx.tangential_friction), b(fx.rolling_friction),
-                b(fx.cohesion), cohesion, w, w, h);
-  return buf;
-}
-
 State make_bed(const CoreBenchOptions& o, int& side, int& layers) {
-  side = static_cast<int>(std::ceil(std::sqrt(o.particles / 20.0)));
-  layers = (o.particles + side * side - 1) / (side * side);
-  Effects all;
-  const Scene scene = read_scene_text(bed_scene(all, side, layers, o.cohesion), "<bench>");
+  LatticeBed lattice;
+  lattice.particles = o.particles;
+  lattice.cohesion = o.cohesion;
+  side = lattice.side();
+  layers = lattice.layers();
+  const Scene scene = read_scene_text(lattice.scene_text(), "<bench>");
   Simulation sim(scene, 0);
-  Random rng(7);
-  const double d = 0.004;
-  for (int k = 0; k < o.particles; ++k) {
-    const int ix = k % side, iy = (k / side) % side, iz = k / (side * side);
-    const Vec3 jitter(rng.uniform(-1, 1), rng.uniform(-1, 1), 0);
-    sim.add_particle(
-        0, Vec3(0.0005 + d * (ix + 0.5), 0.0005 + d * (iy + 0.5), d * (iz + 0.5)) + 2e-5 * jitter,
-        Vec3::Zero());
-  }
+  lattice.place(sim);
   sim.refresh();
   // let gravity compress the lattice into a bed with its contacts formed
   sim.run_until(0.02);
@@ -117,7 +91,11 @@ void run_core_bench(const CoreBenchOptions& o) {
   }
   std::printf("%-24s %16s %16s %8s\n", "case", "1 thread (M/s)", "2 threads (M/s)", "speedup");
   for (const Case& c : cases) {
-    const std::string text = bed_scene(c.fx, side, layers, o.cohesion);
+    LatticeBed lattice;
+    lattice.particles = o.particles;
+    lattice.cohesion = o.cohesion;
+    lattice.effects = c.fx;
+    const std::string text = lattice.scene_text();
     std::vector<double> one, two;
     for (int r = 0; r < o.repeats; ++r) {
       one.push_back(rate(text, bed, 1, o.steps));

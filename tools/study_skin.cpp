@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "core/random.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
 #include "io/scene_file.h"
 #include "tools/commands.h"
+#include "tools/lattice_bed.h"
 #include "tools/study_table.h"
 
 namespace screwdem::cli {
@@ -30,22 +30,6 @@ struct SkinStudy {
   std::string out = "study-skin";
 };
 
-std::string bed_scene(double skin, int side, int layers) {
-  const double d = 0.004, w = side * d + 0.001, h = layers * d + 0.01;
-  char buf[2048];
-  std::snprintf(buf, sizeof buf,
-                "[scene]\nname = \"study-skin\"\n"
-                "[[materials]]\nname = \"powder\"\n"
-                "[[particle_types]]\nname = \"p\"\nmaterial = \"powder\"\ndiameter = 0.004\n"
-                "[contact]\ncohesion = 5\n"
-                "[neighbours]\nskin = %g\n"
-                "[[walls]]\nname = \"bin\"\nmaterial = \"powder\"\nshape = \"box\"\n"
-                "min = [0, 0, 0]\nmax = [%g, %g, %g]\n"
-                "[settle]\nenabled = false\n",
-                skin, w, w, h);
-  return buf;
-}
-
 struct Outcome {
   Particles particles;
   std::uint64_t rebuilds = 0, steps = 0;
@@ -53,18 +37,13 @@ struct Outcome {
 };
 
 Outcome collapse(const SkinStudy& o, double skin, double nudge = 0.0) {
-  const int side = static_cast<int>(std::ceil(std::sqrt(o.particles / 20.0)));
-  const int layers = (o.particles + side * side - 1) / (side * side);
-  const Scene scene = read_scene_text(bed_scene(skin, side, layers), "<study skin>");
+  LatticeBed lattice;
+  lattice.particles = o.particles;
+  lattice.skin = skin;
+  lattice.jitter = 2e-4;  // a loose lattice that collapses: particles travel many skins
+  const Scene scene = read_scene_text(lattice.scene_text(), "<study skin>");
   Simulation sim(scene, o.threads);
-  Random rng(7);
-  const double d = 0.004;
-  for (int k = 0; k < o.particles; ++k) {
-    const int ix = k % side, iy = (k / side) % side, iz = k / (side * side);
-    const Vec3 jitter(rng.uniform(-1, 1), rng.uniform(-1, 1), 0);
-    sim.add_particle(0, Vec3(0.0005 + d * (ix + 0.5), 0.0005 + d * (iy + 0.5), d * (iz + 0.5)) + 2e-4 * jitter,
-                     Vec3::Zero());
-  }
+  lattice.place(sim);
   sim.state().particles.position[0].x() += nudge;  // the control run: chaos from one tiny change
   sim.refresh();
   Outcome r;

@@ -30,6 +30,7 @@ struct WallList {
 /// they survive reordering, removal and insertion of particles.
 struct HistoryCarry {
   std::vector<std::uint64_t> pair_keys;  ///< (min id << 32) | max id, sorted
+  /// pair_values: the history of the lower id's particle against the higher's
   std::vector<Vec3> pair_values;
   std::vector<std::uint64_t> wall_keys;  ///< (id << 32) | part, sorted
   std::vector<Vec3> wall_values;

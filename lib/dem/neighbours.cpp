@@ -68,8 +68,11 @@ void detach_contacts(const Scene& scene, State& state) {
       for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {
         const Vec3& h = state.pairs.history[k];
         if (h.isZero(0.0)) continue;
-        carry.pair_keys.push_back(pair_key(id[i], id[state.pairs.partner[k]]));
-        carry.pair_values.push_back(h);
+        // carried as the lower id's history against the higher id's: after the
+        // rebuild the pair may be listed the other way round
+        const std::uint64_t j_id = id[state.pairs.partner[k]];
+        carry.pair_keys.push_back(pair_key(id[i], j_id));
+        carry.pair_values.push_back(id[i] < j_id ? h : Vec3(-h));
       }
       for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k) {
         const Vec3& h = state.walls.history[k];
@@ -177,9 +180,11 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
     if (!carry.empty()) {
 #pragma omp parallel for num_threads(nt) schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
-        for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k)
-          state.pairs.history[k] = find_carry(carry.pair_keys, carry.pair_values,
-                                              pair_key(id[i], id[state.pairs.partner[k]]));
+        for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {
+          const std::uint64_t j_id = id[state.pairs.partner[k]];
+          const Vec3 h = find_carry(carry.pair_keys, carry.pair_values, pair_key(id[i], j_id));
+          state.pairs.history[k] = id[i] < j_id ? h : Vec3(-h);
+        }
         for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k)
           state.walls.history[k] =
               find_carry(carry.wall_keys, carry.wall_values, wall_key(id[i], state.walls.part[k]));
