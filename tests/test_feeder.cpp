@@ -1,8 +1,8 @@
 // The screw feeder end to end: particles conserved and kept inside the
 // geometry, the flowrate below the swept throughput and rising with speed,
 // and a stable arch at high cohesion.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <string>
 
@@ -19,16 +19,24 @@ namespace {
 // pitches, 1000 particles, a coarse blade level set so the tests are quick
 std::string feeder_text(double rpm, double cohesion, bool refill, double floor_height = 0.0) {
   return "[scene]\nname = \"feeder-test\"\nthreads = 2\n"
-         "[effects]\ncohesion = " + std::string(cohesion > 0 ? "true" : "false") + "\n"
+         "[effects]\ncohesion = " +
+         std::string(cohesion > 0 ? "true" : "false") +
+         "\n"
          "[[materials]]\nname = \"powder\"\n"
          "[[materials]]\nname = \"steel\"\n"
-         "[contact]\ncohesion = " + std::to_string(cohesion) + "\n"
+         "[contact]\ncohesion = " +
+         std::to_string(cohesion) +
+         "\n"
          "[[particle_types]]\nname = \"particle\"\nmaterial = \"powder\"\ndiameter = 0.004\n"
          "[feeder]\nbin_length = 0.072\nbin_width = 0.050\nbin_height = 0.060\n"
          "casing_length = 0.072\nwall_material = \"steel\"\nscrew = \"A\"\nvoxel_size = 0.0004\n"
          "facets_per_turn = 64\nparticles = 1000\npour_depth = 0.025\n"
-         "floor_height = " + std::to_string(floor_height) + "\n"
-         "refill = " + std::string(refill ? "true" : "false") + "\nrpm = " + std::to_string(rpm) + "\n"
+         "floor_height = " +
+         std::to_string(floor_height) +
+         "\n"
+         "refill = " +
+         std::string(refill ? "true" : "false") + "\nrpm = " + std::to_string(rpm) +
+         "\n"
          "[settle]\nmin_time = 0.05\nmax_time = 0.4\n"
          "[run]\nduration = 0.6\n";
 }
@@ -64,8 +72,8 @@ bool inside_feeder(const FeederInfo& f, const Vec3& p, double r) {
   const bool in_bin = p.x() > -f.bin_length - slack && p.x() < slack &&
                       std::abs(p.y()) < f.bin_width / 2 + slack && p.z() > f.floor_height - slack &&
                       p.z() < f.bin_height + slack;
-  const bool in_tube = p.x() > -f.bin_length - slack &&
-                       std::hypot(p.y(), p.z()) < f.casing_radius + slack;
+  const bool in_tube =
+      p.x() > -f.bin_length - slack && std::hypot(p.y(), p.z()) < f.casing_radius + slack;
   const bool out = p.x() >= f.casing_length;
   return in_bin || in_tube || out;
 }
@@ -96,8 +104,8 @@ TEST_CASE("the feeder conserves particles and keeps them inside its walls", "[fe
         const Body& body = scene.bodies[wp.body];
         WallSample w;
         if (query_wall(body, s.poses[wp.body], *body.parts[wp.part], x, r, w)) {
-          INFO("particle " << s.particles.id[i] << " at " << x.transpose() << " and " << body.name << " part "
-                           << body.part_names[wp.part] << " at step " << s.step);
+          INFO("particle " << s.particles.id[i] << " at " << x.transpose() << " and " << body.name
+                           << " part " << body.part_names[wp.part] << " at step " << s.step);
           // the centre never behind a wall; overlaps stay bounded: a particle
           // that the blade squeezes against the casing's entry rim (the 1 mm
           // blade clearance is a quarter of a diameter) may overlap ~20 % of r
@@ -122,8 +130,8 @@ TEST_CASE("without cohesion the flowrate rises with speed and stays below the sw
   for (double rpm : {300.0, 600.0, 900.0}) {
     const SceneSetup setup = feeder(rpm, 0.0, true);
     const FlowAnalysis flow = run_from(setup, bed);
-    INFO(rpm << " rpm: " << flow.mean_particles_per_s << " particles/s, swept " << setup.feeder.swept_throughput
-              << ", " << flow.regime);
+    INFO(rpm << " rpm: " << flow.mean_particles_per_s << " particles/s, swept "
+             << setup.feeder.swept_throughput << ", " << flow.regime);
     CHECK(flow.mean_particles_per_s > 1.1 * last);
     CHECK(flow.mean_particles_per_s < setup.feeder.swept_throughput);
     CHECK(flow.regime != "stable arch");

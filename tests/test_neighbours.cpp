@@ -38,8 +38,8 @@ TEST_CASE("neighbour lists equal brute force on random configurations", "[neighb
     State state;
     Random rng(seed);
     for (int k = 0; k < 1500; ++k)
-      add_particle(scene, state, k % 3 == 0 ? 1 : 0,
-                   rng.uniform(scene.domain.lo, scene.domain.hi), Vec3::Zero());
+      add_particle(scene, state, k % 3 == 0 ? 1 : 0, rng.uniform(scene.domain.lo, scene.domain.hi),
+                   Vec3::Zero());
     CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
     REQUIRE(update_neighbours(scene, state, grid, 2));
     const auto fast = id_pairs(state.pairs, state.particles);
@@ -51,11 +51,14 @@ TEST_CASE("neighbour lists equal brute force on random configurations", "[neighb
       for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k)
         CHECK(state.pairs.partner[k] > i);
     // move everything and rebuild again
-    for (auto& x : state.particles.position) x += 0.002 * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    for (auto& x : state.particles.position) x = x.cwiseMax(scene.domain.lo).cwiseMin(scene.domain.hi);
+    for (auto& x : state.particles.position)
+      x += 0.002 * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    for (auto& x : state.particles.position)
+      x = x.cwiseMax(scene.domain.lo).cwiseMin(scene.domain.hi);
     state.rebuild_needed = true;
     update_neighbours(scene, state, grid, 1);
-    CHECK(id_pairs(state.pairs, state.particles) == id_pairs(brute_force_pairs(scene, state), state.particles));
+    CHECK(id_pairs(state.pairs, state.particles) ==
+          id_pairs(brute_force_pairs(scene, state), state.particles));
   }
 }
 
@@ -79,7 +82,9 @@ TEST_CASE("tangential history survives rebuilds, reordering and removal of other
   fx.friction = true;
   const Scene scene = test::make_scene(fx, kTwoSizes);
   State state;
-  for (int k = 0; k < 50; ++k) add_particle(scene, state, 0, Vec3(0.002 + 0.0039 * (k % 10), 0.01 + 0.0039 * (k / 10), 0.01), Vec3::Zero());
+  for (int k = 0; k < 50; ++k)
+    add_particle(scene, state, 0, Vec3(0.002 + 0.0039 * (k % 10), 0.01 + 0.0039 * (k / 10), 0.01),
+                 Vec3::Zero());
   CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
   update_neighbours(scene, state, grid, 1);
   // write a distinct history into every slot, keyed by the ids
@@ -121,8 +126,9 @@ Particles collapse_with_skin(double skin, double time) {
   for (int k = 0; k < 1000; ++k) {
     const int ix = k % 10, iy = (k / 10) % 10, iz = k / 100;
     const Vec3 shake(rng.uniform(-1, 1), rng.uniform(-1, 1), 0);
-    sim.add_particle(0, Vec3(0.0025 + 0.004 * ix, 0.0025 + 0.004 * iy, 0.002 + 0.004 * iz) + 2e-4 * shake,
-                     Vec3::Zero());
+    sim.add_particle(
+        0, Vec3(0.0025 + 0.004 * ix, 0.0025 + 0.004 * iy, 0.002 + 0.004 * iz) + 2e-4 * shake,
+        Vec3::Zero());
   }
   sim.refresh();
   while (sim.state().time < time) sim.step();
@@ -131,8 +137,10 @@ Particles collapse_with_skin(double skin, double time) {
 
 }  // namespace
 
-TEST_CASE("the skin changes the rebuilds, not the result: histories keep their sign when a pair is listed the other way",
-          "[neighbours]") {
+TEST_CASE(
+    "the skin changes the rebuilds, not the result: histories keep their sign when a pair is "
+    "listed the other way",
+    "[neighbours]") {
   // every skin finds every contact, so runs differ only by the rounding of
   // sums in another order (1e-14 m here). A tangential history carried
   // across a rebuild without turning its sign when the pair's order in the

@@ -3,6 +3,8 @@
 // and with each one off in turn. What a scene leaves out should cost
 // nothing: an effect or a measurement that is off must not cost more than
 // the noise between repeats.
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,8 +14,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "analysis/measurements.h"
 #include "core/error.h"
@@ -49,11 +49,13 @@ std::string serialise(const toml::table& t) {
   return s.str();
 }
 
-std::vector<Variant> variants(const std::string& base_text, const std::string& file, bool all_only) {
+std::vector<Variant> variants(const std::string& base_text, const std::string& file,
+                              bool all_only) {
   const toml::table base = toml::parse(base_text, file);
   std::vector<Variant> v{{"everything on", serialise(base)}};
   if (all_only) return v;
-  for (const char* effect : {"gravity", "damping", "tangential_friction", "rolling_friction", "cohesion"}) {
+  for (const char* effect :
+       {"gravity", "damping", "tangential_friction", "rolling_friction", "cohesion"}) {
     const toml::table* fx = base["effects"].as_table();
     if (!fx || !fx->get(effect) || !fx->get(effect)->value_or(false)) continue;
     toml::table t = base;
@@ -61,7 +63,8 @@ std::vector<Variant> variants(const std::string& base_text, const std::string& f
     v.push_back({std::string("no ") + effect, serialise(t)});
   }
   if (const toml::table* m = base["measure"].as_table()) {
-    for (const char* key : {"drive_torque", "blade_tips", "box", "velocity_field", "force_network"}) {
+    for (const char* key :
+         {"drive_torque", "blade_tips", "box", "velocity_field", "force_network"}) {
       if (!m->get(key)) continue;
       toml::table t = base;
       t["measure"].as_table()->erase(key);
@@ -81,7 +84,8 @@ State settled_bed(const SceneSetup& setup, const std::string& bed_file) {
     adopt_bed(c, setup.scene, bed_file);
     return c.state;
   }
-  std::printf("settling the bed (give --bed settled.h5, from [output] checkpoint_at_settle, to skip)\n");
+  std::printf(
+      "settling the bed (give --bed settled.h5, from [output] checkpoint_at_settle, to skip)\n");
   std::fflush(stdout);
   Simulation sim(setup.scene);
   while (sim.state().phase == Phase::fill || sim.state().phase == Phase::settle) sim.step();
@@ -105,7 +109,8 @@ double rate(const SceneSetup& setup, const State& bed, int threads, const Feeder
   }
   Measurements measure(setup.scene, setup.measure, screw, o.out_dir);
   const double interval = setup.scene.output.series_interval;
-  const auto every = static_cast<std::uint64_t>(std::max(1.0, std::round(interval / setup.scene.dt)));
+  const auto every =
+      static_cast<std::uint64_t>(std::max(1.0, std::round(interval / setup.scene.dt)));
   std::vector<double> row;
   std::uint64_t particle_steps = 0;
   for (int k = 0; k < 50; ++k) sim.step();  // warm caches and lists
@@ -150,7 +155,8 @@ void run_feeder_bench(const FeederBenchOptions& o) {
       base.scene.name.c_str(), file.c_str(), bed.particles.size(), o.steps, o.repeats);
   std::vector<Variant> cases = variants(text, file, o.all_only);
   std::vector<SceneSetup> setups;
-  for (const Variant& v : cases) setups.push_back(read_setup_text(v.text, file + " (" + v.name + ")"));
+  for (const Variant& v : cases)
+    setups.push_back(read_setup_text(v.text, file + " (" + v.name + ")"));
 
   // alternate the cases inside each repeat so that machine noise spreads over all
   std::vector<std::vector<std::vector<double>>> rates(
@@ -166,7 +172,8 @@ void run_feeder_bench(const FeederBenchOptions& o) {
   const double reference = median(rates[0][0]);
   for (std::size_t c = 0; c < cases.size(); ++c) {
     std::printf("%-28s", cases[c].name.c_str());
-    for (std::size_t t = 0; t < o.threads.size(); ++t) std::printf(" %14.2f", median(rates[c][t]) / 1e6);
+    for (std::size_t t = 0; t < o.threads.size(); ++t)
+      std::printf(" %14.2f", median(rates[c][t]) / 1e6);
     const auto [lo, hi] = std::minmax_element(rates[c][0].begin(), rates[c][0].end());
     std::printf(" %11.3fx %9.1f%%\n", median(rates[c][0]) / reference,
                 100.0 * (*hi - *lo) / median(rates[c][0]));
@@ -182,11 +189,15 @@ void run_feeder_bench(const FeederBenchOptions& o) {
 void add_bench_feeder_command(CLI::App& bench) {
   auto o = std::make_shared<FeederBenchOptions>();
   auto* cmd = bench.add_subcommand(
-      "feeder", "A feeder with its screw turning: particle-steps/s, each effect and measurement off in turn");
+      "feeder",
+      "A feeder with its screw turning: particle-steps/s, each effect and measurement off in turn");
   cmd->add_option("scene", o->scene, "Scene file (default: the built-in reduced feeder)");
-  cmd->add_option("--bed", o->bed, "settled.h5 of that scene ([output] checkpoint_at_settle); default: settle first");
+  cmd->add_option(
+      "--bed", o->bed,
+      "settled.h5 of that scene ([output] checkpoint_at_settle); default: settle first");
   cmd->add_option("--steps", o->steps, "Steps per timing")->capture_default_str();
-  cmd->add_option("--repeats", o->repeats, "Timings per case (the median is printed)")->capture_default_str();
+  cmd->add_option("--repeats", o->repeats, "Timings per case (the median is printed)")
+      ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Thread counts")->capture_default_str();
   cmd->add_flag("--all-only", o->all_only, "Only the case with everything on");
   cmd->callback([o]() { run_feeder_bench(*o); });

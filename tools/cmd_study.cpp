@@ -5,7 +5,8 @@
 namespace screwdem::cli {
 
 void add_study_command(CLI::App& app) {
-  auto* study = app.add_subcommand("study", "Accuracy against time: voxel size, mesh resolution, time step, skin");
+  auto* study = app.add_subcommand(
+      "study", "Accuracy against time: voxel size, mesh resolution, time step, skin");
   study->require_subcommand(1);
   add_study_geometry_commands(*study);
   add_study_timestep_command(*study);

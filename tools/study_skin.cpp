@@ -82,12 +82,13 @@ void run_skin_study(const SkinStudy& o) {
   for (double s : o.skins_mm) runs.push_back(collapse(o, s * 1e-3));
   StudyTable t;
   t.title = "neighbour skin: rebuilds and wall time; the result unchanged";
-  t.columns = {"skin_mm", "rebuilds", "list_per_particle", "wall_s", "Mps_per_s",
-               "max_shift_m", "kinetic_rel_diff"};
+  t.columns = {"skin_mm",   "rebuilds",    "list_per_particle", "wall_s",
+               "Mps_per_s", "max_shift_m", "kinetic_rel_diff"};
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Outcome& r = runs[k];
     t.rows.push_back({o.skins_mm[k], static_cast<double>(r.rebuilds), r.list_per_particle, r.wall,
-                      o.particles * r.steps / r.wall / 1e6, largest_move(r.particles, runs[0].particles),
+                      o.particles * r.steps / r.wall / 1e6,
+                      largest_move(r.particles, runs[0].particles),
                       std::abs(r.kinetic - runs[0].kinetic) / runs[0].kinetic});
   }
   // the control: the first skin again with one particle moved by 1e-12 m.
@@ -112,7 +113,8 @@ void run_skin_study(const SkinStudy& o) {
 
 void add_study_skin_command(CLI::App& study) {
   auto o = std::make_shared<SkinStudy>();
-  auto* cmd = study.add_subcommand("skin", "Neighbour skin: rebuilds and wall time, with the result unchanged");
+  auto* cmd = study.add_subcommand(
+      "skin", "Neighbour skin: rebuilds and wall time, with the result unchanged");
   cmd->add_option("--skins", o->skins_mm, "Skins, mm")->capture_default_str();
   cmd->add_option("--particles", o->particles, "Particles")->capture_default_str();
   cmd->add_option("--time", o->time, "Simulated time, s")->capture_default_str();

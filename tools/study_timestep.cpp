@@ -35,16 +35,17 @@ struct TimestepStudy {
 
 std::string scene(double fraction, bool damping, bool gravity, const std::string& walls) {
   char head[1024];
-  std::snprintf(head, sizeof head,
-                "[scene]\nname = \"study-timestep\"\nthreads = 1\n"
-                "[effects]\ngravity = %s\ndamping = %s\ntangential_friction = false\n"
-                "rolling_friction = false\ncohesion = false\n"
-                "[[materials]]\nname = \"powder\"\nyoungs_modulus = %g\npoisson_ratio = %g\ndensity = %g\n"
-                "[[particle_types]]\nname = \"p\"\nmaterial = \"powder\"\ndiameter = %g\n"
-                "[settle]\nenabled = false\n"
-                "[time_step]\nrayleigh_fraction = %g\nforce = %s\n",
-                gravity ? "true" : "false", damping ? "true" : "false", kE, kNu, kDensity,
-                2 * kRadius, fraction, fraction > 0.5 ? "true" : "false");
+  std::snprintf(
+      head, sizeof head,
+      "[scene]\nname = \"study-timestep\"\nthreads = 1\n"
+      "[effects]\ngravity = %s\ndamping = %s\ntangential_friction = false\n"
+      "rolling_friction = false\ncohesion = false\n"
+      "[[materials]]\nname = \"powder\"\nyoungs_modulus = %g\npoisson_ratio = %g\ndensity = %g\n"
+      "[[particle_types]]\nname = \"p\"\nmaterial = \"powder\"\ndiameter = %g\n"
+      "[settle]\nenabled = false\n"
+      "[time_step]\nrayleigh_fraction = %g\nforce = %s\n",
+      gravity ? "true" : "false", damping ? "true" : "false", kE, kNu, kDensity, 2 * kRadius,
+      fraction, fraction > 0.5 ? "true" : "false");
   return head + walls;
 }
 
@@ -56,12 +57,15 @@ struct Collision {
 Collision collide(const TimestepStudy& o, double fraction, bool damped) {
   const std::string floor =
       "[domain]\nmin = [-0.1, -0.1, -0.01]\nmax = [0.1, 0.1, 0.05]\n"
-      "[contact]\nnormal_damping = " + std::to_string(o.damping) + "\n"
+      "[contact]\nnormal_damping = " +
+      std::to_string(o.damping) +
+      "\n"
       "[[walls]]\nname = \"floor\"\nmaterial = \"powder\"\nshape = \"plane\"\n"
       "point = [0, 0, 0]\nnormal = [0, 0, 1]\n";
   const Scene s = read_scene_text(scene(fraction, damped, false, floor), "<study timestep>");
   Simulation sim(s, 1);
-  sim.add_particle(0, Vec3(0, 0, kRadius + 0.5 * o.impact_speed * s.dt), Vec3(0, 0, -o.impact_speed));
+  sim.add_particle(0, Vec3(0, 0, kRadius + 0.5 * o.impact_speed * s.dt),
+                   Vec3(0, 0, -o.impact_speed));
   sim.refresh();
   Collision c;
   c.dt = s.dt;
@@ -70,7 +74,8 @@ Collision collide(const TimestepStudy& o, double fraction, bool damped) {
   while (t_out < 0 && sim.state().time < 1.0) {
     sim.step();
     const double gap = sim.state().particles.position[0].z() - kRadius, t = sim.state().time;
-    if (t_in < 0 && gap < 0) t_in = previous_time + (t - previous_time) * previous_gap / (previous_gap - gap);
+    if (t_in < 0 && gap < 0)
+      t_in = previous_time + (t - previous_time) * previous_gap / (previous_gap - gap);
     if (t_in >= 0 && gap >= 0)
       t_out = previous_time + (t - previous_time) * -previous_gap / (gap - previous_gap);
     previous_gap = gap;
@@ -92,8 +97,10 @@ Drift box_drift(const TimestepStudy& o, double fraction) {
   const std::string box =
       "[[walls]]\nname = \"box\"\nmaterial = \"powder\"\nshape = \"box\"\nmin = [0, 0, 0]\n"
       "max = [0.04, 0.04, 0.06]\nopen_top = false\n"
-      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.038, 0.038, 0.058] }\n"
-      "count = " + std::to_string(o.box_particles) + "\nvelocity = [0.3, -0.2, 0.0]\n";
+      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.038, 0.038, 0.058] "
+      "}\n"
+      "count = " +
+      std::to_string(o.box_particles) + "\nvelocity = [0.3, -0.2, 0.0]\n";
   const Scene s = read_scene_text(scene(fraction, false, true, box), "<study timestep>");
   Simulation sim(s, 1);
   const double e0 = contact_census(s, sim.state()).energies.total();
@@ -106,7 +113,8 @@ Drift box_drift(const TimestepStudy& o, double fraction) {
     sim.step();
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (k % every == 0)
-      d.worst = std::max(d.worst, std::abs(contact_census(s, sim.state()).energies.total() - e0) / e0);
+      d.worst =
+          std::max(d.worst, std::abs(contact_census(s, sim.state()).energies.total() - e0) / e0);
   }
   d.wall = wall;
   return d;
@@ -125,14 +133,16 @@ void run_timestep_study(const TimestepStudy& o) {
       kE, kNu, o.impact_speed, t_hertz, o.damping, e_ref, o.box_particles, o.box_time);
   StudyTable t;
   t.title = "time step: collision and energy errors against cost";
-  t.columns = {"dt/t_Rayleigh", "dt_s", "steps/contact", "duration_err", "restit_err_undamped",
-               "restit_err_damped", "box_energy_drift", "box_wall_s"};
+  t.columns = {"dt/t_Rayleigh",       "dt_s",
+               "steps/contact",       "duration_err",
+               "restit_err_undamped", "restit_err_damped",
+               "box_energy_drift",    "box_wall_s"};
   for (double f : o.fractions) {
     const Collision free = collide(o, f, false), damped = collide(o, f, true);
     const Drift d = box_drift(o, f);
     t.rows.push_back({f, free.dt, t_hertz / free.dt, std::abs(free.duration - t_hertz) / t_hertz,
-                      std::abs(free.restitution - 1.0), std::abs(damped.restitution - e_ref) / e_ref,
-                      d.worst, d.wall});
+                      std::abs(free.restitution - 1.0),
+                      std::abs(damped.restitution - e_ref) / e_ref, d.worst, d.wall});
   }
   t.print();
   std::filesystem::create_directories(o.out);
@@ -146,9 +156,13 @@ void run_timestep_study(const TimestepStudy& o) {
 
 void add_study_timestep_command(CLI::App& study) {
   auto o = std::make_shared<TimestepStudy>();
-  auto* cmd = study.add_subcommand("timestep", "Time step as a fraction of the Rayleigh step: collision and energy errors against wall time");
-  cmd->add_option("--fractions", o->fractions, "Fractions of the Rayleigh step")->capture_default_str();
-  cmd->add_option("--box-particles", o->box_particles, "Particles in the closed box")->capture_default_str();
+  auto* cmd = study.add_subcommand("timestep",
+                                   "Time step as a fraction of the Rayleigh step: collision and "
+                                   "energy errors against wall time");
+  cmd->add_option("--fractions", o->fractions, "Fractions of the Rayleigh step")
+      ->capture_default_str();
+  cmd->add_option("--box-particles", o->box_particles, "Particles in the closed box")
+      ->capture_default_str();
   cmd->add_option("--box-time", o->box_time, "Simulated time in the box, s")->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the CSV table and the plot")->capture_default_str();
   cmd->callback([o]() { run_timestep_study(*o); });

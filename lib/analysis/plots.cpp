@@ -17,6 +17,8 @@ void plot_flowrate(const std::string& png, const FlowAnalysis& f, const std::str
      << "set title " << gnuplot_quoted(title + ": " + f.regime) << "\n"
      << "set xlabel 'time (s)'\nset ylabel 'flowrate (particles/s)'\nset grid\n"
      << "set boxwidth " << width << " absolute\nset style fill solid 0.5\nset yrange [0:*]\n"
+     // room above the bars for the key
+     << "set offsets 0, 0, graph 0.25, 0\nset key top left\n"
      << "set arrow from " << f.steady_from << ", graph 0 to " << f.steady_from
      << ", graph 1 nohead dt 2 lc rgb '#808080'\n"
      << "plot $DATA using ($1 + " << 0.5 * width << "):2 with boxes lc rgb '#1f77b4' title "

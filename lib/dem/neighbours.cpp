@@ -12,7 +12,8 @@ namespace {
 void sort_carry(std::vector<std::uint64_t>& keys, std::vector<Vec3>& values) {
   std::vector<std::size_t> idx(keys.size());
   std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  std::sort(idx.begin(), idx.end(),
+            [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
   std::vector<std::uint64_t> k(keys.size());
   std::vector<Vec3> v(keys.size());
   for (std::size_t n = 0; n < idx.size(); ++n) {
