@@ -13,6 +13,7 @@
 #include "dem/simulation.h"
 #include "dem/sources.h"
 #include "io/scene_file.h"
+#include "tools/bench_stats.h"
 #include "tools/commands.h"
 #include "tools/lattice_bed.h"
 
@@ -42,8 +43,9 @@ State make_bed(const CoreBenchOptions& o, int& side, int& layers) {
   sim.run_until(0.02);
   const ContactCensus c = contact_census(scene, sim.state());
   const double n = static_cast<double>(sim.state().particles.size());
-  std::printf("bed: %.2f list entries, %.2f particle contacts and %.2f wall contacts per particle\n",
-              sim.state().pairs.partner.size() / n, c.particle_contacts / n, c.wall_contacts / n);
+  std::printf(
+      "bed: %.2f list entries, %.2f particle contacts and %.2f wall contacts per particle\n",
+      sim.state().pairs.partner.size() / n, c.particle_contacts / n, c.wall_contacts / n);
   return sim.state();
 }
 
@@ -57,11 +59,6 @@ double rate(const std::string& text, const State& bed, int threads, int steps) {
   for (int k = 0; k < steps; ++k) sim.step();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return static_cast<double>(bed.particles.size()) * steps / wall;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 void run_core_bench(const CoreBenchOptions& o) {

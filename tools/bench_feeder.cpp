@@ -20,8 +20,9 @@
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
 #include "io/checkpoint.h"
+#include "io/run_job.h"
 #include "io/scene_file.h"
-#include "screws/blade_profile.h"
+#include "tools/bench_stats.h"
 #include "tools/commands.h"
 
 namespace screwdem::cli {
@@ -101,13 +102,7 @@ double rate(const SceneSetup& setup, const State& bed, int threads, const Feeder
     start.walls.history.clear();
   }
   Simulation sim(setup.scene, std::move(start), threads);
-  ScrewContext screw;
-  if (setup.feeder.present) {
-    screw.screw_body = setup.feeder.screw_body;
-    screw.blades = blade_profiles(setup.feeder.design);
-    screw.blade_area_per_pitch = setup.feeder.blade_area_per_pitch;
-  }
-  Measurements measure(setup.scene, setup.measure, screw, o.out_dir);
+  Measurements measure(setup.scene, setup.measure, screw_context(setup), o.out_dir);
   const double interval = setup.scene.output.series_interval;
   const auto every =
       static_cast<std::uint64_t>(std::max(1.0, std::round(interval / setup.scene.dt)));
@@ -127,11 +122,6 @@ double rate(const SceneSetup& setup, const State& bed, int threads, const Feeder
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return static_cast<double>(particle_steps) / wall;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 void run_feeder_bench(const FeederBenchOptions& o) {

@@ -1,9 +1,7 @@
 #include "io/run_job.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +14,7 @@
 #include "analysis/measurements.h"
 #include "analysis/plots.h"
 #include "core/error.h"
+#include "core/stop_signals.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
 #include "io/checkpoint.h"
@@ -24,24 +23,6 @@
 
 namespace screwdem {
 namespace {
-
-std::atomic<int> g_stop_signal{0};
-extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
-
-// installs the handlers for the job's lifetime, restores them after
-struct StopSignals {
-  StopSignals() {
-    g_stop_signal = 0;
-    old_int_ = std::signal(SIGINT, on_stop_signal);
-    old_term_ = std::signal(SIGTERM, on_stop_signal);
-  }
-  ~StopSignals() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
 
 std::vector<SeriesColumn> base_columns() {
   return {
@@ -84,8 +65,10 @@ void base_sample(const Scene& scene, const State& s, std::vector<double>& v) {
 double expected_end(const Scene& scene, const State& s) {
   double fill_end = 0;
   for (const FillSpec& f : scene.fills)
-    fill_end = std::max(fill_end, f.start_time + (f.method == FillSpec::Method::pour ? f.count / f.rate : 0.0));
-  double settle_end = std::max(fill_end, s.time) + (scene.settle_enabled ? scene.settle.max_time : 0.0);
+    fill_end = std::max(
+        fill_end, f.start_time + (f.method == FillSpec::Method::pour ? f.count / f.rate : 0.0));
+  double settle_end =
+      std::max(fill_end, s.time) + (scene.settle_enabled ? scene.settle.max_time : 0.0);
   if (s.phase == Phase::run || s.phase == Phase::done) settle_end = s.phase_start;
   return settle_end + scene.run_duration;
 }
@@ -93,10 +76,14 @@ double expected_end(const Scene& scene, const State& s) {
 std::string json_escape(const std::string& in) {
   std::ostringstream o;
   for (char c : in) {
-    if (c == '"' || c == '\\') o << '\\' << c;
-    else if (c == '\n') o << "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) o << ' ';
-    else o << c;
+    if (c == '"' || c == '\\')
+      o << '\\' << c;
+    else if (c == '\n')
+      o << "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      o << ' ';
+    else
+      o << c;
   }
   return o.str();
 }
@@ -147,11 +134,14 @@ void write_summary(const RunSummary& r, const Scene& scene) {
     << "  \"hdf5\": \"" << json_escape(r.h5_path) << "\",\n"
     << "  \"xdmf\": \"" << json_escape(r.xdmf_path) << "\",\n"
     << "  \"plots\": [";
-  for (std::size_t k = 0; k < r.plots.size(); ++k) f << (k ? ", " : "") << "\"" << json_escape(r.plots[k]) << "\"";
+  for (std::size_t k = 0; k < r.plots.size(); ++k)
+    f << (k ? ", " : "") << "\"" << json_escape(r.plots[k]) << "\"";
   f << "]\n}\n";
   f.close();
   std::filesystem::rename(r.summary_path + ".tmp", r.summary_path);
 }
+
+}  // namespace
 
 ScrewContext screw_context(const SceneSetup& setup) {
   ScrewContext c;
@@ -161,6 +151,8 @@ ScrewContext screw_context(const SceneSetup& setup) {
   c.blade_area_per_pitch = setup.feeder.blade_area_per_pitch;
   return c;
 }
+
+namespace {
 
 // a plot that fails (no gnuplot, say) is a warning, not a failed run
 void try_plot(RunSummary& r, const std::string& png, const std::function<void()>& draw) {
@@ -251,7 +243,9 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
 
   const double dt = scene.dt;
   const auto every = [dt](double interval) {
-    return interval > 0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt))) : 0;
+    return interval > 0
+               ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)))
+               : 0;
   };
   const std::uint64_t series_every = every(scene.output.series_interval);
   const std::uint64_t snapshot_every = every(scene.output.snapshot_interval);
@@ -309,9 +303,9 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   try {
     if (entered_run && scene.output.checkpoint_at_settle) checkpoint(settled_path, "settled");
     while (!sim.done()) {
-      if (g_stop_signal) {
+      if (StopSignals::requested()) {
         r.status = "interrupted";
-        r.message = std::string("stopped by signal ") + std::to_string(g_stop_signal.load());
+        r.message = std::string("stopped by signal ") + std::to_string(StopSignals::requested());
         break;
       }
       if (options.stop_at_time >= 0 && sim.state().time >= options.stop_at_time - 0.5 * dt) {
@@ -423,19 +417,23 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
     if (!boxes.empty()) {
       const std::string png = (dir / "box_forces.png").string();
       try_plot(r, png, [&] {
-        plot_time_series(png, scene.name + ": total normal contact force in boxes", "force (|mg|)", series[0], boxes);
+        plot_time_series(png, scene.name + ": total normal contact force in boxes", "force (|mg|)",
+                         series[0], boxes);
       });
     }
     const std::vector<PlotLine> torque = lines_of("drive_torque", 1.0);
     if (!torque.empty()) {
       const std::string png = (dir / "drive_torque.png").string();
-      try_plot(r, png, [&] { plot_time_series(png, scene.name + ": drive torque", "torque (N m)", series[0], torque); });
+      try_plot(r, png, [&] {
+        plot_time_series(png, scene.name + ": drive torque", "torque (N m)", series[0], torque);
+      });
     }
     std::vector<PlotLine> tips = lines_of("tip_", 1e3);
     if (!tips.empty()) {
       const std::string png = (dir / "blade_tips.png").string();
       try_plot(r, png, [&] {
-        plot_time_series(png, scene.name + ": blade tip height above and below the axis", "tip (mm)", series[0], tips);
+        plot_time_series(png, scene.name + ": blade tip height above and below the axis",
+                         "tip (mm)", series[0], tips);
       });
     }
   }
@@ -449,7 +447,8 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   r.inserted = s.ledger.inserted;
   r.discharged = s.ledger.discharged;
   r.lost = s.ledger.lost;
-  r.particle_steps_per_second = r.wall_time > 0 ? static_cast<double>(particle_steps) / r.wall_time : 0;
+  r.particle_steps_per_second =
+      r.wall_time > 0 ? static_cast<double>(particle_steps) / r.wall_time : 0;
   write_summary(r, scene);
   if (r.status == "failed") throw Error(r.message);
   return r;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/measurements.h"
 #include "io/scene_file.h"
 
 namespace screwdem {
@@ -62,6 +63,9 @@ struct RunSummary {
   std::string checkpoint_path;     ///< the last checkpoint written ("": none)
   std::vector<std::string> notes;  ///< what the user should know (also on stderr)
 };
+
+/// What the measurements need to know of the feeder's screw (none without [feeder]).
+ScrewContext screw_context(const SceneSetup& setup);
 
 /// Run a scene to its end. SIGINT and SIGTERM stop it cleanly (last
 /// snapshot and a checkpoint written, file closed). With

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -13,6 +12,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/stop_signals.h"
 #include "sweep/local_slots.h"
 #include "sweep/sweep_progress.h"
 #include "sweep/task_folder.h"
@@ -25,23 +25,8 @@ namespace fs = std::filesystem;
 
 constexpr auto kPollPause = std::chrono::milliseconds(20);
 
-// SIGINT and SIGTERM ask the sweep to stop: its cases get SIGTERM, write
-// their checkpoints and end; nothing new starts
-std::atomic<int> g_stop{0};
-extern "C" void on_sweep_signal(int sig) { g_stop = sig; }
-struct SweepSignals {
-  SweepSignals() {
-    g_stop = 0;
-    old_int_ = std::signal(SIGINT, on_sweep_signal);
-    old_term_ = std::signal(SIGTERM, on_sweep_signal);
-  }
-  ~SweepSignals() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
+// SIGINT and SIGTERM ask the sweep to stop (StopSignals): its cases get
+// SIGTERM, write their checkpoints and end; nothing new starts
 
 int affinity_cores() {
   cpu_set_t set;
@@ -126,7 +111,7 @@ class Coordinator {
   }
 
   SweepOutcome run() {
-    SweepSignals signals;
+    StopSignals signals;
     const std::string threads =
         o_.threads > 0
             ? std::to_string(o_.threads) + (o_.threads == 1 ? " thread each" : " threads each")
@@ -140,14 +125,14 @@ class Coordinator {
     std::fflush(stdout);
     bool stopping = false;
     while (true) {
-      if (g_stop && !stopping) {
+      if (StopSignals::requested() && !stopping) {
         stopping = true;
         queue_.stop();
         slots_->terminate_all();
         for (auto& [rank, n] : remote_running_)
           if (n > 0) channel_->send(rank, {0, "terminate", -1, ""});
         progress_.event("sweep " + plan_.spec.name + ": stopping (signal " +
-                            std::to_string(g_stop.load()) +
+                            std::to_string(StopSignals::requested()) +
                             "): the running tasks write checkpoints",
                         running_files());
       }
@@ -323,7 +308,7 @@ SweepOutcome run_sweep_coordinator(const SweepPlan& plan, const SweepRunOptions&
 }
 
 void run_sweep_worker(const SweepPlan& plan, const SweepRunOptions& o, RankChannel& channel) {
-  SweepSignals signals;
+  StopSignals signals;
   const SlotShape shape = choose_slots(o.jobs > 0 ? o.jobs : 1, o.threads, 1, channel.local_size());
   LocalSlots slots(plan, o.out, o.screwdem, shape.threads, false);
   channel.send(0, {0, "hello", -1, plan.hash + " " + std::to_string(shape.jobs)});
@@ -332,7 +317,7 @@ void run_sweep_worker(const SweepPlan& plan, const SweepRunOptions& o, RankChann
   };
   bool terminated = false;
   while (true) {
-    if (g_stop && !terminated) {
+    if (StopSignals::requested() && !terminated) {
       terminated = true;
       slots.terminate_all();
     }
