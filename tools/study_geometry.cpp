@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -89,11 +88,8 @@ void run_voxel_study(const VoxelStudy& o) {
     std::fflush(stdout);
   }
   t.print();
-  std::filesystem::create_directories(o.out);
-  t.write_csv(o.out + "/voxel.csv");
   const int memory = static_cast<int>(t.columns.size()) - 2;
-  t.plot(o.out + "/voxel.png", memory, {1, 4, 5});
-  std::printf("wrote %s/voxel.csv\n", o.out.c_str());
+  t.save(o.out, "voxel", memory, {1, 4, 5});
 }
 
 struct MeshStudy {
@@ -137,10 +133,7 @@ void run_mesh_study(const MeshStudy& o) {
                       d.p99 * 1e6, d.max * 1e6, seconds, ns});
   }
   t.print();
-  std::filesystem::create_directories(o.out);
-  t.write_csv(o.out + "/mesh.csv");
-  t.plot(o.out + "/mesh.png", 1, {3, 4});
-  std::printf("wrote %s/mesh.csv\n", o.out.c_str());
+  t.save(o.out, "mesh", 1, {3, 4});
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -103,10 +102,7 @@ void run_skin_study(const SkinStudy& o) {
   std::printf(
       "(max_shift and kinetic_rel_diff: against the first skin; the last row is the first skin "
       "again with one particle moved by 1e-12 m at the start: the chaos floor)\n");
-  std::filesystem::create_directories(o.out);
-  t.write_csv(o.out + "/skin.csv");
-  t.plot(o.out + "/skin.png", 0, {1, 3});
-  std::printf("wrote %s/skin.csv\n", o.out.c_str());
+  t.save(o.out, "skin", 0, {1, 3});
 }
 
 }  // namespace

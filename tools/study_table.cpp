@@ -1,6 +1,7 @@
 #include "tools/study_table.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -55,6 +56,17 @@ void StudyTable::plot(const std::string& png, int cost, const std::vector<int>& 
   } catch (const Error& e) {
     std::fprintf(stderr, "warning: %s\n", e.what());
   }
+}
+
+void StudyTable::save(const std::string& dir, const std::string& name, int cost,
+                      const std::vector<int>& errors) const {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(dir + ": cannot create the study's folder (" + ec.message() + ")");
+  const std::string csv = dir + "/" + name + ".csv";
+  write_csv(csv);
+  std::printf("wrote %s\n", csv.c_str());
+  plot(dir + "/" + name + ".png", cost, errors);
 }
 
 }  // namespace screwdem::cli

@@ -18,6 +18,10 @@ struct StudyTable {
   /// Each of `errors` (column indices) against column `cost`, log-log. A
   /// failed plot (no gnuplot) is a warning: the table is the result.
   void plot(const std::string& png, int cost, const std::vector<int>& errors) const;
+  /// The study's files: folder `dir` (created), `dir/name.csv` and
+  /// `dir/name.png` (plot(), same arguments). Throws Error naming the file.
+  void save(const std::string& dir, const std::string& name, int cost,
+            const std::vector<int>& errors) const;
 };
 
 }  // namespace screwdem::cli

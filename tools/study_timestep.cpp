@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -145,11 +144,8 @@ void run_timestep_study(const TimestepStudy& o) {
                       std::abs(damped.restitution - e_ref) / e_ref, d.worst, d.wall});
   }
   t.print();
-  std::filesystem::create_directories(o.out);
-  t.write_csv(o.out + "/timestep.csv");
   // cost as steps per contact (proportional to 1 / dt): wall times on a shared machine are noisy
-  t.plot(o.out + "/timestep.png", 2, {3, 5, 6});
-  std::printf("wrote %s/timestep.csv\n", o.out.c_str());
+  t.save(o.out, "timestep", 2, {3, 5, 6});
 }
 
 }  // namespace
