@@ -75,10 +75,14 @@ void ChildProcess::terminate() {
 }
 
 std::string self_executable() {
+  // The children exec /proc/self/exe itself rather than the path it names:
+  // it stays the binary this sweep started with even when a rebuild
+  // replaces the file meanwhile (the path then reads "... (deleted)" and
+  // cannot be executed). A fork's /proc/self/exe is its parent's.
   std::error_code ec;
-  const std::filesystem::path p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw Error("cannot find the screwdem executable (/proc/self/exe): " + ec.message());
-  return p.string();
+  const bool found = !std::filesystem::read_symlink("/proc/self/exe", ec).empty();
+  if (ec || !found) throw Error("cannot find the screwdem executable (/proc/self/exe): " + ec.message());
+  return "/proc/self/exe";
 }
 
 }  // namespace screwdem

@@ -41,7 +41,8 @@ class ChildProcess {
   pid_t pid_ = -1;
 };
 
-/// The path of the running executable (/proc/self/exe).
+/// A path that executes the running executable: /proc/self/exe, which
+/// keeps naming this binary even if its file is replaced by a rebuild.
 std::string self_executable();
 
 }  // namespace screwdem
