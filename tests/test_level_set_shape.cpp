@@ -324,3 +324,55 @@ TEST_CASE("a grid with a translated transform is sampled in world units", "[leve
     CHECK(out.distance == Approx(0.0005).margin(0.02 * s.voxel_size));
   }
 }
+
+TEST_CASE("a miss's free travel is a true bound: no point that near can hit", "[level_set]") {
+  // the study's shaft as a meshed cylinder at 0.3 mm voxels
+  LevelSetSettings ls;
+  ls.voxel_size = 3e-4;
+  ls.exterior_band = 3e-3;
+  ls.interior_band = 1e-3;
+  const LevelSetShape shape(LevelSet::from_mesh(test::cylinder_mesh(kX0, kX1, kR, 96), ls),
+                            "cylinder");
+  // a distance field: its slope is 1, and the bound may not be much looser
+  CHECK(shape.lipschitz() >= 1.0);
+  CHECK(shape.lipschitz() < 1.8);
+
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-0.03, 0.03);
+  std::uniform_real_distribution<double> f(0.0, 1.0);
+  const double reach = 2.2e-3;  // a particle's radius and cohesion range
+  int misses = 0, bounded = 0, checked = 0, hits_inside_bound = 0;
+  double largest_ratio = 0;  // free travel / (exact distance - reach): how tight it is
+  for (int n = 0; n < 4000; ++n) {
+    const Vec3 p(u(rng), u(rng), u(rng));
+    SurfaceSample s;
+    double travel = -1;
+    if (shape.sample_or_free_travel(p, reach, s, travel)) {
+      CHECK(s.distance < reach);
+      continue;
+    }
+    ++misses;
+    REQUIRE(travel >= 0);
+    SurfaceSample again;
+    CHECK_FALSE(shape.sample(p, reach, again));  // the same answer as sample()
+    if (travel == 0) continue;
+    ++bounded;
+    // (away from reach's edge, where the 96-gon's few um off the circle count)
+    const double exact = test::cylinder_sdf(p, kX0, kX1, kR);
+    if (exact - reach > 5e-4) largest_ratio = std::max(largest_ratio, travel / (exact - reach));
+    // points anywhere within the free travel, most on its edge
+    for (int k = 0; k < 20; ++k) {
+      const double r = travel * (k < 15 ? 0.999999 : f(rng));
+      SurfaceSample q;
+      ++checked;
+      if (shape.sample(p + r * random_direction(rng), reach, q)) ++hits_inside_bound;
+    }
+  }
+  INFO(misses << " misses, " << bounded << " with a free travel, " << checked
+              << " points checked; largest free travel / true clearance " << largest_ratio);
+  CHECK(hits_inside_bound == 0);
+  // useful, not only safe: most misses may skip, and by a fair share of the clearance
+  CHECK(bounded > 0.9 * misses);
+  CHECK(largest_ratio > 0.5);
+  CHECK(largest_ratio < 1.05);  // never much past the true clearance (voxel error aside)
+}

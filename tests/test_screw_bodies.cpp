@@ -320,3 +320,70 @@ TEST_CASE("a custom screw from an STL file turns as a mesh wall and conveys part
   const ConveyResult r = convey(screw, from_file, d.shaft_radius(), 300, 0.15);
   check_conveyed(r);
 }
+
+TEST_CASE("skipping wall queries within a miss's free travel changes nothing, bit for bit",
+          "[screw_bodies]") {
+  // screw A turning in its casing with 300 particles, once with the skip
+  // ([neighbours] wall_free_travel, the default) and once querying every
+  // wall every step: the same particles, velocities and screw torque
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
+  auto scene_with = [&](bool skip) {
+    const std::string walls =
+        "[domain]\nmin = [-0.16, -0.03, -0.03]\nmax = [0.16, 0.03, 0.03]\n"
+        "[[walls]]\nname = \"casing\"\nmaterial = \"glass\"\nshape = \"cylinder\"\n"
+        "start = [-0.151, 0, 0]\nend = [0.151, 0, 0]\nradius = 0.020\n" +
+        plane_wall("back", Vec3(-0.150, 0, 0), Vec3::UnitX()) +
+        plane_wall("front", Vec3(0.150, 0, 0), -Vec3::UnitX()) +
+        "[[walls]]\nname = \"screw\"\nmaterial = \"glass\"\nshape = \"screw\"\ndesign = \"A\"\n"
+        "voxel_size = 3e-4\n[walls.motion]\ntype = \"rotation\"\naxis = [1, 0, 0]\nrpm = -600\n"
+        "[contact]\nrolling_friction = 0.01\ncohesion = 5\n[run]\nduration = 100\n"
+        "[neighbours]\nwall_free_travel = " +
+        std::string(skip ? "true" : "false") + "\n";
+    return test::make_scene(fx, walls);
+  };
+  const Scene with_skip = scene_with(true), without = scene_with(false);
+  REQUIRE(with_skip.wall_free_travel);
+  REQUIRE_FALSE(without.wall_free_travel);
+  Simulation a(with_skip, 1), b(without, 1);
+  // places in the channel clear of the blade and of each other
+  const MeshDistance blade(generate_blade_mesh(design_by_name_or_file("A")).mesh);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> placed;
+  for (int tries = 0; placed.size() < 300 && tries < 200000; ++tries) {
+    const double r = 0.0085 + 0.009 * u(rng), t = 2 * M_PI * u(rng);
+    const Vec3 p(-0.06 + 0.12 * u(rng), r * std::cos(t), r * std::sin(t));
+    if (blade.signed_distance(p) < kR + 0.1e-3) continue;
+    bool free = true;
+    for (const Vec3& q : placed) free = free && (p - q).norm() > 2 * kR + 0.1e-3;
+    if (!free) continue;
+    placed.push_back(p);
+    a.add_particle(0, p, Vec3::Zero());
+    b.add_particle(0, p, Vec3::Zero());
+  }
+  REQUIRE(placed.size() == 300);
+  a.refresh();
+  b.refresh();
+  std::size_t skipping = 0, entries = 0;
+  for (int k = 0; k < 3000; ++k) {
+    a.step();
+    b.step();
+    if (k % 100 == 0) {
+      for (double room : a.state().walls.free_travel) skipping += room > 0;
+      entries += a.state().walls.part.size();
+    }
+  }
+  const Particles& pa = a.state().particles;
+  const Particles& pb = b.state().particles;
+  REQUIRE(pa.size() == pb.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    differ += pa.position[i] != pb.position[i] || pa.velocity[i] != pb.velocity[i] ||
+              pa.angular_velocity[i] != pb.angular_velocity[i];
+  CHECK(differ == 0);
+  CHECK(a.state().body_torque.back() == b.state().body_torque.back());
+  // the skip did happen: a good share of the wall entries were between queries
+  INFO(skipping << " of " << entries << " wall entries skipping at the samples");
+  CHECK(skipping > entries / 5);
+}

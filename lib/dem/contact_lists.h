@@ -24,6 +24,12 @@ struct WallList {
   std::vector<std::uint32_t> offset;  ///< size N + 1
   std::vector<std::uint32_t> part;    ///< size W
   std::vector<Vec3> history;          ///< size W or 0, m
+  /// Skipped wall queries ([neighbours] wall_free_travel): where the
+  /// particle was in the part's body frame at its last miss (m) and how far
+  /// it may move from there before it could touch the part (m; 0: query
+  /// next step). Size W or 0; a rebuild clears them, the forces refill.
+  std::vector<Vec3> anchor;
+  std::vector<double> free_travel;
 };
 
 /// Tangential histories lifted out of the lists, keyed by particle ids, so

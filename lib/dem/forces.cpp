@@ -111,6 +111,12 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
   const PairCoefficients* table = scene.contact_table.data();
   const PairList& pairs = state.pairs;
   WallList& walls = state.walls;
+  // a list fresh from a rebuild or a checkpoint: every wall is queried once
+  const bool free_travel = scene.wall_free_travel;
+  if (free_travel && walls.free_travel.size() != walls.part.size()) {
+    walls.free_travel.assign(walls.part.size(), 0.0);
+    walls.anchor.assign(walls.part.size(), Vec3::Zero());
+  }
 
   ws.force.resize(nt);
   ws.torque.resize(nt);
@@ -186,8 +192,25 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
         double reach = ri;
         if constexpr (Fx::cohesion) reach += c.cohesion_range;
         Vec3* h = Fx::friction ? &walls.history[k] : &no_history;
+        const Shape& part = *body.parts[wp.part];
         WallSample s;
-        if (!query_wall(body, pose, *body.parts[wp.part], xi, reach, s) || s.distance >= reach) {
+        bool touching = false;
+        if (free_travel) {
+          // skip the query while the particle has not moved (in the body's
+          // frame) as far as its last miss said it could: it still misses,
+          // and its history was cleared then
+          const Vec3 q = to_body_frame(body, pose, xi);
+          double& room = walls.free_travel[k];
+          if (room > 0 && (q - walls.anchor[k]).squaredNorm() < room * room) continue;
+          double travel = 0;
+          touching = query_wall_or_free_travel(body, pose, part, xi, q, reach, s, travel) &&
+                     s.distance < reach;
+          room = touching ? 0.0 : travel;
+          walls.anchor[k] = q;
+        } else {
+          touching = query_wall(body, pose, part, xi, reach, s) && s.distance < reach;
+        }
+        if (!touching) {
           if constexpr (Fx::friction) clear_history(*h);
           continue;
         }

@@ -116,6 +116,9 @@ struct Scene {
   double dt = 0;             ///< s, the step used (derived)
   double rayleigh_time = 0;  ///< s, of the smallest, softest particle type (derived)
   double skin = 4e-4;        ///< m, Verlet skin (open: 0.1 d_p for the study's particles)
+  /// Skip a wall query while the particle cannot have reached the wall since
+  /// its last miss (level-set walls; exact: the same forces, bit for bit)
+  bool wall_free_travel = true;
   double max_cohesion_range = 0;  ///< m, largest cohesion gap of any pair (derived)
   double max_radius = 0;     ///< m (derived)
 

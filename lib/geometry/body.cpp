@@ -39,6 +39,30 @@ bool query_wall(const Body& body, const BodyPose& pose, const Shape& part, const
   return true;
 }
 
+Vec3 to_body_frame(const Body& body, const BodyPose& pose, const Vec3& p) {
+  if (body.motion.kind == Motion::Kind::fixed) return p;
+  const Vec3& o = body.motion.axis_origin;
+  return o + pose.rotation.transpose() * (p - o);
+}
+
+bool query_wall_or_free_travel(const Body& body, const BodyPose& pose, const Shape& part,
+                               const Vec3& p, const Vec3& p_body, double reach, WallSample& out,
+                               double& free_travel) {
+  SurfaceSample s;
+  if (!part.sample_or_free_travel(p_body, reach, s, free_travel)) return false;
+  out.distance = s.distance;
+  if (body.motion.kind == Motion::Kind::fixed) {
+    out.normal = s.normal;
+    out.point = p - s.distance * s.normal;
+    out.velocity.setZero();
+    return true;
+  }
+  out.normal = pose.rotation * s.normal;
+  out.point = p - s.distance * out.normal;
+  out.velocity = pose.angular_velocity.cross(out.point - body.motion.axis_origin);
+  return true;
+}
+
 PartReach PartReach::of(const Body& body, const Shape& part) {
   PartReach r;
   r.box = part.bounds();

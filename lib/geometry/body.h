@@ -55,6 +55,17 @@ struct WallSample {
 bool query_wall(const Body& body, const BodyPose& pose, const Shape& part, const Vec3& p,
                 double reach, WallSample& out);
 
+/// World point `p` (m) in the body's frame at this pose (p itself for a
+/// fixed body).
+Vec3 to_body_frame(const Body& body, const BodyPose& pose, const Vec3& p);
+
+/// query_wall for a point already in the body frame (`p_body`, from
+/// to_body_frame(p)); on a miss `free_travel` (m) says how far p_body may
+/// move before the part could be within reach (Shape::sample_or_free_travel).
+bool query_wall_or_free_travel(const Body& body, const BodyPose& pose, const Shape& part,
+                               const Vec3& p, const Vec3& p_body, double reach, WallSample& out,
+                               double& free_travel);
+
 /// A test that is cheap and true for every particle centre that could come
 /// within `reach` of a part while the body moves: the part's box for a fixed
 /// body, the part's swept cylinder about the axis for a turning one.

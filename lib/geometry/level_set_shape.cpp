@@ -1,8 +1,13 @@
 #include "geometry/level_set_shape.h"
 
 #include <openvdb/openvdb.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -17,6 +22,50 @@ using Node1 = Tree::RootNodeType::ChildNodeType::ChildNodeType;  // 16^3 leaves,
 static_assert(Leaf::DIM == 8 && Node1::DIM == 128, "the lookups below assume OpenVDB's 5-4-3 tree");
 constexpr int kLocal = 7;    // voxel within a leaf
 constexpr int kBlock = 127;  // voxel within a node
+
+// The largest |difference| between neighbouring voxels along x, y and z, in
+// the grid's value units, over every edge that touches a leaf. Edges between
+// two tiles are not visited: in a narrow band they join equal values (the
+// band always separates the exterior and interior tiles).
+std::array<float, 3> largest_steps(const Tree& tree) {
+  std::vector<const Leaf*> leaves;
+  for (auto it = tree.cbeginLeaf(); it; ++it) leaves.push_back(&*it);
+  using Steps = std::array<float, 3>;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, leaves.size()), Steps{0, 0, 0},
+      [&](const tbb::blocked_range<std::size_t>& range, Steps steps) {
+        openvdb::tree::ValueAccessor<const Tree> acc(tree);
+        for (std::size_t n = range.begin(); n != range.end(); ++n) {
+          const Leaf& leaf = *leaves[n];
+          const float* v = leaf.buffer().data();
+          const openvdb::Coord o = leaf.origin();
+          for (int x = 0; x < 8; ++x)
+            for (int y = 0; y < 8; ++y)
+              for (int z = 0; z < 8; ++z) {
+                const float here = v[x * 64 + y * 8 + z];
+                const openvdb::Coord c = o.offsetBy(x, y, z);
+                const int local[3] = {x, y, z};
+                const int stride[3] = {64, 8, 1};
+                for (int a = 0; a < 3; ++a) {
+                  openvdb::Coord up = c, down = c;
+                  up[a] += 1;
+                  down[a] -= 1;
+                  // forward edge, from the buffer inside the leaf
+                  const float next =
+                      local[a] < 7 ? v[x * 64 + y * 8 + z + stride[a]] : acc.getValue(up);
+                  steps[a] = std::max(steps[a], std::abs(next - here));
+                  // the backward edge at the leaf's face, which may start in a tile
+                  if (local[a] == 0)
+                    steps[a] = std::max(steps[a], std::abs(here - acc.getValue(down)));
+                }
+              }
+        }
+        return steps;
+      },
+      [](const Steps& a, const Steps& b) {
+        return Steps{std::max(a[0], b[0]), std::max(a[1], b[1]), std::max(a[2], b[2])};
+      });
+}
 
 }  // namespace
 
@@ -99,18 +148,45 @@ LevelSetShape::LevelSetShape(LevelSet level_set, std::string name)
   }
   nodes_ = table->nodes.data();
   table_ = std::move(table);
+
+  const std::array<float, 3> steps = largest_steps(tree);
+  const double l = std::sqrt(double(steps[0]) * steps[0] + double(steps[1]) * steps[1] +
+                             double(steps[2]) * steps[2]) *
+                   inv_voxel_;
+  // never below 1, the slope of any distance: a constant field is a broken one
+  lipschitz_ = std::isfinite(l) ? std::max(1.0, l) : std::numeric_limits<double>::infinity();
 }
 
 LevelSetShape::~LevelSetShape() = default;
 
 bool LevelSetShape::sample(const Vec3& p, double reach, SurfaceSample& out) const {
+  return sample_impl<false>(p, reach, out, nullptr);
+}
+
+bool LevelSetShape::sample_or_free_travel(const Vec3& p, double reach, SurfaceSample& out,
+                                          double& free_travel) const {
+  return sample_impl<true>(p, reach, out, &free_travel);
+}
+
+template <bool kFreeTravel>
+bool LevelSetShape::sample_impl(const Vec3& p, double reach, SurfaceSample& out,
+                                double* free_travel) const {
   // index space; outside the active box is outside the band (NaN lands here too)
   const double x = (p.x() - origin_.x()) * inv_voxel_;
   const double y = (p.y() - origin_.y()) * inv_voxel_;
   const double z = (p.z() - origin_.z()) * inv_voxel_;
   if (!(x >= index_lo_[0] && x < index_hi_[0] && y >= index_lo_[1] && y < index_hi_[1] &&
-        z >= index_lo_[2] && z < index_hi_[2]))
+        z >= index_lo_[2] && z < index_hi_[2])) {
+    if constexpr (kFreeTravel) {
+      // every point outside the box misses: free until the box is reached
+      const double gx = std::max({0.0, index_lo_[0] - x, x - index_hi_[0]});
+      const double gy = std::max({0.0, index_lo_[1] - y, y - index_hi_[1]});
+      const double gz = std::max({0.0, index_lo_[2] - z, z - index_hi_[2]});
+      const double gap = std::sqrt(gx * gx + gy * gy + gz * gz) * voxel_;
+      *free_travel = std::isfinite(gap) ? gap : 0.0;  // NaN: ask again (and fail there)
+    }
     return false;
+  }
   const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
   const double u = x - fx, v = y - fy, w = z - fz;
   // voxel of the stencil base relative to the table, never negative
@@ -160,7 +236,10 @@ bool LevelSetShape::sample(const Vec3& p, double reach, SurfaceSample& out) cons
   const double b1 = a10 + v * (a11 - a10);
   const double value = b0 + u * (b1 - b0);
   // beyond reach, or beyond the band where the field holds only a bound
-  if (value >= reach || value >= exterior_) return false;
+  if (value >= reach || value >= exterior_) {
+    if constexpr (kFreeTravel) *free_travel = std::max(0.0, (value - reach) / lipschitz_);
+    return false;
+  }
 
   // gradient of that interpolant, m per voxel
   const double gx = b1 - b0;

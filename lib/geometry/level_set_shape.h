@@ -34,6 +34,10 @@ class LevelSetShape final : public Shape {
   /// deeper than the interior band reads -interior_band with a +z normal
   /// (the field holds no direction there), so it is never missed.
   bool sample(const Vec3& p, double reach, SurfaceSample& out) const override;
+  /// On a miss, free_travel = (value - reach) / lipschitz(), or the distance
+  /// to the active box from outside it: the interpolant cannot fall faster.
+  bool sample_or_free_travel(const Vec3& p, double reach, SurfaceSample& out,
+                             double& free_travel) const override;
   /// Box of the active voxels (surface and bands), m.
   Aabb bounds() const override;
   std::string describe() const override;
@@ -43,6 +47,13 @@ class LevelSetShape final : public Shape {
   /// needs particle radius + skin + overlap below this.
   double reach_limit() const;
   const LevelSet& level_set() const { return level_set_; }
+  /// A Lipschitz constant of the interpolated distance (dimensionless, >= 1):
+  /// the norm of the per-axis largest difference between neighbouring voxels
+  /// over the voxel size. A trilinear interpolant's partial derivative along
+  /// an axis never exceeds its largest edge difference along that axis, so
+  /// the field changes by at most lipschitz() * |move| (a sign error in a
+  /// thin part shows up as a large constant, not as a missed contact).
+  double lipschitz() const { return lipschitz_; }
   /// Memory of the lookup table, bytes (the grid's own is in level_set().stats()).
   std::size_t table_bytes() const;
 
@@ -60,6 +71,9 @@ class LevelSetShape final : public Shape {
   double exterior_ = 0;                         // value beyond the exterior band, m
   double index_lo_[3] = {0, 0, 0}, index_hi_[3] = {0, 0, 0};  // stencil bases that touch the band
   Aabb bounds_;
+  double lipschitz_ = 1;
+  template <bool kFreeTravel>
+  bool sample_impl(const Vec3& p, double reach, SurfaceSample& out, double* free_travel) const;
 };
 
 }  // namespace screwdem

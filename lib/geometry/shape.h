@@ -29,6 +29,15 @@ class Shape {
   /// when the surface is certainly farther than `reach` (m) from `p`, which
   /// lets a shape skip work; returning true with a larger distance is allowed.
   virtual bool sample(const Vec3& p, double reach, SurfaceSample& out) const = 0;
+  /// sample(), and on a miss also `free_travel` (m, >= 0): how far `p` may
+  /// move in any direction with sample() still missing at this `reach`. A
+  /// caller may skip its queries until the point has moved that far. The
+  /// default knows no such bound and says 0 (ask again next time).
+  virtual bool sample_or_free_travel(const Vec3& p, double reach, SurfaceSample& out,
+                                     double& free_travel) const {
+    free_travel = 0;
+    return sample(p, reach, out);
+  }
   /// A box containing the whole surface, m (may be unbounded for planes).
   virtual Aabb bounds() const = 0;
   /// A one-line description for logs and errors, e.g. "plane z = 0".

@@ -153,6 +153,7 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
   // walls: mesh walls need the particles' reach for their level-set bands
   TomlTable nb = root.table("neighbours");
   s.skin = nb.number("skin", s.skin, Range::positive());
+  s.wall_free_travel = nb.boolean("wall_free_travel", s.wall_free_travel);
   nb.finish();
   WallShapeContext wall_context;
   wall_context.folder = folder;
