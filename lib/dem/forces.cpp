@@ -195,7 +195,7 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
         const Shape& part = *body.parts[wp.part];
         WallSample s;
         bool touching = false;
-        if (free_travel) {
+        if (free_travel && wp.free_travel) {
           // skip the query while the particle has not moved (in the body's
           // frame) as far as its last miss said it could: it still misses,
           // and its history was cleared then
@@ -206,7 +206,7 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
           touching = query_wall_or_free_travel(body, pose, part, xi, q, reach, s, travel) &&
                      s.distance < reach;
           room = touching ? 0.0 : travel;
-          walls.anchor[k] = q;
+          if (!touching) walls.anchor[k] = q;
         } else {
           touching = query_wall(body, pose, part, xi, reach, s) && s.distance < reach;
         }

@@ -80,8 +80,9 @@ void finalize_scene(Scene& s) {
   s.wall_parts.clear();
   for (std::size_t b = 0; b < nb; ++b)
     for (std::size_t k = 0; k < s.bodies[b].parts.size(); ++k)
-      s.wall_parts.push_back(
-          {static_cast<int>(b), static_cast<int>(k), PartReach::of(s.bodies[b], *s.bodies[b].parts[k])});
+      s.wall_parts.push_back({static_cast<int>(b), static_cast<int>(k),
+                              PartReach::of(s.bodies[b], *s.bodies[b].parts[k]),
+                              s.bodies[b].parts[k]->has_free_travel()});
 
   // default domain: the finite walls and fill regions, with room to spare
   if (s.domain.empty()) {

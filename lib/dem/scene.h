@@ -76,6 +76,7 @@ struct WallPart {
   int body = 0;      ///< index into Scene::bodies
   int part = 0;      ///< index into Body::parts
   PartReach reach;   ///< cheap test for particles that could touch it
+  bool free_travel = false;  ///< its queries may be skipped (Shape::has_free_travel)
 };
 
 /// Everything about one run that does not change while it runs.

@@ -24,13 +24,16 @@ constexpr int kLocal = 7;    // voxel within a leaf
 constexpr int kBlock = 127;  // voxel within a node
 
 // The largest |difference| between neighbouring voxels along x, y and z, in
-// the grid's value units, over every edge that touches a leaf. Edges between
-// two tiles are not visited: in a narrow band they join equal values (the
-// band always separates the exterior and interior tiles).
+// the grid's value units, over every edge that touches a leaf: inside each
+// leaf from its buffer, across each of its six faces from the neighbouring
+// leaf's buffer or the tile there. Edges between two tiles are not visited:
+// in a narrow band they join equal values (the band always separates the
+// exterior and interior tiles).
 std::array<float, 3> largest_steps(const Tree& tree) {
   std::vector<const Leaf*> leaves;
   for (auto it = tree.cbeginLeaf(); it; ++it) leaves.push_back(&*it);
   using Steps = std::array<float, 3>;
+  constexpr int stride[3] = {64, 8, 1};  // x, y, z within a leaf's buffer
   return tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, leaves.size()), Steps{0, 0, 0},
       [&](const tbb::blocked_range<std::size_t>& range, Steps steps) {
@@ -38,27 +41,33 @@ std::array<float, 3> largest_steps(const Tree& tree) {
         for (std::size_t n = range.begin(); n != range.end(); ++n) {
           const Leaf& leaf = *leaves[n];
           const float* v = leaf.buffer().data();
-          const openvdb::Coord o = leaf.origin();
-          for (int x = 0; x < 8; ++x)
-            for (int y = 0; y < 8; ++y)
-              for (int z = 0; z < 8; ++z) {
-                const float here = v[x * 64 + y * 8 + z];
-                const openvdb::Coord c = o.offsetBy(x, y, z);
-                const int local[3] = {x, y, z};
-                const int stride[3] = {64, 8, 1};
-                for (int a = 0; a < 3; ++a) {
-                  openvdb::Coord up = c, down = c;
-                  up[a] += 1;
-                  down[a] -= 1;
-                  // forward edge, from the buffer inside the leaf
-                  const float next =
-                      local[a] < 7 ? v[x * 64 + y * 8 + z + stride[a]] : acc.getValue(up);
-                  steps[a] = std::max(steps[a], std::abs(next - here));
-                  // the backward edge at the leaf's face, which may start in a tile
-                  if (local[a] == 0)
-                    steps[a] = std::max(steps[a], std::abs(here - acc.getValue(down)));
+          for (int a = 0; a < 3; ++a) {
+            const int b = (a + 1) % 3, c = (a + 2) % 3;  // the face's two axes
+            float worst = steps[a];
+            // inside the leaf
+            for (int i = 0; i < 7; ++i)
+              for (int j = 0; j < 8; ++j)
+                for (int k = 0; k < 8; ++k) {
+                  const int at = i * stride[a] + j * stride[b] + k * stride[c];
+                  worst = std::max(worst, std::abs(v[at + stride[a]] - v[at]));
                 }
-              }
+            // across the faces, to the neighbour below and above along a
+            for (int side = -1; side <= 1; side += 2) {
+              openvdb::Coord next = leaf.origin();
+              next[a] += 8 * side;
+              const Leaf* other = acc.probeConstLeaf(next);
+              const float tile = other ? 0.0f : acc.getValue(next);
+              const int mine = side > 0 ? 7 : 0, theirs = side > 0 ? 0 : 7;
+              for (int j = 0; j < 8; ++j)
+                for (int k = 0; k < 8; ++k) {
+                  const int face = j * stride[b] + k * stride[c];
+                  const float there =
+                      other ? other->buffer().data()[theirs * stride[a] + face] : tile;
+                  worst = std::max(worst, std::abs(there - v[mine * stride[a] + face]));
+                }
+            }
+            steps[a] = worst;
+          }
         }
         return steps;
       },
@@ -272,7 +281,7 @@ std::size_t LevelSetShape::table_bytes() const { return table_->bytes(); }
 std::string LevelSetShape::describe() const {
   std::ostringstream o;
   o << name_ << ": " << level_set_.describe() << ", lookup table "
-    << double(table_bytes()) / (1 << 20) << " MiB";
+    << double(table_bytes()) / (1 << 20) << " MiB, Lipschitz bound " << lipschitz_;
   return o.str();
 }
 

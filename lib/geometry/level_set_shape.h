@@ -38,6 +38,7 @@ class LevelSetShape final : public Shape {
   /// to the active box from outside it: the interpolant cannot fall faster.
   bool sample_or_free_travel(const Vec3& p, double reach, SurfaceSample& out,
                              double& free_travel) const override;
+  bool has_free_travel() const override { return true; }
   /// Box of the active voxels (surface and bands), m.
   Aabb bounds() const override;
   std::string describe() const override;

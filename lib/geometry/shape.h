@@ -38,6 +38,9 @@ class Shape {
     free_travel = 0;
     return sample(p, reach, out);
   }
+  /// True when sample_or_free_travel gives a free travel worth keeping:
+  /// shapes whose query costs more than remembering when to skip it.
+  virtual bool has_free_travel() const { return false; }
   /// A box containing the whole surface, m (may be unbounded for planes).
   virtual Aabb bounds() const = 0;
   /// A one-line description for logs and errors, e.g. "plane z = 0".
