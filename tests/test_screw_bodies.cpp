@@ -144,23 +144,27 @@ struct ConveyResult {
 };
 
 // a casing tube of 40 mm, end plates, and the screw wall `screw` (a TOML
-// table body, turning at -600 rpm about +x, which conveys a right-handed
-// screw toward +x); `particles` dropped in the channel over x in [-60, 60] mm
+// table body) turning at -600 rpm about +x, which conveys a right-handed
+// screw toward +x
+std::string casing_and_turning_screw(const std::string& screw) {
+  return "[domain]\nmin = [-0.16, -0.03, -0.03]\nmax = [0.16, 0.03, 0.03]\n"
+         "[[walls]]\nname = \"casing\"\nmaterial = \"glass\"\nshape = \"cylinder\"\n"
+         "start = [-0.151, 0, 0]\nend = [0.151, 0, 0]\nradius = 0.020\n" +
+         plane_wall("back", Vec3(-0.150, 0, 0), Vec3::UnitX()) +
+         plane_wall("front", Vec3(0.150, 0, 0), -Vec3::UnitX()) +
+         "[[walls]]\nname = \"screw\"\nmaterial = \"glass\"\n" + screw +
+         "[walls.motion]\ntype = \"rotation\"\naxis = [1, 0, 0]\nrpm = -600\n";
+}
+
+// casing_and_turning_screw(screw); `particles` dropped in the channel over x in [-60, 60] mm
 // at places clear of the blade; run for `duration` s, checking every 10
 // steps every particle's exact distance to `reference` (the mesh, body frame)
 ConveyResult convey(const std::string& screw, const TriangleMesh& reference, double shaft_radius,
                     int particles, double duration) {
   TestEffects fx;
   fx.gravity = fx.damping = fx.friction = fx.rolling = true;
-  const std::string walls =
-      "[domain]\nmin = [-0.16, -0.03, -0.03]\nmax = [0.16, 0.03, 0.03]\n"
-      "[[walls]]\nname = \"casing\"\nmaterial = \"glass\"\nshape = \"cylinder\"\n"
-      "start = [-0.151, 0, 0]\nend = [0.151, 0, 0]\nradius = 0.020\n" +
-      plane_wall("back", Vec3(-0.150, 0, 0), Vec3::UnitX()) +
-      plane_wall("front", Vec3(0.150, 0, 0), -Vec3::UnitX()) +
-      "[[walls]]\nname = \"screw\"\nmaterial = \"glass\"\n" + screw +
-      "[walls.motion]\ntype = \"rotation\"\naxis = [1, 0, 0]\nrpm = -600\n"
-      "[contact]\nrolling_friction = 0.01\n[run]\nduration = 100\n";
+  const std::string walls = casing_and_turning_screw(screw) +
+                            "[contact]\nrolling_friction = 0.01\n[run]\nduration = 100\n";
   const Scene scene = test::make_scene(fx, walls);
   const MeshDistance exact(reference);
   Simulation sim(scene, 1);
@@ -330,13 +334,7 @@ TEST_CASE("skipping wall queries within a miss's free travel changes nothing, bi
   fx.gravity = fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
   auto scene_with = [&](bool skip) {
     const std::string walls =
-        "[domain]\nmin = [-0.16, -0.03, -0.03]\nmax = [0.16, 0.03, 0.03]\n"
-        "[[walls]]\nname = \"casing\"\nmaterial = \"glass\"\nshape = \"cylinder\"\n"
-        "start = [-0.151, 0, 0]\nend = [0.151, 0, 0]\nradius = 0.020\n" +
-        plane_wall("back", Vec3(-0.150, 0, 0), Vec3::UnitX()) +
-        plane_wall("front", Vec3(0.150, 0, 0), -Vec3::UnitX()) +
-        "[[walls]]\nname = \"screw\"\nmaterial = \"glass\"\nshape = \"screw\"\ndesign = \"A\"\n"
-        "voxel_size = 3e-4\n[walls.motion]\ntype = \"rotation\"\naxis = [1, 0, 0]\nrpm = -600\n"
+        casing_and_turning_screw("shape = \"screw\"\ndesign = \"A\"\nvoxel_size = 3e-4\n") +
         "[contact]\nrolling_friction = 0.01\ncohesion = 5\n[run]\nduration = 100\n"
         "[neighbours]\nwall_free_travel = " +
         std::string(skip ? "true" : "false") + "\n";
