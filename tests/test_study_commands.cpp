@@ -50,9 +50,9 @@ fs::path run_study(const std::string& name, const std::string& args) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   // its own level-set cache, so the voxel study builds what it measures
-  const std::string command = "SCREWDEM_CACHE='" + (dir / "cache").string() + "' '" +
-                              SCREWDEM_CLI + "' study " + args + " --out '" + dir.string() +
-                              "' > '" + (dir / "log.txt").string() + "' 2>&1";
+  const std::string command = "SCREWDEM_CACHE='" + (dir / "cache").string() + "' '" + SCREWDEM_CLI +
+                              "' study " + args + " --out '" + dir.string() + "' > '" +
+                              (dir / "log.txt").string() + "' 2>&1";
   INFO(command);
   REQUIRE(std::system(command.c_str()) == 0);
   return dir;
@@ -75,13 +75,12 @@ TEST_CASE("study timestep: Hertz's duration and the restitution, converging with
   // the study's particle (r = 2 mm, E = 1e8 Pa, nu = 0.3, 2500 kg/m^3):
   // t_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu))
   const double g = 1e8 / (2 * 1.3);
-  const double t_rayleigh =
-      M_PI * 0.002 * std::sqrt(2500 / g) / (0.1631 * 0.3 + 0.8766);
+  const double t_rayleigh = M_PI * 0.002 * std::sqrt(2500 / g) / (0.1631 * 0.3 + 0.8766);
   CHECK(t.at(0, "dt_s") == Approx(0.1 * t_rayleigh).epsilon(1e-3));
   for (std::size_t r = 0; r < 2; ++r) {
-    CHECK(t.at(r, "duration_err") < 0.005);          // Hertz: t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5)
-    CHECK(t.at(r, "restit_err_undamped") < 1e-3);    // no damping: e = 1
-    CHECK(t.at(r, "box_energy_drift") < 1e-3);       // closed box, nothing dissipates
+    CHECK(t.at(r, "duration_err") < 0.005);        // Hertz: t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5)
+    CHECK(t.at(r, "restit_err_undamped") < 1e-3);  // no damping: e = 1
+    CHECK(t.at(r, "box_energy_drift") < 1e-3);     // closed box, nothing dissipates
   }
   // the damped restitution converges to restitution_of_damping as the step shrinks
   CHECK(t.at(0, "restit_err_damped") < t.at(1, "restit_err_damped"));
@@ -124,9 +123,9 @@ TEST_CASE("study voxel: level-set errors shrink with the voxel and no contact is
   const fs::path dir = run_study("voxel", "voxel A --voxels 1.0 0.5 --points 300");
   const Csv t = read_csv(dir / "voxel.csv");
   CHECK(t.header == std::vector<std::string>{"voxel_mm", "dist_p99_um", "dist_max_um",
-                                             "normal_p99_deg", "force_err_10um",
-                                             "force_err_100um", "sign_errors", "missed",
-                                             "build_or_read_s", "grid_MiB", "ns_query_1thr"});
+                                             "normal_p99_deg", "force_err_10um", "force_err_100um",
+                                             "sign_errors", "missed", "build_or_read_s", "grid_MiB",
+                                             "ns_query_1thr"});
   REQUIRE(t.rows.size() == 2);
   for (std::size_t r = 0; r < 2; ++r) {
     CHECK(t.at(r, "missed") == 0);

@@ -81,7 +81,8 @@ std::string self_executable() {
   // cannot be executed). A fork's /proc/self/exe is its parent's.
   std::error_code ec;
   const bool found = !std::filesystem::read_symlink("/proc/self/exe", ec).empty();
-  if (ec || !found) throw Error("cannot find the screwdem executable (/proc/self/exe): " + ec.message());
+  if (ec || !found)
+    throw Error("cannot find the screwdem executable (/proc/self/exe): " + ec.message());
   return "/proc/self/exe";
 }
 
