@@ -42,6 +42,11 @@ target_link_libraries(screwdem
   PRIVATE $<BUILD_INTERFACE:screwdem_flags> OpenVDB::openvdb TBB::tbb assimp::assimp
           screwdem_hdf5 tomlplusplus::tomlplusplus Threads::Threads)
 set_target_properties(screwdem PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# a sanitized static library needs the sanitizer runtimes wherever it is
+# linked, an installed package's consumers included
+if(SCREWDEM_SANITIZE)
+  target_link_options(screwdem INTERFACE -fsanitize=address,undefined)
+endif()
 
 # the sweep's message channel between MPI ranks: the only code that includes
 # mpi.h, linked into the screwdem command only (without MPI, a stub that

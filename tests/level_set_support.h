@@ -13,7 +13,9 @@ namespace screwdem::test {
 
 /// A closed cylinder about the x axis from x0 to x1 (m), radius r (m), as a
 /// prism of `segments` sides with vertices on the circle, capped by fans.
-inline TriangleMesh cylinder_mesh(double x0, double x1, double r, int segments) {
+/// (Not mesh_shapes.h's cylinder_mesh, which takes the radius first: one
+/// name for both broke the one-definition rule and the linker kept one.)
+inline TriangleMesh capped_cylinder_mesh(double x0, double x1, double r, int segments) {
   TriangleMesh m;
   const auto n = static_cast<std::uint32_t>(segments);
   for (int end = 0; end < 2; ++end) {
@@ -36,7 +38,7 @@ inline TriangleMesh cylinder_mesh(double x0, double x1, double r, int segments) 
   return m;
 }
 
-/// Exact signed distance (m) to the capped cylinder of cylinder_mesh (the
+/// Exact signed distance (m) to the capped cylinder of capped_cylinder_mesh (the
 /// circle, not the prism: they differ by r (1 - cos(pi / segments))).
 inline double cylinder_sdf(const Vec3& p, double x0, double x1, double r) {
   const double radial = std::hypot(p.y(), p.z()) - r;

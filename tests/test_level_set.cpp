@@ -19,10 +19,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// OpenVDB reads a block size from a truncated file and asks for that much
+// memory. A release build gets std::bad_alloc, which LevelSet::load turns
+// into an Error naming the file. AddressSanitizer instead aborts on any
+// allocation over 1 TiB, so the truncated-file cases run only without it.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kHugeAllocationsThrow = false;
+#else
+constexpr bool kHugeAllocationsThrow = true;
+#endif
+
 constexpr double kH = 2e-4;  // m, voxel of most tests here (fast to build)
 
 // a 5 mm radius, 20 mm long closed cylinder: small enough to build in a second
-TriangleMesh small_cylinder() { return test::cylinder_mesh(-0.01, 0.01, 0.005, 256); }
+TriangleMesh small_cylinder() { return test::capped_cylinder_mesh(-0.01, 0.01, 0.005, 256); }
 
 LevelSetSettings small_settings() {
   LevelSetSettings s;
@@ -180,7 +190,9 @@ TEST_CASE("missing, truncated and foreign .vdb files give an Error naming the fi
     CHECK_THROWS_WITH(LevelSet::load(dir + "/none.vdb"), Catch::Contains("none.vdb"));
   }
   SECTION("truncated at several places") {
+    if (!kHugeAllocationsThrow) WARN("skipped under AddressSanitizer (see kHugeAllocationsThrow)");
     for (double keep : {0.9, 0.5, 0.1, 0.01}) {
+      if (!kHugeAllocationsThrow) break;
       const std::string cut = dir + "/cut.vdb";
       fs::copy_file(good, cut, fs::copy_options::overwrite_existing);
       truncate_file(cut, std::uintmax_t(keep * double(size)));
@@ -262,6 +274,10 @@ TEST_CASE("a corrupt or mismatched cache file is rebuilt with a warning, never t
   const auto points = points_in(reference.bounds(), 3000);
 
   SECTION("truncated") {
+    if (!kHugeAllocationsThrow) {
+      WARN("skipped under AddressSanitizer (see kHugeAllocationsThrow)");
+      return;
+    }
     truncate_file(path, fs::file_size(path) / 3);
     const LevelSet again = load_or_build(mesh, s, dir);
     CHECK(again.stats().source == LevelSetStats::Source::built);

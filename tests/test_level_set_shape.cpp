@@ -98,7 +98,7 @@ TEST_CASE("a meshed capped cylinder matches its exact signed distance", "[level_
   s.voxel_size = h;
   s.exterior_band = 3e-3;
   s.interior_band = 1e-3;
-  const TriangleMesh mesh = test::cylinder_mesh(kX0, kX1, kR, 512);
+  const TriangleMesh mesh = test::capped_cylinder_mesh(kX0, kX1, kR, 512);
   const LevelSetShape shape(LevelSet::from_mesh(mesh, s), "cylinder");
   auto exact = [](const Vec3& p) { return test::cylinder_sdf(p, kX0, kX1, kR); };
   // the 512-gon lies inside the circle by r (1 - cos(pi / 512))
@@ -147,7 +147,8 @@ TEST_CASE("a level-set cylinder and the analytic SolidCylinder agree", "[level_s
   s.voxel_size = h;
   s.exterior_band = 3e-3;
   s.interior_band = 1e-3;
-  const LevelSetShape level_set(LevelSet::from_mesh(test::cylinder_mesh(kX0, kX1, kR, 512), s));
+  const LevelSetShape level_set(
+      LevelSet::from_mesh(test::capped_cylinder_mesh(kX0, kX1, kR, 512), s));
   const SolidCylinder analytic(Vec3(kX0, 0, 0), Vec3(kX1, 0, 0), kR);
   // particle centres 0.2 to 2.6 mm out round the side and the ends
   std::mt19937_64 rng(3);
@@ -207,7 +208,7 @@ TEST_CASE("the exterior band reaches a particle centre 2.5 mm from the wall", "[
   // R + skin + overlap = 2 + 0.4 + 0.1 mm: a band of 3 mm holds it, OpenVDB's
   // default of three voxels (0.3 mm at 0.1 mm voxels) loses the contact
   const double h = 2e-4, gap = 2.5e-3, reach = 2.6e-3;
-  const TriangleMesh mesh = test::cylinder_mesh(kX0, kX1, kR, 512);
+  const TriangleMesh mesh = test::capped_cylinder_mesh(kX0, kX1, kR, 512);
   const Vec3 p(0.003, 0, kR + gap);  // off the side, normal +z
   LevelSetSettings s;
   s.voxel_size = h;
@@ -234,7 +235,7 @@ TEST_CASE("points deep inside read as inside, far points and NaN as out of reach
   s.voxel_size = h;
   s.exterior_band = 1e-3;
   s.interior_band = 6e-4;
-  const LevelSetShape shape(LevelSet::from_mesh(test::cylinder_mesh(kX0, kX1, kR, 256), s));
+  const LevelSetShape shape(LevelSet::from_mesh(test::capped_cylinder_mesh(kX0, kX1, kR, 256), s));
   SurfaceSample out;
   // the axis is 6 mm deep, ten times the interior band: inside, depth unknown
   REQUIRE(shape.sample(Vec3(0.001, 0, 0), 1e-3, out));
@@ -331,7 +332,7 @@ TEST_CASE("a miss's free travel is a true bound: no point that near can hit", "[
   ls.voxel_size = 3e-4;
   ls.exterior_band = 3e-3;
   ls.interior_band = 1e-3;
-  const LevelSetShape shape(LevelSet::from_mesh(test::cylinder_mesh(kX0, kX1, kR, 96), ls),
+  const LevelSetShape shape(LevelSet::from_mesh(test::capped_cylinder_mesh(kX0, kX1, kR, 96), ls),
                             "cylinder");
   // a distance field: its slope is 1, and the bound may not be much looser
   CHECK(shape.lipschitz() >= 1.0);

@@ -156,10 +156,15 @@ TEST_CASE("under mpirun -n 2 the ranks share the sweep's cases", "[sweep][mpi]")
     return;
   }
   const fs::path dir = tiny_sweep_dir("mpi");
-  const std::vector<std::string> args = {
-      "mpirun", "--allow-run-as-root",  "--oversubscribe", "-n",
-      "2",      SCREWDEM_CLI,           "sweep",           (dir / "tiny.toml").string(),
-      "--out",  (dir / "out").string(), "--quiet"};
+  std::vector<std::string> args = {"mpirun", "--allow-run-as-root", "--oversubscribe", "-n", "2"};
+#if defined(__SANITIZE_ADDRESS__)
+  // Open MPI's plugins leak at MPI_Finalize from modules already unloaded,
+  // which no suppression can name; the sweep's own code is leak-checked by
+  // the tests above, which run it without MPI
+  args.insert(args.end(), {"-x", "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"});
+#endif
+  args.insert(args.end(), {SCREWDEM_CLI, "sweep", (dir / "tiny.toml").string(), "--out",
+                           (dir / "out").string(), "--quiet"});
   const int rc = wait_command(start_command(args, dir / "mpi.log"), 180);
   const std::string log = slurp(dir / "mpi.log");
   INFO(log);
