@@ -16,33 +16,39 @@ BodyPose BodyPose::of(const Motion& motion, double angle, double speed) {
   return pose;
 }
 
-bool query_wall(const Body& body, const BodyPose& pose, const Shape& part, const Vec3& p,
-                double reach, WallSample& out) {
+Vec3 to_body_frame(const Body& body, const BodyPose& pose, const Vec3& p) {
+  if (body.motion.kind == Motion::Kind::fixed) return p;
+  // p_body = o + R^T (p - o)
+  const Vec3& o = body.motion.axis_origin;
+  return o + pose.rotation.transpose() * (p - o);
+}
+
+namespace {
+
+// a body-frame sample of the part, seen from world point p
+WallSample to_world(const Body& body, const BodyPose& pose, const Vec3& p, const SurfaceSample& s) {
+  WallSample out;
+  out.distance = s.distance;
   if (body.motion.kind == Motion::Kind::fixed) {
-    SurfaceSample s;
-    if (!part.sample(p, reach, s)) return false;
-    out.distance = s.distance;
     out.normal = s.normal;
     out.point = p - s.distance * s.normal;
     out.velocity.setZero();
-    return true;
+    return out;
   }
-  // into the body frame: p_body = o + R^T (p - o)
-  const Vec3& o = body.motion.axis_origin;
-  const Vec3 p_body = o + pose.rotation.transpose() * (p - o);
-  SurfaceSample s;
-  if (!part.sample(p_body, reach, s)) return false;
-  out.distance = s.distance;
   out.normal = pose.rotation * s.normal;
   out.point = p - s.distance * out.normal;
-  out.velocity = pose.angular_velocity.cross(out.point - o);
-  return true;
+  out.velocity = pose.angular_velocity.cross(out.point - body.motion.axis_origin);
+  return out;
 }
 
-Vec3 to_body_frame(const Body& body, const BodyPose& pose, const Vec3& p) {
-  if (body.motion.kind == Motion::Kind::fixed) return p;
-  const Vec3& o = body.motion.axis_origin;
-  return o + pose.rotation.transpose() * (p - o);
+}  // namespace
+
+bool query_wall(const Body& body, const BodyPose& pose, const Shape& part, const Vec3& p,
+                double reach, WallSample& out) {
+  SurfaceSample s;
+  if (!part.sample(to_body_frame(body, pose, p), reach, s)) return false;
+  out = to_world(body, pose, p, s);
+  return true;
 }
 
 bool query_wall_or_free_travel(const Body& body, const BodyPose& pose, const Shape& part,
@@ -50,16 +56,7 @@ bool query_wall_or_free_travel(const Body& body, const BodyPose& pose, const Sha
                                double& free_travel) {
   SurfaceSample s;
   if (!part.sample_or_free_travel(p_body, reach, s, free_travel)) return false;
-  out.distance = s.distance;
-  if (body.motion.kind == Motion::Kind::fixed) {
-    out.normal = s.normal;
-    out.point = p - s.distance * s.normal;
-    out.velocity.setZero();
-    return true;
-  }
-  out.normal = pose.rotation * s.normal;
-  out.point = p - s.distance * out.normal;
-  out.velocity = pose.angular_velocity.cross(out.point - body.motion.axis_origin);
+  out = to_world(body, pose, p, s);
   return true;
 }
 
