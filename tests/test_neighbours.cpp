@@ -112,6 +112,104 @@ TEST_CASE("tangential history survives rebuilds, reordering and removal of other
 
 namespace {
 
+// 50 particles on the floor of a box, in lists with a distinct history in
+// every pair and wall slot: f(lower id, higher id) as the lower id's, and
+// g(id) against the floor
+State listed_bed(const Scene& scene, CellGrid& grid) {
+  State state;
+  for (int k = 0; k < 50; ++k)
+    add_particle(scene, state, 0, Vec3(0.002 + 0.0039 * (k % 10), 0.01 + 0.0039 * (k / 10), 0.0021),
+                 Vec3::Zero());
+  update_neighbours(scene, state, grid, 1);
+  const Particles& p = state.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {
+      const std::uint64_t a = p.id[i], b = p.id[state.pairs.partner[k]];
+      const Vec3 h = 1e-9 * Vec3(double(std::min(a, b)), double(std::max(a, b)), 1.0);
+      state.pairs.history[k] = a < b ? h : Vec3(-h);
+    }
+    for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k)
+      state.walls.history[k] = 1e-9 * Vec3(double(p.id[i]), 0.0, double(state.walls.part[k] + 1));
+  }
+  return state;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "histories go through removals, insertions and a rebuild by slot as they do by id, bit for bit",
+    "[neighbours]") {
+  // steps track removals and insertions (State::list_slot) and the rebuild
+  // reads the old lists through the slot map; the id-keyed carry of a
+  // detached state is the reference
+  test::TestEffects fx;
+  fx.friction = true;
+  const Scene scene = test::make_scene(
+      fx, kTwoSizes + "[[walls]]\nname = \"box\"\nmaterial = \"glass\"\nshape = \"box\"\n"
+                      "min = [0, 0, 0]\nmax = [0.05, 0.04, 0.03]\n");
+  CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
+  const State bed = listed_bed(scene, grid);
+  REQUIRE(bed.walls.part.size() >= 50);
+  std::vector<char> remove(bed.particles.size(), 0);
+  remove[7] = remove[23] = 1;
+  auto come_and_go = [&](State& s, bool detach_first, bool detach_after_removal) {
+    if (detach_first) detach_contacts(scene, s);
+    track_removed_particles(s, remove);
+    s.particles.remove_flagged(remove);
+    if (detach_after_removal) detach_contacts(scene, s);  // lists numbered before the removal
+    add_particle(scene, s, 0, Vec3(0.02, 0.005, 0.0021), Vec3::Zero());
+    s.max_displacement2 = 0;
+    REQUIRE(update_neighbours(scene, s, grid, 2));
+  };
+  State by_id = bed, by_slot = bed, stale_detach = bed;
+  come_and_go(by_id, true, false);
+  come_and_go(by_slot, false, false);
+  come_and_go(stale_detach, false, true);
+  CHECK(by_slot.list_slot.empty());
+  for (const State* s : {&by_slot, &stale_detach}) {
+    CHECK(s->particles.id == by_id.particles.id);
+    CHECK(s->pairs.offset == by_id.pairs.offset);
+    CHECK(s->pairs.partner == by_id.pairs.partner);
+    CHECK(s->walls.part == by_id.walls.part);
+    CHECK(s->pairs.history == by_id.pairs.history);
+    CHECK(s->walls.history == by_id.walls.history);
+  }
+  // and both are the histories written, with the new particle's at zero
+  const Particles& p = by_slot.particles;
+  std::size_t nonzero = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t k = by_slot.pairs.offset[i]; k < by_slot.pairs.offset[i + 1]; ++k) {
+      const std::uint64_t a = p.id[i], b = p.id[by_slot.pairs.partner[k]];
+      const Vec3 h = 1e-9 * Vec3(double(std::min(a, b)), double(std::max(a, b)), 1.0);
+      const Vec3 want = a == 50 || b == 50 ? Vec3(Vec3::Zero()) : (a < b ? h : Vec3(-h));
+      CHECK(by_slot.pairs.history[k] == want);
+      nonzero += want.isZero(0.0) ? 0 : 1;
+    }
+    for (std::uint32_t k = by_slot.walls.offset[i]; k < by_slot.walls.offset[i + 1]; ++k) {
+      const Vec3 want = p.id[i] == 50 ? Vec3(Vec3::Zero())
+                                      : Vec3(1e-9 * Vec3(double(p.id[i]), 0.0, double(by_slot.walls.part[k] + 1)));
+      CHECK(by_slot.walls.history[k] == want);
+    }
+  }
+  CHECK(nonzero > 50);
+}
+
+TEST_CASE("a rebuild refuses lists that do not match the particles", "[neighbours]") {
+  test::TestEffects fx;
+  fx.friction = true;
+  const Scene scene = test::make_scene(fx, kTwoSizes);
+  CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
+  State state = listed_bed(scene, grid);
+  std::vector<char> remove(state.particles.size(), 0);
+  remove[3] = 1;
+  state.particles.remove_flagged(remove);  // untracked
+  state.rebuild_needed = true;
+  CHECK_THROWS_WITH(update_neighbours(scene, state, grid, 1),
+                    Catch::Contains("contact lists do not match the particles"));
+}
+
+namespace {
+
 // a loose lattice of 4 mm particles collapsing under gravity with every
 // effect on, for `time` s, with the neighbour skin `skin` (m)
 Particles collapse_with_skin(double skin, double time) {

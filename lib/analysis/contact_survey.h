@@ -22,7 +22,7 @@ struct PairContact {
 /// Call `visit(const PairContact&)` for every pair in contact (overlap > 0).
 template <class Visit>
 void for_each_pair_contact(const Scene& scene, const State& state, Visit&& visit) {
-  if (state.detached) return;
+  if (!state.lists_current()) return;
   const Particles& p = state.particles;
   const std::size_t nt = scene.particle_types.size();
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -19,7 +19,7 @@ ContactCensus contact_census(const Scene& scene, const State& state) {
   ContactCensus c;
   c.energies = kinetic_energies(scene, state);
   const Particles& p = state.particles;
-  if (state.detached) return c;
+  if (!state.lists_current()) return c;
   const std::size_t nt = scene.particle_types.size(), nb = scene.bodies.size();
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/error.h"
+
 namespace screwdem {
 namespace {
 
@@ -55,23 +57,52 @@ void concatenate(const std::vector<std::vector<std::uint32_t>>& counts,
   for (const auto& v : items) out.insert(out.end(), v.begin(), v.end());
 }
 
+// the history of a against b in lists numbered by old slots, zero if the
+// pair was not listed (a half list holds it under the lower slot, as the
+// lower slot's history against the higher)
+Vec3 old_pair_history(const PairList& old, std::uint32_t a, std::uint32_t b) {
+  const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+  for (std::uint32_t k = old.offset[lo]; k < old.offset[lo + 1]; ++k) {
+    if (old.partner[k] != hi) continue;
+    const Vec3& h = old.history[k];
+    // a zero stays +0 whichever way round, as the id-keyed carry gives it
+    if (h.isZero(0.0)) return Vec3::Zero();
+    return a < b ? h : Vec3(-h);
+  }
+  return Vec3::Zero();
+}
+
+Vec3 old_wall_history(const WallList& old, std::uint32_t a, std::uint32_t part) {
+  for (std::uint32_t k = old.offset[a]; k < old.offset[a + 1]; ++k)
+    if (old.part[k] == part) return old.history[k].isZero(0.0) ? Vec3::Zero() : old.history[k];
+  return Vec3::Zero();
+}
+
 }  // namespace
 
 void detach_contacts(const Scene& scene, State& state) {
   if (state.detached) return;
   const bool friction = scene.effects.tangential_friction;
-  const auto& id = state.particles.id;
   HistoryCarry& carry = state.carry;
   carry.clear();
   if (friction) {
-    const std::size_t n = state.particles.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    // the id of each slot the lists are numbered by (kGone: removed since)
+    constexpr std::uint64_t kGone = ~std::uint64_t{0};
+    const auto& p = state.particles;
+    const std::size_t n_list = state.pairs.offset.empty() ? 0 : state.pairs.offset.size() - 1;
+    std::vector<std::uint64_t> id(n_list, kGone);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::uint32_t s = state.list_slot.empty() ? static_cast<std::uint32_t>(i) : state.list_slot[i];
+      if (s != State::kNewSlot) id[s] = p.id[i];
+    }
+    for (std::size_t i = 0; i < n_list; ++i) {
+      if (id[i] == kGone) continue;
       for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {
         const Vec3& h = state.pairs.history[k];
-        if (h.isZero(0.0)) continue;
+        const std::uint64_t j_id = id[state.pairs.partner[k]];
+        if (h.isZero(0.0) || j_id == kGone) continue;
         // carried as the lower id's history against the higher id's: after the
         // rebuild the pair may be listed the other way round
-        const std::uint64_t j_id = id[state.pairs.partner[k]];
         carry.pair_keys.push_back(pair_key(id[i], j_id));
         carry.pair_values.push_back(id[i] < j_id ? h : Vec3(-h));
       }
@@ -87,23 +118,70 @@ void detach_contacts(const Scene& scene, State& state) {
   }
   state.pairs = PairList{};
   state.walls = WallList{};
+  state.list_slot.clear();
   state.detached = true;
+  state.rebuild_needed = true;
+}
+
+void track_removed_particles(State& state, const std::vector<char>& removed) {
+  if (state.detached) return;
+  std::vector<std::uint32_t>& slot = state.list_slot;
+  if (slot.empty()) {
+    slot.resize(removed.size());
+    std::iota(slot.begin(), slot.end(), 0u);
+  }
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < slot.size(); ++k)
+    if (!removed[k]) slot[kept++] = slot[k];
+  slot.resize(kept);
+  state.rebuild_needed = true;
+}
+
+void track_appended_particle(State& state) {
+  if (state.detached) return;
+  std::vector<std::uint32_t>& slot = state.list_slot;
+  const std::size_t before = state.particles.size() - 1;
+  if (slot.empty()) {
+    slot.resize(before);
+    std::iota(slot.begin(), slot.end(), 0u);
+  }
+  slot.push_back(State::kNewSlot);
   state.rebuild_needed = true;
 }
 
 bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads) {
   const double half_skin = 0.5 * scene.skin;
   if (!state.rebuild_needed && state.max_displacement2 <= half_skin * half_skin) return false;
-  detach_contacts(scene, state);
+  const bool friction = scene.effects.tangential_friction;
+  // histories come across from the old lists (the usual case) or, for a
+  // detached state, from the id-keyed carry
+  const bool transfer = friction && !state.detached;
+  PairList old_pairs = std::move(state.pairs);
+  WallList old_walls = std::move(state.walls);
+  state.pairs = PairList{};
+  state.walls = WallList{};
   Particles& p = state.particles;
   const std::size_t n = p.size();
+  if (!state.detached && (state.list_slot.empty() ? old_pairs.offset.size() != n + 1
+                                                  : state.list_slot.size() != n))
+    throw Error("neighbours: the contact lists do not match the particles (a particle was "
+                "added or removed without track_appended_particle or track_removed_particles)");
 
-  // sort particles by cell so that neighbours are near in memory
+  // sort particles by cell so that neighbours are near in memory; from_list
+  // is each new slot's slot in the old lists
   grid.bin(p.position);
+  std::vector<std::uint32_t> from_list;
   {
     std::vector<std::size_t> order(grid.order().begin(), grid.order().end());
+    if (transfer) {
+      from_list.resize(n);
+      for (std::size_t k = 0; k < n; ++k)
+        from_list[k] = state.list_slot.empty() ? static_cast<std::uint32_t>(order[k])
+                                               : state.list_slot[order[k]];
+    }
     p.permute(order);
   }
+  state.list_slot.clear();
   std::vector<std::uint32_t> cell(n);
   for (std::size_t k = 0; k < n; ++k) cell[k] = grid.cell_of_particle()[grid.order()[k]];
   p.position_at_rebuild = p.position;
@@ -172,13 +250,26 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   concatenate(pair_counts, pair_items, state.pairs.offset, state.pairs.partner, n);
   concatenate(wall_counts, wall_items, state.walls.offset, state.walls.part, n);
 
-  // put carried histories back
-  if (scene.effects.tangential_friction) {
+  // bring the histories across
+  if (friction) {
     const auto& id = p.id;
     const HistoryCarry& carry = state.carry;
     state.pairs.history.assign(state.pairs.partner.size(), Vec3::Zero());
     state.walls.history.assign(state.walls.part.size(), Vec3::Zero());
-    if (!carry.empty()) {
+    if (transfer) {
+      constexpr std::uint32_t kNew = State::kNewSlot;
+#pragma omp parallel for num_threads(nt) schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t a = from_list[i];
+        if (a == kNew) continue;
+        for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {
+          const std::uint32_t b = from_list[state.pairs.partner[k]];
+          if (b != kNew) state.pairs.history[k] = old_pair_history(old_pairs, a, b);
+        }
+        for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k)
+          state.walls.history[k] = old_wall_history(old_walls, a, state.walls.part[k]);
+      }
+    } else if (!carry.empty()) {
 #pragma omp parallel for num_threads(nt) schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {

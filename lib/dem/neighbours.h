@@ -9,12 +9,22 @@
 namespace screwdem {
 
 /// Lift tangential histories out of the lists into State::carry, keyed by
-/// particle ids, before particles are removed, inserted or reordered.
+/// particle ids (a state whose lists may be dropped: tests, the API). Steps
+/// do not need it: removals and insertions are tracked instead (below).
 void detach_contacts(const Scene& scene, State& state);
+
+/// Keep the lists' histories while particles come and go between rebuilds:
+/// call before Particles::remove_flagged(removed), and after appending a
+/// particle. They update State::list_slot; no-ops on detached lists.
+void track_removed_particles(State& state, const std::vector<char>& removed);
+void track_appended_particle(State& state);
 
 /// Rebuild if needed: sort particles by cell, list every pair whose surfaces
 /// are closer than skin + cohesion range and every wall part within the
-/// same reach, and put carried histories back. O(N). Returns true if rebuilt.
+/// same reach, and bring the histories across: from the old lists through
+/// State::list_slot and the sort's permutation (a linear scan of each old
+/// list), or from the id-keyed carry of a detached state. O(N). Returns true
+/// if rebuilt.
 bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads);
 
 /// The same lists by brute force, O(N^2); for tests.

@@ -100,7 +100,6 @@ Simulation::Simulation(const Scene& scene, State state, int threads)
 
 void Simulation::add_particle(int type, const Vec3& position, const Vec3& velocity,
                               const Vec3& angular_velocity) {
-  detach_contacts(scene_, state_);
   screwdem::add_particle(scene_, state_, type, position, velocity);
   state_.particles.angular_velocity.back() = angular_velocity;
 }

@@ -19,7 +19,6 @@ std::size_t remove_particles(const Scene& scene, State& state) {
   }
   if (leaving == 0) return 0;
 
-  detach_contacts(scene, state);
   std::vector<char> remove(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = p.position[i];
@@ -40,6 +39,7 @@ std::size_t remove_particles(const Scene& scene, State& state) {
       ++state.ledger.lost;
     }
   }
+  track_removed_particles(state, remove);
   p.remove_flagged(remove);
   state.rebuild_needed = true;
   return leaving;

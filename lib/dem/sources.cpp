@@ -109,6 +109,7 @@ void add_particle(const Scene& scene, State& state, int type, const Vec3& positi
   p.force[i] = Vec3::Zero();
   p.torque[i] = Vec3::Zero();
   p.position_at_rebuild[i] = position;
+  track_appended_particle(state);
   ++state.ledger.inserted;
   state.rebuild_needed = true;
 }
@@ -135,7 +136,6 @@ std::size_t insert_particles(const Scene& scene, State& state) {
       next += fill.interval;
     }
     if (wanted == 0) continue;
-    detach_contacts(scene, state);
     const std::size_t placed = place_batch(scene, state, f, wanted);
     done += placed;
     added += placed;

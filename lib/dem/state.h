@@ -47,6 +47,15 @@ struct State {
   WallList walls;
   HistoryCarry carry;
   bool detached = true;
+  /// Particles removed or inserted since the last rebuild leave the lists
+  /// numbered by the slots they had then: list_slot[i] is particle i's slot
+  /// in the lists (kNewSlot: inserted since). Empty when lists and particles
+  /// agree, which they do between steps. The next rebuild carries the
+  /// histories across through it (neighbours.h).
+  std::vector<std::uint32_t> list_slot;
+  static constexpr std::uint32_t kNewSlot = 0xffffffffu;
+  /// The lists describe the current particles: forces and measurements may read them.
+  bool lists_current() const { return !detached && list_slot.empty(); }
   bool rebuild_needed = true;
   double max_displacement2 = 0;  ///< m^2, largest squared move since the last rebuild
   std::uint64_t rebuilds = 0;

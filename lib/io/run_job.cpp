@@ -131,6 +131,7 @@ void write_summary(const RunSummary& r, const Scene& scene) {
     << "  \"wall_time_s\": " << r.wall_time << ",\n"
     << "  \"threads\": " << r.threads << ",\n"
     << "  \"particle_steps_per_second\": " << r.particle_steps_per_second << ",\n"
+    << "  \"neighbour_rebuilds\": " << r.rebuilds << ",\n"
     << "  \"hdf5\": \"" << json_escape(r.h5_path) << "\",\n"
     << "  \"xdmf\": \"" << json_escape(r.xdmf_path) << "\",\n"
     << "  \"plots\": [";
@@ -447,6 +448,7 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   r.inserted = s.ledger.inserted;
   r.discharged = s.ledger.discharged;
   r.lost = s.ledger.lost;
+  r.rebuilds = s.rebuilds;
   r.particle_steps_per_second =
       r.wall_time > 0 ? static_cast<double>(particle_steps) / r.wall_time : 0;
   write_summary(r, scene);

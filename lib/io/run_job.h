@@ -46,6 +46,7 @@ struct RunSummary {
   double run_start = -1;      ///< s when the bodies started moving (-1: never)
   double wall_time = 0;       ///< s
   double particle_steps_per_second = 0;
+  std::uint64_t rebuilds = 0;  ///< neighbour list rebuilds since t = 0 (a resumed run's included)
   int threads = 1;
   // the flow at the outlet, when the scene has one and the run phase ran
   std::string regime;         ///< continuous, intermittent, stable arch, too short
