@@ -18,6 +18,11 @@ namespace screwdem {
 // and histories back to the particles).
 inline constexpr int kBlock = 128;
 inline constexpr std::uint32_t kWall = 0xffffffffu;
+inline constexpr std::size_t kBodyPad = 8;  // 192 bytes: more than a cache line
+// the work of a particle, a pair entry and a wall entry in balance_threads
+// (measured in the turning feeder: with these both threads end the contact
+// loop together)
+inline constexpr std::uint64_t kParticleWork = 2, kPairWork = 1, kWallWork = 4;
 
 struct ContactBlockStorage {
   int size = 0;
@@ -76,33 +81,87 @@ void compute_block(const PairCoefficients* table, double dt, ContactBlock& b) {
                      b.tjx[c], b.tjy[c], b.tjz[c]);
 }
 
+// Where a thread's forces go: its own particles' straight into the
+// particle arrays; a partner beyond its range (j > i, so only forward, near
+// the range's end: particles are sorted by cell) into its spill buffers,
+// added after the loop. No thread writes another's particles, and no thread
+// zeroes or sums a full-size buffer of its own.
+struct ForceSink {
+  Vec3* force;
+  Vec3* torque;
+  std::uint32_t own_end;  // particles below it are the thread's own (or earlier ones')
+  Vec3* spill_force;      // [j - own_end]
+  Vec3* spill_torque;
+  Vec3* body_force;
+  Vec3* body_torque;
+  void add_partner(std::uint32_t j, const Vec3& f, const Vec3& t) const {
+    if (j < own_end) {
+      force[j] -= f;
+      torque[j] += t;
+    } else {
+      spill_force[j - own_end] -= f;
+      spill_torque[j - own_end] += t;
+    }
+  }
+};
+
 template <class Fx>
-void scatter_block(const Scene& scene, ContactBlock& b, Vec3* force, Vec3* torque,
-                   Vec3* body_force, Vec3* body_torque) {
+void scatter_block(const Scene& scene, ContactBlock& b, const ForceSink& sink) {
   for (int c = 0; c < b.size; ++c) {
     const Vec3 f(b.fx[c], b.fy[c], b.fz[c]);
     const std::uint32_t i = b.i[c], j = b.j[c];
-    force[i] += f;
-    torque[i] += Vec3(b.tix[c], b.tiy[c], b.tiz[c]);
+    sink.force[i] += f;
+    sink.torque[i] += Vec3(b.tix[c], b.tiy[c], b.tiz[c]);
     if (j != kWall) {
-      force[j] -= f;
-      torque[j] += Vec3(b.tjx[c], b.tjy[c], b.tjz[c]);
+      sink.add_partner(j, f, Vec3(b.tjx[c], b.tjy[c], b.tjz[c]));
     } else {
       // load on the body: -f at the contact point about its axis origin, and the rolling reaction
       const int body = b.body[c];
       const Vec3 arm = Vec3(b.px[c], b.py[c], b.pz[c]) - scene.bodies[body].motion.axis_origin;
-      body_force[body] -= f;
-      body_torque[body] += arm.cross(Vec3(-f)) + Vec3(b.tjx[c], b.tjy[c], b.tjz[c]);
+      sink.body_force[body] -= f;
+      sink.body_torque[body] += arm.cross(Vec3(-f)) + Vec3(b.tjx[c], b.tjy[c], b.tjz[c]);
     }
     if constexpr (Fx::friction) *b.history[c] = Vec3(b.hx[c], b.hy[c], b.hz[c]);
   }
   b.size = 0;
 }
 
+// Each thread's particles: contiguous ranges of equal estimated work (list
+// entries; a wall entry weighs more, a query being dearer than a pair
+// test), so that no thread waits at the end of the contact loop; and how far
+// each thread's partners reach past its range. A function of the lists
+// only, so results stay the same for a thread count.
+void balance_threads(const State& state, int nt, ForceWorkspace& ws) {
+  const std::size_t n = state.particles.size();
+  if (ws.ranges.fit(n, nt) && ws.ranges_rebuild == state.rebuilds) return;
+  const PairList& pairs = state.pairs;
+  const WallList& walls = state.walls;
+  auto work_before = [&](std::size_t i) {
+    return kParticleWork * i + kPairWork * pairs.offset[i] + kWallWork * walls.offset[i];
+  };
+  const std::uint64_t total = work_before(n);
+  std::vector<std::size_t>& begin = ws.ranges.begin;
+  begin.assign(static_cast<std::size_t>(nt) + 1, n);
+  begin[0] = 0;
+  std::size_t i = 0;
+  for (int t = 1; t < nt; ++t) {
+    const std::uint64_t goal = total * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(nt);
+    while (i < n && work_before(i) < goal) ++i;
+    begin[static_cast<std::size_t>(t)] = i;
+  }
+  ws.spill_end.assign(static_cast<std::size_t>(nt), 0);
+  for (int t = 0; t < nt; ++t) {
+    std::size_t end = ws.ranges.hi(t);
+    for (std::uint32_t k = pairs.offset[ws.ranges.lo(t)]; k < pairs.offset[ws.ranges.hi(t)]; ++k)
+      end = std::max<std::size_t>(end, pairs.partner[k] + 1);
+    ws.spill_end[static_cast<std::size_t>(t)] = end;
+  }
+  ws.ranges_rebuild = state.rebuilds;
+}
+
 template <class Fx>
 void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int threads) {
   Particles& p = state.particles;
-  const std::size_t n = p.size();
   const std::size_t n_types = scene.particle_types.size();
   const std::size_t n_bodies = scene.bodies.size();
   const auto wall_base = static_cast<std::uint32_t>(n_types * n_types);
@@ -118,6 +177,7 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
     walls.anchor.assign(walls.part.size(), Vec3::Zero());
   }
 
+  balance_threads(state, nt, ws);
   ws.force.resize(nt);
   ws.torque.resize(nt);
   ws.body_force.resize(nt);
@@ -129,29 +189,28 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    // thread 0 accumulates straight into the particle arrays
-    std::vector<Vec3>& force_buffer = t == 0 ? p.force : ws.force[t];
-    std::vector<Vec3>& torque_buffer = t == 0 ? p.torque : ws.torque[t];
-    force_buffer.assign(n, Vec3::Zero());
-    torque_buffer.assign(n, Vec3::Zero());
-    ws.body_force[t].assign(n_bodies, Vec3::Zero());
-    ws.body_torque[t].assign(n_bodies, Vec3::Zero());
-    Vec3* force = force_buffer.data();
-    Vec3* torque = torque_buffer.data();
-    Vec3* body_force = ws.body_force[t].data();
-    Vec3* body_torque = ws.body_torque[t].data();
+    const std::size_t lo = ws.ranges.lo(t), hi = ws.ranges.hi(t);
+    std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec3::Zero());
+    std::fill(p.torque.begin() + lo, p.torque.begin() + hi, Vec3::Zero());
+    ws.force[t].assign(ws.spill_end[t] - hi, Vec3::Zero());
+    ws.torque[t].assign(ws.spill_end[t] - hi, Vec3::Zero());
+    // padded past the bodies: every wall contact adds to these, and two
+    // threads' small buffers would otherwise share a cache line
+    ws.body_force[t].assign(n_bodies + kBodyPad, Vec3::Zero());
+    ws.body_torque[t].assign(n_bodies + kBodyPad, Vec3::Zero());
+    const ForceSink sink{p.force.data(),        p.torque.data(),        static_cast<std::uint32_t>(hi),
+                         ws.force[t].data(),    ws.torque[t].data(),    ws.body_force[t].data(),
+                         ws.body_torque[t].data()};
     ContactBlock& block = *ws.blocks[t];
     block.size = 0;
     Vec3 no_history = Vec3::Zero();
     auto flush_if_full = [&] {
       if (block.size < kBlock) return;
       compute_block<Fx>(table, dt, block);
-      scatter_block<Fx>(scene, block, force, torque, body_force, body_torque);
+      scatter_block<Fx>(scene, block, sink);
     };
-#pragma omp barrier
 
-#pragma omp for schedule(static) nowait
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = lo; i < hi; ++i) {
       const Vec3 xi = p.position[i];
       const Vec3 vi = p.velocity[i];
       const Vec3 wi = p.angular_velocity[i];
@@ -228,18 +287,18 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
     }
     if (block.size > 0) {
       compute_block<Fx>(table, dt, block);
-      scatter_block<Fx>(scene, block, force, torque, body_force, body_torque);
+      scatter_block<Fx>(scene, block, sink);
     }
-    // every thread's last block is in its buffers before any buffer is summed
-#pragma omp barrier
-
-    // reduce the other threads' buffers, in thread order
+    // every thread's last block is in its buffers before any spill is summed
     if (nt > 1) {
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        for (int u = 1; u < nt; ++u) {
-          p.force[i] += ws.force[u][i];
-          p.torque[i] += ws.torque[u][i];
+#pragma omp barrier
+      // the earlier threads' spills onto this thread's particles, in thread order
+      for (int u = 0; u < t; ++u) {
+        const std::size_t spill_lo = ws.ranges.hi(u);
+        const std::size_t from = std::max(lo, spill_lo), to = std::min(hi, ws.spill_end[u]);
+        for (std::size_t i = from; i < to; ++i) {
+          p.force[i] += ws.force[u][i - spill_lo];
+          p.torque[i] += ws.torque[u][i - spill_lo];
         }
       }
     }

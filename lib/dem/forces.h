@@ -7,18 +7,25 @@
 
 #include "dem/scene.h"
 #include "dem/state.h"
+#include "dem/thread_ranges.h"
 
 namespace screwdem {
 
 struct ContactBlockStorage;  // a block of contacts computed together (forces.cpp)
 
-/// Per-thread force and torque buffers, so that threads never write the
-/// same particle; reduced in thread order, so results are bitwise the same
-/// for a given thread count. Also each thread's block of contacts.
+/// What the threads of the force stage need besides the particles. Thread
+/// t owns the particles of ranges (of equal work, from the lists of rebuild
+/// number ranges_rebuild) and writes their forces straight; forces on
+/// partners beyond its range go to its spill buffers, summed after the loop
+/// in thread order, so results are bitwise the same for a given thread
+/// count. Also each thread's block of contacts.
 struct ForceWorkspace {
-  std::vector<std::vector<Vec3>> force, torque;  ///< [thread][particle], thread 0 unused
+  std::vector<std::vector<Vec3>> force, torque;  ///< [thread][particle - ranges.hi(t)]: spills
   std::vector<std::vector<Vec3>> body_force, body_torque;  ///< [thread][body]
   std::vector<std::unique_ptr<ContactBlockStorage>> blocks;  ///< [thread]
+  ThreadRanges ranges;                 ///< also the integrator's
+  std::vector<std::size_t> spill_end;  ///< [thread]: one past its farthest partner
+  std::uint64_t ranges_rebuild = 0;
   ForceWorkspace();
   ~ForceWorkspace();
   ForceWorkspace(ForceWorkspace&&) noexcept;

@@ -3,6 +3,7 @@
 
 #include "core/vec3.h"
 #include "dem/particles.h"
+#include "dem/thread_ranges.h"
 
 namespace screwdem {
 
@@ -17,11 +18,14 @@ struct DriftResult {
   double max_displacement2 = 0;
   bool finite = true;
 };
+/// Thread t of `threads` integrates range t of `ranges` (the force stage's,
+/// ThreadRanges); ranges that do not fit are replaced by even ones.
 DriftResult kick_drift(Particles& p, double dt, const Vec3& gravity, bool with_gravity,
-                       int threads);
+                       const ThreadRanges& ranges, int threads);
 
 /// Second half of a step: v += dt/2 (F/m + g), w += dt/2 T/I. Returns false
 /// if any velocity became non-finite (the caller names the particle).
-bool kick(Particles& p, double dt, const Vec3& gravity, bool with_gravity, int threads);
+bool kick(Particles& p, double dt, const Vec3& gravity, bool with_gravity,
+          const ThreadRanges& ranges, int threads);
 
 }  // namespace screwdem

@@ -192,17 +192,21 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   const auto& stencil = grid.forward_stencil();
   const std::size_t n_parts = scene.wall_parts.size();
   const int nt = std::max(1, threads);
-  std::vector<std::vector<std::uint32_t>> pair_counts(nt), pair_items(nt), wall_counts(nt),
-      wall_items(nt);
+  // many more chunks than threads, taken as threads come free: particles are
+  // sorted by cell, so equal halves would give one thread the trough and its
+  // walls and the other the open bin above. Each chunk's lists are its own,
+  // concatenated in order, so the lists do not depend on who built which
+  const int n_chunks = nt == 1 ? 1 : static_cast<int>(std::min<std::size_t>(n / 64 + 1, 32 * nt));
+  std::vector<std::vector<std::uint32_t>> pair_counts(n_chunks), pair_items(n_chunks),
+      wall_counts(n_chunks), wall_items(n_chunks);
 
-#pragma omp parallel num_threads(nt)
-  {
-    const int t = omp_get_thread_num();
-    const auto [lo, hi] = chunk(n, nt, t);
-    auto& pc = pair_counts[t];
-    auto& pi = pair_items[t];
-    auto& wc = wall_counts[t];
-    auto& wi = wall_items[t];
+#pragma omp parallel for num_threads(nt) schedule(dynamic, 1)
+  for (int t = 0; t < n_chunks; ++t) {
+    const auto [lo, hi] = chunk(n, n_chunks, t);
+    // built in the thread's own vectors and moved into place at the end:
+    // neighbouring chunks' vector headers share cache lines, and a push_back
+    // into them from two threads made each thread as slow as both together
+    std::vector<std::uint32_t> pc, pi, wc, wi;
     pc.reserve(hi - lo);
     wc.reserve(hi - lo);
     for (std::size_t i = lo; i < hi; ++i) {
@@ -246,6 +250,10 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
       }
       wc.push_back(walls);
     }
+    pair_counts[t] = std::move(pc);
+    pair_items[t] = std::move(pi);
+    wall_counts[t] = std::move(wc);
+    wall_items[t] = std::move(wi);
   }
   concatenate(pair_counts, pair_items, state.pairs.offset, state.pairs.partner, n);
   concatenate(wall_counts, wall_items, state.walls.offset, state.walls.part, n);
@@ -258,7 +266,7 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
     state.walls.history.assign(state.walls.part.size(), Vec3::Zero());
     if (transfer) {
       constexpr std::uint32_t kNew = State::kNewSlot;
-#pragma omp parallel for num_threads(nt) schedule(static)
+#pragma omp parallel for num_threads(nt) schedule(dynamic, 256)
       for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t a = from_list[i];
         if (a == kNew) continue;
