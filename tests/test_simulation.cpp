@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "dem/diagnostics.h"
+#include "dem/forces.h"
 #include "dem/simulation.h"
 #include "support.h"
 
@@ -194,4 +195,52 @@ TEST_CASE("two runs with the same thread count are bitwise equal", "[simulation]
   CHECK(std::memcmp(a.position.data(), b.position.data(), a.size() * sizeof(Vec3)) == 0);
   CHECK(std::memcmp(a.velocity.data(), b.velocity.data(), a.size() * sizeof(Vec3)) == 0);
   CHECK(std::memcmp(a.angular_velocity.data(), b.angular_velocity.data(), a.size() * sizeof(Vec3)) == 0);
+}
+
+TEST_CASE("the force stage gives the same forces on 1 to 3 threads with its spills included",
+          "[simulation]") {
+  // each thread owns a range of particles and spills forces on partners past
+  // it; a lost or doubled spill would change some particle's force by a whole
+  // contact, far above the rounding of a sum in another order
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
+  const Scene scene = test::make_scene(
+      fx,
+      "[contact]\ncohesion = 5\n"
+      "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.06, 0.06, 0.09]\n"
+      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.058, 0.058, 0.088] }\n"
+      "count = 2400\nvelocity = [0.3, -0.2, 0.1]\n");
+  Simulation sim(scene, 1);
+  for (int k = 0; k < 5000; ++k) sim.step();
+  REQUIRE(contact_census(scene, sim.state()).particle_contacts > 1500);
+  const ForceKernel forces = select_force_kernel(scene.effects);
+  auto forces_on = [&](int threads) {
+    State state = sim.state();
+    ForceWorkspace ws;
+    forces(scene, state, ws, threads);
+    if (threads > 1) {
+      // the spills really were used: some partner lies past a range's end
+      bool spilled = false;
+      for (int t = 0; t + 1 < threads; ++t) spilled = spilled || ws.spill_end[t] > ws.ranges.hi(t);
+      CHECK(spilled);
+    }
+    return state;
+  };
+  const State one = forces_on(1);
+  double largest = 0;
+  for (const Vec3& f : one.particles.force) largest = std::max(largest, f.norm());
+  REQUIRE(largest > 0);
+  for (int threads : {2, 3}) {
+    const State many = forces_on(threads);
+    double worst_force = 0, worst_torque = 0;
+    for (std::size_t i = 0; i < one.particles.size(); ++i) {
+      worst_force = std::max(worst_force, (many.particles.force[i] - one.particles.force[i]).norm());
+      worst_torque = std::max(worst_torque, (many.particles.torque[i] - one.particles.torque[i]).norm());
+    }
+    INFO(threads << " threads: largest force difference " << worst_force << " N of " << largest << " N");
+    CHECK(worst_force < 1e-12 * largest);
+    CHECK(worst_torque < 1e-12 * largest * 0.002);
+    CHECK((many.body_force[0] - one.body_force[0]).norm() < 1e-12 * one.body_force[0].norm() + 1e-15);
+    CHECK(many.pairs.history == one.pairs.history);
+  }
 }
