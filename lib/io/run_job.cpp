@@ -131,6 +131,8 @@ void write_summary(const RunSummary& r, const Scene& scene) {
     << "  \"wall_time_s\": " << r.wall_time << ",\n"
     << "  \"threads\": " << r.threads << ",\n"
     << "  \"particle_steps_per_second\": " << r.particle_steps_per_second << ",\n"
+    << "  \"stepping_wall_time_s\": " << r.stepping_time << ",\n"
+    << "  \"stepping_particle_steps_per_second\": " << r.stepping_particle_steps_per_second << ",\n"
     << "  \"neighbour_rebuilds\": " << r.rebuilds << ",\n"
     << "  \"hdf5\": \"" << json_escape(r.h5_path) << "\",\n"
     << "  \"xdmf\": \"" << json_escape(r.xdmf_path) << "\",\n"
@@ -301,6 +303,11 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
     if (snapshot_every) out->write_snapshot(sim.state());
   }
   r.status = "completed";
+  // the stepping loop's own time and work, to compare with another code's
+  // loop time (LIGGGHTS's "Loop time"): without reading the scene or the
+  // bed, and without the final output and plots
+  const std::uint64_t particle_steps_before_loop = particle_steps;
+  const auto loop_start = std::chrono::steady_clock::now();
   try {
     if (entered_run && scene.output.checkpoint_at_settle) checkpoint(settled_path, "settled");
     while (!sim.done()) {
@@ -338,6 +345,10 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
     r.status = "failed";
     r.message = e.what();
   }
+  r.stepping_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  if (r.stepping_time > 0)
+    r.stepping_particle_steps_per_second =
+        static_cast<double>(particle_steps - particle_steps_before_loop) / r.stepping_time;
   progress.finish();
 
   // where a stopped run resumes, and a finished run's end state (also when

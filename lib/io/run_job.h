@@ -45,7 +45,11 @@ struct RunSummary {
   double settle_time = -1;    ///< s when the settle phase ended (-1: never)
   double run_start = -1;      ///< s when the bodies started moving (-1: never)
   double wall_time = 0;       ///< s
-  double particle_steps_per_second = 0;
+  double particle_steps_per_second = 0;  ///< over wall_time: loading the bed and writing the results included
+  /// The stepping loop alone (this invocation's steps, with the run's own
+  /// sampling and checkpoints), s and particle-steps/s
+  double stepping_time = 0;
+  double stepping_particle_steps_per_second = 0;
   std::uint64_t rebuilds = 0;  ///< neighbour list rebuilds since t = 0 (a resumed run's included)
   int threads = 1;
   // the flow at the outlet, when the scene has one and the run phase ran

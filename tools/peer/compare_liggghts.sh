@@ -121,7 +121,8 @@ run_screwdem() {  # NAME THREADS SCENE [BED]
   /usr/bin/time -v -o "$name.time" "$screwdem" run "$3" --from "${4:-bed}/settled.h5" --out "$name" -t "$2" -q \
     > "$name.log" 2>&1
   local j=$name/summary.json
-  sed -n 's/.*"particle_steps_per_second": \([0-9.e+-]*\).*/\1/p' "$j" > "$name.rate"
+  # the stepping loop's rate, like LIGGGHTS's Loop time (not the bed's reading or the plots)
+  sed -n 's/.*"stepping_particle_steps_per_second": \([0-9.e+-]*\).*/\1/p' "$j" > "$name.rate"
   sed -n 's/.*"discharged": \([0-9]*\).*/\1/p' "$j" | head -1 > "$name.out"
   sed -n 's/.*"lost": \([0-9]*\).*/\1/p' "$j" | head -1 > "$name.lost"
   sed -n 's/.*"mean_flowrate_particles_per_s": \([0-9.e+-]*\).*/\1/p' "$j" | head -1 > "$name.flow"
@@ -246,6 +247,7 @@ if ((small > 0)); then
     printf "peak RSS at %d particles: screwdem %.1f MB, LIGGGHTS %.1f MB\n", m, b / 1024, d / 1024 }'
 fi
 echo
-echo "p-steps/s: particle-steps per second in the stepping loop (screwdem: summary.json, after the scene"
-echo "is loaded; LIGGGHTS: its Loop time lines); wall s: the whole process; kB/p: peak RSS / particles"
+echo "p-steps/s: particle-steps per second in the stepping loop (screwdem: summary.json's"
+echo "stepping_particle_steps_per_second, without reading the bed or writing the results; LIGGGHTS:"
+echo "its Loop time lines); wall s: the whole process; kB/p: peak RSS / particles"
 echo "(/usr/bin/time -v; for mpirun the largest process); out, lost: particles discharged and lost"
