@@ -77,6 +77,13 @@ TEST_CASE("a run writes series, snapshots, scene, XDMF and summary", "[run_job]"
   CHECK_THAT(xmf, Contains("Polyvertex"));
   CHECK_THAT(xmf, Contains("run_job/test.h5") || Contains("test.h5:/snapshots/position"));
   CHECK_THAT(slurp(r.summary_path), Contains("\"status\": \"completed\""));
+  // the stepping loop is a part of the job: its rate is the higher, its time the shorter
+  CHECK(r.stepping_time > 0);
+  CHECK(r.stepping_time <= r.wall_time);
+  CHECK(r.stepping_particle_steps_per_second >= r.particle_steps_per_second);
+  CHECK(r.rebuilds >= 1);
+  CHECK_THAT(slurp(r.summary_path), Contains("\"stepping_particle_steps_per_second\": "));
+  CHECK_THAT(slurp(r.summary_path), Contains("\"neighbour_rebuilds\": "));
 }
 
 namespace {
