@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include "dem/neighbours.h"
+#include "dem/simulation.h"
 #include "io/checkpoint.h"
 #include "io/hdf5_file.h"
 #include "io/run_job.h"
@@ -401,4 +403,27 @@ TEST_CASE("run --from a settled bed runs another speed from the same bed", "[che
                     Contains("differs") && Contains("sliding_friction"));
   o.start_from = (whole / "checkpoint.h5").string();
   CHECK_THROWS_WITH(run_job(bed_setup(fast), o), Contains("after the bodies started moving"));
+}
+
+TEST_CASE("a checkpoint refuses lists that a removal has renumbered until the rebuild",
+          "[checkpoint]") {
+  test::TestEffects fx;
+  fx.friction = true;
+  const Scene scene = test::make_scene(fx, "[domain]\nmin = [0, 0, 0]\nmax = [0.05, 0.05, 0.05]\n");
+  Simulation sim(scene, 1);
+  for (int k = 0; k < 20; ++k)
+    sim.add_particle(0, Vec3(0.01 + 0.0041 * (k % 5), 0.01 + 0.0041 * (k / 5), 0.01), Vec3::Zero());
+  sim.refresh();
+  State state = sim.state();
+  const fs::path dir = fresh_dir("renumbered");
+  // between steps the lists describe the particles: written
+  CHECK_NOTHROW(write_checkpoint((dir / "ok.h5").string(), scene, state, JobCounters{}, 1, "periodic"));
+  std::vector<char> remove(state.particles.size(), 0);
+  remove[3] = 1;
+  track_removed_particles(state, remove);
+  state.particles.remove_flagged(remove);
+  CHECK_THROWS_WITH(
+      write_checkpoint((dir / "bad.h5").string(), scene, state, JobCounters{}, 1, "periodic"),
+      Contains("between a removal or insertion and the neighbour rebuild"));
+  CHECK_FALSE(fs::exists(dir / "bad.h5"));
 }

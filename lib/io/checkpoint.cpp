@@ -372,6 +372,11 @@ std::string bed_hash(const Scene& scene) {
 void write_checkpoint(const std::string& path, const Scene& scene, const State& state,
                       const JobCounters& job, int threads, const std::string& kind) {
   namespace fs = std::filesystem;
+  // lists saved verbatim must describe the particles saved with them; they
+  // do between steps, not between a removal and the rebuild that follows it
+  if (!state.detached && !state.lists_current())
+    throw Error(path + ": cannot write a checkpoint between a removal or insertion and the "
+                       "neighbour rebuild (the contact lists are renumbered at the rebuild)");
   const std::string tmp = path + ".tmp";
   try {
     write_all(tmp, scene, state, job, threads, kind);  // the file is closed here
