@@ -8,6 +8,15 @@
 namespace screwdem {
 namespace {
 
+// v += dt/2 (F/m + g), w += dt/2 T/I for particle i
+template <bool Gravity>
+inline void half_kick(Particles& p, std::size_t i, double half, const Vec3& g) {
+  Vec3 a = p.force[i] * p.inv_mass[i];
+  if constexpr (Gravity) a += g;
+  p.velocity[i] += half * a;
+  p.angular_velocity[i] += (half * p.inv_inertia[i]) * p.torque[i];
+}
+
 template <bool Gravity>
 DriftResult kick_drift_impl(Particles& p, double dt, const Vec3& g, const ThreadRanges& r) {
   const double half = 0.5 * dt;
@@ -17,10 +26,7 @@ DriftResult kick_drift_impl(Particles& p, double dt, const Vec3& g, const Thread
   {
     const int t = omp_get_thread_num();
     for (std::size_t i = r.lo(t); i < r.hi(t); ++i) {
-      Vec3 a = p.force[i] * p.inv_mass[i];
-      if constexpr (Gravity) a += g;
-      p.velocity[i] += half * a;
-      p.angular_velocity[i] += (half * p.inv_inertia[i]) * p.torque[i];
+      half_kick<Gravity>(p, i, half, g);
       p.position[i] += dt * p.velocity[i];
       max_d2 = std::max(max_d2, (p.position[i] - p.position_at_rebuild[i]).squaredNorm());
       check += 0.0 * (p.position[i].sum() + p.velocity[i].sum() + p.angular_velocity[i].sum());
@@ -37,10 +43,7 @@ bool kick_impl(Particles& p, double dt, const Vec3& g, const ThreadRanges& r) {
   {
     const int t = omp_get_thread_num();
     for (std::size_t i = r.lo(t); i < r.hi(t); ++i) {
-      Vec3 a = p.force[i] * p.inv_mass[i];
-      if constexpr (Gravity) a += g;
-      p.velocity[i] += half * a;
-      p.angular_velocity[i] += (half * p.inv_inertia[i]) * p.torque[i];
+      half_kick<Gravity>(p, i, half, g);
       check += 0.0 * (p.velocity[i].sum() + p.angular_velocity[i].sum());
     }
   }
