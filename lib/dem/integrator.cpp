@@ -52,7 +52,8 @@ bool kick_impl(Particles& p, double dt, const Vec3& g, const ThreadRanges& r) {
 
 // the caller's ranges, or even ones where they do not fit (the particles
 // changed since the force stage set them)
-const ThreadRanges& usable(const ThreadRanges& r, std::size_t n, int threads, ThreadRanges& fallback) {
+const ThreadRanges& usable(const ThreadRanges& r, std::size_t n, int threads,
+                           ThreadRanges& fallback) {
   const int nt = std::max(1, threads);
   if (r.fit(n, nt)) return r;
   fallback = even_ranges(n, nt);

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "dem/thread_ranges.h"
 
 namespace screwdem {
 namespace {
@@ -31,13 +32,6 @@ Vec3 find_carry(const std::vector<std::uint64_t>& keys, const std::vector<Vec3>&
   const auto it = std::lower_bound(keys.begin(), keys.end(), key);
   if (it == keys.end() || *it != key) return Vec3::Zero();
   return values[static_cast<std::size_t>(it - keys.begin())];
-}
-
-// split [0, n) into `parts` contiguous chunks; chunk t is [lo, hi)
-std::pair<std::size_t, std::size_t> chunk(std::size_t n, int parts, int t) {
-  const std::size_t lo = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(parts);
-  const std::size_t hi = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(parts);
-  return {lo, hi};
 }
 
 // concatenate per-thread CSR pieces (each covering a contiguous chunk of i) in order
@@ -134,7 +128,6 @@ void track_removed_particles(State& state, const std::vector<char>& removed) {
   for (std::size_t k = 0; k < slot.size(); ++k)
     if (!removed[k]) slot[kept++] = slot[k];
   slot.resize(kept);
-  state.rebuild_needed = true;
 }
 
 void track_appended_particle(State& state) {
@@ -146,7 +139,6 @@ void track_appended_particle(State& state) {
     std::iota(slot.begin(), slot.end(), 0u);
   }
   slot.push_back(State::kNewSlot);
-  state.rebuild_needed = true;
 }
 
 bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads) {
@@ -197,12 +189,13 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   // walls and the other the open bin above. Each chunk's lists are its own,
   // concatenated in order, so the lists do not depend on who built which
   const int n_chunks = nt == 1 ? 1 : static_cast<int>(std::min<std::size_t>(n / 64 + 1, 32 * nt));
+  const ThreadRanges chunks = even_ranges(n, n_chunks);
   std::vector<std::vector<std::uint32_t>> pair_counts(n_chunks), pair_items(n_chunks),
       wall_counts(n_chunks), wall_items(n_chunks);
 
 #pragma omp parallel for num_threads(nt) schedule(dynamic, 1)
   for (int t = 0; t < n_chunks; ++t) {
-    const auto [lo, hi] = chunk(n, n_chunks, t);
+    const std::size_t lo = chunks.lo(t), hi = chunks.hi(t);
     // built in the thread's own vectors and moved into place at the end:
     // neighbouring chunks' vector headers share cache lines, and a push_back
     // into them from two threads made each thread as slow as both together

@@ -15,7 +15,8 @@ void detach_contacts(const Scene& scene, State& state);
 
 /// Keep the lists' histories while particles come and go between rebuilds:
 /// call before Particles::remove_flagged(removed), and after appending a
-/// particle. They update State::list_slot; no-ops on detached lists.
+/// particle. They update State::list_slot (no-ops on detached lists); the
+/// caller asks for the rebuild (State::rebuild_needed).
 void track_removed_particles(State& state, const std::vector<char>& removed);
 void track_appended_particle(State& state);
 

@@ -125,7 +125,8 @@ void Simulation::step() {
   const int threads = active_threads();
 
   // 1. integrate, first half: kick with F(t), drift to x(t + dt)
-  const DriftResult drift = kick_drift(state_.particles, dt, scene_.gravity, gravity, workspace_.ranges, threads);
+  const DriftResult drift =
+      kick_drift(state_.particles, dt, scene_.gravity, gravity, workspace_.ranges, threads);
   state_.max_displacement2 = std::max(state_.max_displacement2, drift.max_displacement2);
   ++state_.step;
   state_.time = static_cast<double>(state_.step) * dt;
@@ -147,7 +148,8 @@ void Simulation::step() {
   forces_(scene_, state_, workspace_, threads);
 
   // 6. integrate, second half: kick with F(t + dt)
-  if (!kick(state_.particles, dt, scene_.gravity, gravity, workspace_.ranges, threads)) check_state("integrate");
+  if (!kick(state_.particles, dt, scene_.gravity, gravity, workspace_.ranges, threads))
+    check_state("integrate");
 
   // 7. phases: fill -> settle -> run -> done
   advance_phase();

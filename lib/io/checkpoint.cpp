@@ -374,7 +374,7 @@ void write_checkpoint(const std::string& path, const Scene& scene, const State& 
   namespace fs = std::filesystem;
   // lists saved verbatim must describe the particles saved with them; they
   // do between steps, not between a removal and the rebuild that follows it
-  if (!state.detached && !state.lists_current())
+  if (!state.list_slot.empty())
     throw Error(path + ": cannot write a checkpoint between a removal or insertion and the "
                        "neighbour rebuild (the contact lists are renumbered at the rebuild)");
   const std::string tmp = path + ".tmp";
