@@ -54,6 +54,12 @@ void add_run_command(CLI::App& app) {
       std::printf("screwdem run: started from the bed at t = %.6g s\n", r.started_at);
     std::printf("screwdem run: %s after %.4f s simulated in %.1f s wall (%.3g particle-steps/s, %d threads)\n",
                 r.status.c_str(), r.simulated_time, r.wall_time, r.particle_steps_per_second, r.threads);
+    if (r.stepping_time > 0) {
+      std::printf("  stepping loop %.1f s:", r.stepping_time);
+      for (const auto& [stage, t] : r.stage_times)
+        std::printf(" %s %.0f%%", stage.c_str(), 100.0 * t / r.stepping_time);
+      std::printf("\n");
+    }
     std::printf("  particles %llu in the domain, %llu inserted, %llu discharged, %llu lost\n",
                 static_cast<unsigned long long>(r.particles), static_cast<unsigned long long>(r.inserted),
                 static_cast<unsigned long long>(r.discharged), static_cast<unsigned long long>(r.lost));

@@ -160,7 +160,8 @@ void balance_threads(const State& state, int nt, ForceWorkspace& ws) {
 }
 
 template <class Fx>
-void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int threads) {
+bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int threads,
+                    const ForceStageEnd& end) {
   Particles& p = state.particles;
   const std::size_t n_types = scene.particle_types.size();
   const std::size_t n_bodies = scene.bodies.size();
@@ -186,7 +187,8 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
   for (auto& b : ws.blocks)
     if (!b) b = std::make_unique<ContactBlockStorage>();
 
-#pragma omp parallel num_threads(nt)
+  bool all_ended = true;
+#pragma omp parallel num_threads(nt) reduction(&& : all_ended)
   {
     const int t = omp_get_thread_num();
     const std::size_t lo = ws.ranges.lo(t), hi = ws.ranges.hi(t);
@@ -302,6 +304,8 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
         }
       }
     }
+    // this thread's particles are complete: no later thread spills backwards
+    if (end) all_ended = end(lo, hi);
   }
   state.body_force.assign(n_bodies, Vec3::Zero());
   state.body_torque.assign(n_bodies, Vec3::Zero());
@@ -310,6 +314,7 @@ void contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       state.body_force[b] += ws.body_force[u][b];
       state.body_torque[b] += ws.body_torque[u][b];
     }
+  return all_ended;
 }
 
 template <std::size_t... I>

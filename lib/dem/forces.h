@@ -2,6 +2,8 @@
 // the scene loads (a kernel per combination of effects, no per-contact flag).
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -32,9 +34,19 @@ struct ForceWorkspace {
   ForceWorkspace& operator=(ForceWorkspace&&) noexcept;
 };
 
+/// What each thread does, still inside the force stage's parallel region,
+/// once the forces on its own particles (slots lo..hi) are complete: the
+/// step's second half kick runs there, on the core whose cache holds those
+/// forces, without a parallel region of its own to start. Returns false to
+/// report a non-finite result.
+using ForceStageEnd = std::function<bool(std::size_t lo, std::size_t hi)>;
+
 /// Computes State::particles.force/torque (contacts only) and
-/// State::body_force/body_torque from the pair and wall lists.
-using ForceKernel = void (*)(const Scene&, State&, ForceWorkspace&, int threads);
+/// State::body_force/body_torque from the pair and wall lists, then calls
+/// `end` (if not empty) from each thread on its own particles. Returns false
+/// if any call of `end` did.
+using ForceKernel = bool (*)(const Scene&, State&, ForceWorkspace&, int threads,
+                             const ForceStageEnd& end);
 
 /// The kernel for the scene's effects, picked once when the scene loads.
 ForceKernel select_force_kernel(const Effects& effects);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/sinks.h"
+
 namespace screwdem {
 namespace {
 
@@ -18,11 +20,13 @@ inline void half_kick(Particles& p, std::size_t i, double half, const Vec3& g) {
 }
 
 template <bool Gravity>
-DriftResult kick_drift_impl(Particles& p, double dt, const Vec3& g, const ThreadRanges& r) {
-  const double half = 0.5 * dt;
+DriftResult kick_drift_impl(const Scene& scene, Particles& p, const ThreadRanges& r) {
+  const double dt = scene.dt, half = 0.5 * dt;
+  const Vec3 g = scene.gravity;
   double max_d2 = 0;
   double check = 0;  // non-finite if any position or velocity is
-#pragma omp parallel num_threads(r.threads()) reduction(max : max_d2) reduction(+ : check)
+  std::size_t leaving = 0;
+#pragma omp parallel num_threads(r.threads()) reduction(max : max_d2) reduction(+ : check, leaving)
   {
     const int t = omp_get_thread_num();
     for (std::size_t i = r.lo(t); i < r.hi(t); ++i) {
@@ -30,51 +34,37 @@ DriftResult kick_drift_impl(Particles& p, double dt, const Vec3& g, const Thread
       p.position[i] += dt * p.velocity[i];
       max_d2 = std::max(max_d2, (p.position[i] - p.position_at_rebuild[i]).squaredNorm());
       check += 0.0 * (p.position[i].sum() + p.velocity[i].sum() + p.angular_velocity[i].sum());
+      leaving += leaves(scene, p.position[i]) ? 1 : 0;
     }
   }
-  return {max_d2, std::isfinite(check)};
+  return {max_d2, std::isfinite(check), leaving};
 }
 
 template <bool Gravity>
-bool kick_impl(Particles& p, double dt, const Vec3& g, const ThreadRanges& r) {
-  const double half = 0.5 * dt;
+bool kick_impl(const Scene& scene, Particles& p, std::size_t lo, std::size_t hi) {
+  const double half = 0.5 * scene.dt;
+  const Vec3 g = scene.gravity;
   double check = 0;  // non-finite if any velocity is
-#pragma omp parallel num_threads(r.threads()) reduction(+ : check)
-  {
-    const int t = omp_get_thread_num();
-    for (std::size_t i = r.lo(t); i < r.hi(t); ++i) {
-      half_kick<Gravity>(p, i, half, g);
-      check += 0.0 * (p.velocity[i].sum() + p.angular_velocity[i].sum());
-    }
+  for (std::size_t i = lo; i < hi; ++i) {
+    half_kick<Gravity>(p, i, half, g);
+    check += 0.0 * (p.velocity[i].sum() + p.angular_velocity[i].sum());
   }
   return std::isfinite(check);
 }
 
-// the caller's ranges, or even ones where they do not fit (the particles
-// changed since the force stage set them)
-const ThreadRanges& usable(const ThreadRanges& r, std::size_t n, int threads,
-                           ThreadRanges& fallback) {
-  const int nt = std::max(1, threads);
-  if (r.fit(n, nt)) return r;
-  fallback = even_ranges(n, nt);
-  return fallback;
-}
-
 }  // namespace
 
-DriftResult kick_drift(Particles& p, double dt, const Vec3& gravity, bool with_gravity,
-                       const ThreadRanges& ranges, int threads) {
-  ThreadRanges fallback;
-  const ThreadRanges& r = usable(ranges, p.size(), threads, fallback);
-  return with_gravity ? kick_drift_impl<true>(p, dt, gravity, r)
-                      : kick_drift_impl<false>(p, dt, gravity, r);
+DriftResult kick_drift(const Scene& scene, Particles& p, const ThreadRanges& ranges, int threads) {
+  const int nt = std::max(1, threads);
+  const ThreadRanges even = ranges.fit(p.size(), nt) ? ThreadRanges{} : even_ranges(p.size(), nt);
+  const ThreadRanges& r = ranges.fit(p.size(), nt) ? ranges : even;
+  return scene.effects.gravity ? kick_drift_impl<true>(scene, p, r)
+                               : kick_drift_impl<false>(scene, p, r);
 }
 
-bool kick(Particles& p, double dt, const Vec3& gravity, bool with_gravity,
-          const ThreadRanges& ranges, int threads) {
-  ThreadRanges fallback;
-  const ThreadRanges& r = usable(ranges, p.size(), threads, fallback);
-  return with_gravity ? kick_impl<true>(p, dt, gravity, r) : kick_impl<false>(p, dt, gravity, r);
+bool kick(const Scene& scene, Particles& p, std::size_t lo, std::size_t hi) {
+  return scene.effects.gravity ? kick_impl<true>(scene, p, lo, hi)
+                               : kick_impl<false>(scene, p, lo, hi);
 }
 
 }  // namespace screwdem

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -27,6 +28,39 @@ const char* phase_name(Phase p) {
   }
   return "?";
 }
+
+const char* stage_name(Stage s) {
+  switch (s) {
+    case Stage::integrate: return "integrate";
+    case Stage::bodies: return "bodies";
+    case Stage::sinks_sources: return "sinks_sources";
+    case Stage::neighbours: return "neighbours";
+    case Stage::forces: return "forces";
+    case Stage::phases: return "phases";
+  }
+  return "?";
+}
+
+namespace {
+
+// adds the time since the last lap to a stage (a clock read is ~20 ns: the
+// breakdown costs nothing next to a step)
+class StageClock {
+ public:
+  explicit StageClock(StageTimes& times) : times_(times), last_(Clock::now()) {}
+  void lap(Stage s) {
+    const Clock::time_point now = Clock::now();
+    times_[static_cast<std::size_t>(s)] += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  StageTimes& times_;
+  Clock::time_point last_;
+};
+
+}  // namespace
 
 // what depends on the scene and the threads only, not on the state
 void Simulation::set_up(int threads) {
@@ -109,7 +143,7 @@ void Simulation::refresh() {
   warn_deep_wall_overlaps();
   state_.rebuild_needed = true;
   update_neighbours(scene_, state_, grid_, active_threads());
-  forces_(scene_, state_, workspace_, active_threads());
+  forces_(scene_, state_, workspace_, active_threads(), {});
 }
 
 int Simulation::active_threads() const {
@@ -120,39 +154,44 @@ int Simulation::active_threads() const {
 
 // One time step: a flat list of named stages.
 void Simulation::step() {
-  const double dt = scene_.dt;
-  const bool gravity = scene_.effects.gravity;
   const int threads = active_threads();
+  StageClock clock(stage_times_);
 
   // 1. integrate, first half: kick with F(t), drift to x(t + dt)
-  const DriftResult drift =
-      kick_drift(state_.particles, dt, scene_.gravity, gravity, workspace_.ranges, threads);
+  const DriftResult drift = kick_drift(scene_, state_.particles, workspace_.ranges, threads);
   state_.max_displacement2 = std::max(state_.max_displacement2, drift.max_displacement2);
   ++state_.step;
-  state_.time = static_cast<double>(state_.step) * dt;
+  state_.time = static_cast<double>(state_.step) * scene_.dt;
   // a non-finite particle (an edited or restored state) stops here, before
   // the sinks would remove it as lost and the cell grid could not bin it
   if (!drift.finite) check_state("integrate, first half");
+  clock.lap(Stage::integrate);
 
   // 2. bodies: prescribed motion to t + dt
   move_bodies();
+  clock.lap(Stage::bodies);
 
   // 3. sinks and sources: outlets, domain, fills
-  remove_particles(scene_, state_);
+  remove_particles(scene_, state_, drift.leaving);
   insert_particles(scene_, state_);
+  clock.lap(Stage::sinks_sources);
 
   // 4. neighbours: rebuild the lists when the skin is used up
   update_neighbours(scene_, state_, grid_, threads);
+  clock.lap(Stage::neighbours);
 
-  // 5. forces: every contact law the scene names
-  forces_(scene_, state_, workspace_, threads);
-
-  // 6. integrate, second half: kick with F(t + dt)
-  if (!kick(state_.particles, dt, scene_.gravity, gravity, workspace_.ranges, threads))
-    check_state("integrate");
+  // 5. forces: every contact law the scene names; and 6. integrate, second
+  // half: each thread kicks its own particles with F(t + dt) as soon as their
+  // forces are complete, inside the force stage's parallel region
+  Particles& p = state_.particles;
+  const bool finite = forces_(scene_, state_, workspace_, threads,
+                              [&](std::size_t lo, std::size_t hi) { return kick(scene_, p, lo, hi); });
+  if (!finite) check_state("forces and second half kick");
+  clock.lap(Stage::forces);
 
   // 7. phases: fill -> settle -> run -> done
   advance_phase();
+  clock.lap(Stage::phases);
 }
 
 void Simulation::run_until(double time) {

@@ -1,6 +1,7 @@
 // One run: a Scene, its State, and the step as a flat list of named stages.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,6 +12,13 @@
 #include "dem/state.h"
 
 namespace screwdem {
+
+/// The stages of a step, in order, for the wall-time breakdown.
+enum class Stage { integrate, bodies, sinks_sources, neighbours, forces, phases };
+inline constexpr int kStages = 6;
+const char* stage_name(Stage s);
+/// Wall time spent in each stage since the Simulation was made, s.
+using StageTimes = std::array<double, kStages>;
 
 /// Drives a State through the phases fill -> settle -> run -> done.
 class Simulation {
@@ -41,6 +49,9 @@ class Simulation {
   /// work. A function of the particle count only, so runs stay reproducible.
   int active_threads() const;
   static constexpr std::size_t kParticlesPerThread = 2000;
+  /// Wall time each stage of step() has taken so far (this object's steps), s:
+  /// where a run's time goes, like LIGGGHTS's timing breakdown.
+  const StageTimes& stage_times() const { return stage_times_; }
   /// Mean kinetic energy per particle at the last settle check, J.
   double last_kinetic_energy_per_particle() const { return last_ke_; }
 
@@ -78,7 +89,9 @@ class Simulation {
   std::uint64_t settle_check_every_ = 1;
   double last_ke_ = 0;
   std::vector<std::string> warnings_;
-  std::vector<std::uint64_t> warned_;  // particle ids warned about a deep overlap
+  std::vector<std::uint64_t> warned_;
+  StageTimes stage_times_{};
+  // particle ids warned about a deep overlap
 };
 
 /// The number of threads "0 = all cores" means here.

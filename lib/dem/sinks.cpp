@@ -1,5 +1,6 @@
 #include "dem/sinks.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "dem/neighbours.h"
@@ -7,17 +8,16 @@
 namespace screwdem {
 
 std::size_t remove_particles(const Scene& scene, State& state) {
+  std::size_t leaving = 0;
+  for (const Vec3& x : state.particles.position) leaving += leaves(scene, x) ? 1 : 0;
+  return remove_particles(scene, state, leaving);
+}
+
+std::size_t remove_particles(const Scene& scene, State& state, std::size_t leaving) {
+  // most steps remove nothing
+  if (leaving == 0) return 0;
   Particles& p = state.particles;
   const std::size_t n = p.size();
-  // a cheap scan first: most steps remove nothing
-  std::size_t leaving = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = p.position[i];
-    bool out = !scene.domain.contains(x);
-    for (const Outlet& o : scene.outlets) out = out || o.region.contains(x);
-    leaving += out ? 1 : 0;
-  }
-  if (leaving == 0) return 0;
 
   std::vector<char> remove(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -39,10 +39,11 @@ std::size_t remove_particles(const Scene& scene, State& state) {
       ++state.ledger.lost;
     }
   }
+  const auto removed = static_cast<std::size_t>(std::count(remove.begin(), remove.end(), 1));
   track_removed_particles(state, remove);
   p.remove_flagged(remove);
   state.rebuild_needed = true;
-  return leaving;
+  return removed;
 }
 
 }  // namespace screwdem

@@ -134,6 +134,10 @@ void write_summary(const RunSummary& r, const Scene& scene) {
     << "  \"stepping_wall_time_s\": " << r.stepping_time << ",\n"
     << "  \"stepping_particle_steps_per_second\": " << r.stepping_particle_steps_per_second << ",\n"
     << "  \"neighbour_rebuilds\": " << r.rebuilds << ",\n"
+    << "  \"stage_wall_time_s\": {";
+  for (std::size_t k = 0; k < r.stage_times.size(); ++k)
+    f << (k ? ", " : "") << "\"" << r.stage_times[k].first << "\": " << r.stage_times[k].second;
+  f << "},\n"
     << "  \"hdf5\": \"" << json_escape(r.h5_path) << "\",\n"
     << "  \"xdmf\": \"" << json_escape(r.xdmf_path) << "\",\n"
     << "  \"plots\": [";
@@ -307,6 +311,7 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   // loop time (LIGGGHTS's "Loop time"): without reading the scene or the
   // bed, and without the final output and plots
   const std::uint64_t particle_steps_before_loop = particle_steps;
+  const StageTimes stage_times_before_loop = sim.stage_times();
   const auto loop_start = std::chrono::steady_clock::now();
   try {
     if (entered_run && scene.output.checkpoint_at_settle) checkpoint(settled_path, "settled");
@@ -346,6 +351,13 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
     r.message = e.what();
   }
   r.stepping_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  double in_stages = 0;
+  for (int k = 0; k < kStages; ++k) {
+    const double t = sim.stage_times()[static_cast<std::size_t>(k)] - stage_times_before_loop[static_cast<std::size_t>(k)];
+    r.stage_times.emplace_back(stage_name(static_cast<Stage>(k)), t);
+    in_stages += t;
+  }
+  r.stage_times.emplace_back("output", std::max(0.0, r.stepping_time - in_stages));
   if (r.stepping_time > 0)
     r.stepping_particle_steps_per_second =
         static_cast<double>(particle_steps - particle_steps_before_loop) / r.stepping_time;

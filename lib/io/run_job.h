@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/measurements.h"
@@ -50,6 +51,9 @@ struct RunSummary {
   /// sampling and checkpoints), s and particle-steps/s
   double stepping_time = 0;
   double stepping_particle_steps_per_second = 0;
+  /// Where the stepping loop's time went: each stage of a step, and
+  /// "output" (sampling, snapshots, checkpoints, progress: the loop's rest), s
+  std::vector<std::pair<std::string, double>> stage_times;
   std::uint64_t rebuilds = 0;  ///< neighbour list rebuilds since t = 0 (a resumed run's included)
   int threads = 1;
   // the flow at the outlet, when the scene has one and the run phase ran
