@@ -104,6 +104,7 @@ void add_bench_command(CLI::App& app) {
   add_bench_core_command(*cmd);
   add_bench_feeder_command(*cmd);
   add_bench_sdf_command(*cmd);
+  add_bench_threads_command(*cmd);
 }
 
 }  // namespace screwdem::cli

@@ -12,6 +12,7 @@ void add_sdf_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_bench_core_command(CLI::App& bench);
+void add_bench_threads_command(CLI::App& bench);
 void add_bench_feeder_command(CLI::App& bench);
 void add_study_command(CLI::App& app);
 void add_study_timestep_command(CLI::App& study);
