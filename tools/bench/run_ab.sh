@@ -4,6 +4,10 @@
 # ROUNDS times; prints each configuration's median particle-steps/s (over
 # the whole job, and over the stepping loop alone where the binary reports
 # it). Copy the binaries first: a rebuild during the rounds would replace them.
+# Threads wait as OMP_WAIT_POLICY says (passive when it is unset: on a shared
+# machine a spinning thread takes the core its partner needs; on cores given
+# to the run alone, active starts a parallel region in 3 us instead of 17 to
+# 27: `screwdem bench threads`).
 #
 #   tools/bench/run_ab.sh SCENE BED ROUNDS BINARY:THREADS...
 #
@@ -24,7 +28,7 @@ for r in $(seq "$rounds"); do
   for c in "$@"; do
     bin=${c%:*} threads=${c#*:}
     rm -rf "$work/out"
-    OMP_WAIT_POLICY=passive "$bin" run "$scene" --from "$bed" --out "$work/out" -t "$threads" -q \
+    OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive} "$bin" run "$scene" --from "$bed" --out "$work/out" -t "$threads" -q \
       > "$work/log" 2>&1 || { echo "run_ab: $c failed:" >&2; cat "$work/log" >&2; exit 1; }
     echo "$c $(rate particle_steps_per_second) $(rate stepping_particle_steps_per_second)" >> "$work/rates"
     echo "round $r: $c $(rate particle_steps_per_second)"
