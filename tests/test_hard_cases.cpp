@@ -529,9 +529,26 @@ TEST_CASE("a non-finite particle state stops the run, naming the particle and th
     CHECK_THROWS_WITH(sim.step(), Contains("particle id 1 ") && Contains("at step 11 "));
   }
   // added from outside: refused at refresh, before the cell grid sees it
-  Simulation sim(scene, 1);
-  sim.add_particle(0, Vec3(0, 0, kR), Vec3(0, nan, 0));
-  CHECK_THROWS_WITH(sim.refresh(), Contains("particle id 0 ") && Contains("at step 0 "));
+  {
+    Simulation sim(scene, 1);
+    sim.add_particle(0, Vec3(0, 0, kR), Vec3(0, nan, 0));
+    CHECK_THROWS_WITH(sim.refresh(), Contains("particle id 0 ") && Contains("at step 0 "));
+  }
+  // a finite state whose forces are not: two centres that the drift brings
+  // onto the same point exactly (the contact normal is 0/0), caught after
+  // the second half kick, which each thread runs inside the force stage
+  {
+    Simulation sim(scene, 1);
+    // -dt + dt * 1 is 0 exactly, for both (no force, and g has no x part)
+    const double dt = scene.dt;
+    sim.add_particle(0, Vec3(-dt, 0, 0.005), Vec3(1, 0, 0));
+    sim.add_particle(0, Vec3(dt, 0, 0.005), Vec3(-1, 0, 0));
+    sim.refresh();
+    auto& p = sim.state().particles;
+    for (std::size_t i = 0; i < p.size(); ++i) p.force[i] = p.torque[i] = Vec3::Zero();
+    CHECK_THROWS_WITH(sim.step(), Contains("stage 'forces and second half kick' at step 1 ") &&
+                                      Contains("particle id "));
+  }
 }
 
 // (h) through the job: what it had is saved before the error is reported.

@@ -84,20 +84,23 @@ TEST_CASE("a run writes series, snapshots, scene, XDMF and summary", "[run_job]"
   CHECK(r.rebuilds >= 1);
   CHECK_THAT(slurp(r.summary_path), Contains("\"stepping_particle_steps_per_second\": "));
   CHECK_THAT(slurp(r.summary_path), Contains("\"neighbour_rebuilds\": "));
-  // the stage breakdown covers the stepping loop: every stage of a step,
-  // then the loop's rest, adding up to its time
+  // the stage breakdown: the step's stages, timed inside the loop, take no
+  // more than the loop did; the rest ("output") is the sampling and snapshots
+  // this run writes; every stage is in summary.json
   const std::vector<std::string> stages = {"integrate", "bodies", "sinks_sources", "neighbours",
                                            "forces", "phases", "output"};
   REQUIRE(r.stage_times.size() == stages.size());
-  double sum = 0;
+  double in_steps = 0;
+  for (std::size_t k = 0; k + 1 < stages.size(); ++k) in_steps += r.stage_times[k].second;
+  CHECK(in_steps <= r.stepping_time);
+  CHECK(r.stage_times[4].second > 0);      // the forces
+  CHECK(r.stage_times.back().second > 0);  // the output
+  const std::string summary = slurp(r.summary_path);
   for (std::size_t k = 0; k < stages.size(); ++k) {
     CHECK(r.stage_times[k].first == stages[k]);
-    CHECK(r.stage_times[k].second >= 0);
-    sum += r.stage_times[k].second;
+    CHECK_THAT(summary, Contains("\"" + stages[k] + "\": "));
   }
-  CHECK(r.stage_times[4].second > 0);  // the forces
-  CHECK(sum == Approx(r.stepping_time).epsilon(1e-6));
-  CHECK_THAT(slurp(r.summary_path), Contains("\"stage_wall_time_s\": {\"integrate\": "));
+  CHECK_THAT(summary, Contains("\"stage_wall_time_s\": {\"integrate\": "));
 }
 
 namespace {

@@ -220,11 +220,12 @@ TEST_CASE("the force stage gives the same forces on 1 to 3 threads with its spil
     // what each thread's end call sees: its particles' forces must be
     // complete by then (the second half kick uses them there)
     const std::size_t n = state.particles.size();
-    std::vector<Vec3> seen(n, Vec3::Constant(std::nan("")));
+    std::vector<Vec3> seen_force(n, Vec3::Constant(std::nan(""))), seen_torque = seen_force;
     std::vector<int> ended(n, 0);
     REQUIRE(forces(scene, state, ws, threads, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t i = lo; i < hi; ++i) {
-        seen[i] = state.particles.force[i];
+        seen_force[i] = state.particles.force[i];
+        seen_torque[i] = state.particles.torque[i];
         ++ended[i];
       }
       return true;
@@ -232,7 +233,8 @@ TEST_CASE("the force stage gives the same forces on 1 to 3 threads with its spil
     for (std::size_t i = 0; i < n; ++i) {
       INFO("particle slot " << i << " of " << n << ", " << threads << " threads");
       REQUIRE(ended[i] == 1);
-      REQUIRE(seen[i] == state.particles.force[i]);
+      REQUIRE(seen_force[i] == state.particles.force[i]);
+      REQUIRE(seen_torque[i] == state.particles.torque[i]);
     }
     if (threads > 1) {
       // the spills really were used: some partner lies past a range's end

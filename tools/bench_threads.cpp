@@ -4,14 +4,20 @@
 // work a thread needs per step before a second one pays (docs/performance.md).
 #include <omp.h>
 
+#include <sched.h>
+
 #include <atomic>
-#include <cstdlib>
 #include <chrono>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "core/error.h"
 #include "tools/bench_stats.h"
 #include "tools/commands.h"
 
@@ -22,6 +28,13 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// wait until `turn` reads `value`; yields now and then, so that two threads
+// sharing one CPU still get through (slowly) instead of spinning a time slice each
+void wait_for(const std::atomic<int>& turn, int value) {
+  for (int spins = 0; turn.load(std::memory_order_acquire) != value; ++spins)
+    if (spins % 4096 == 4095) std::this_thread::yield();
 }
 
 // an empty parallel region with two threads, us (under the OMP_WAIT_POLICY
@@ -43,14 +56,12 @@ double line_round_trip_ns(int trips) {
   const Clock::time_point t0 = Clock::now();
   std::thread other([&] {
     for (int k = 0; k < trips; ++k) {
-      while (turn.load(std::memory_order_acquire) != 2 * k + 1) {
-      }
+      wait_for(turn, 2 * k + 1);
       turn.store(2 * k + 2, std::memory_order_release);
     }
   });
   for (int k = 0; k < trips; ++k) {
-    while (turn.load(std::memory_order_acquire) != 2 * k) {
-    }
+    wait_for(turn, 2 * k);
     turn.store(2 * k + 1, std::memory_order_release);
   }
   other.join();
@@ -59,24 +70,35 @@ double line_round_trip_ns(int trips) {
 
 // a block one thread writes and the other then reads, as a particle's data
 // goes from the thread that integrates it to one that reads it as a
-// partner; ns per 64-byte line, both directions included
+// partner; ns per 64-byte line for one write pass and one read pass.
+// Integer adds, four chains: the passes wait on the memory, not on adds.
+using Word = std::uint64_t;
+Word read_block(const std::vector<Word>& block) {
+  Word a = 0, b = 0, c = 0, d = 0;
+  for (std::size_t i = 0; i + 3 < block.size(); i += 4) {
+    a += block[i];
+    b += block[i + 1];
+    c += block[i + 2];
+    d += block[i + 3];
+  }
+  return a + b + c + d;
+}
+
 double handoff_ns_per_line(std::size_t bytes, int rounds) {
-  std::vector<double> block(bytes / sizeof(double), 1.0);
+  std::vector<Word> block(bytes / sizeof(Word), 1);
   std::atomic<int> turn{0};
-  double sum = 0;
+  Word sum = 0;
   const Clock::time_point t0 = Clock::now();
   std::thread writer([&] {
     for (int k = 0; k < rounds; ++k) {
-      while (turn.load(std::memory_order_acquire) != 2 * k) {
-      }
-      for (double& v : block) v += 1.0;
+      wait_for(turn, 2 * k);
+      for (Word& v : block) v += 1;
       turn.store(2 * k + 1, std::memory_order_release);
     }
   });
   for (int k = 0; k < rounds; ++k) {
-    while (turn.load(std::memory_order_acquire) != 2 * k + 1) {
-    }
-    for (double v : block) sum += v;
+    wait_for(turn, 2 * k + 1);
+    sum += read_block(block);
     turn.store(2 * k + 2, std::memory_order_release);
   }
   writer.join();
@@ -87,13 +109,13 @@ double handoff_ns_per_line(std::size_t bytes, int rounds) {
 // the same block written and read by one thread: what the hand-off costs
 // without crossing, ns per line
 double same_core_ns_per_line(std::size_t bytes, int rounds) {
-  std::vector<double> block(bytes / sizeof(double), 1.0);
-  double sum = 0;
+  std::vector<Word> block(bytes / sizeof(Word), 1);
+  Word sum = 0;
   const Clock::time_point t0 = Clock::now();
   for (int k = 0; k < rounds; ++k) {
-    for (double& v : block) v += 1.0;
+    for (Word& v : block) v += 1;
     asm volatile("" ::: "memory");
-    for (double v : block) sum += v;
+    sum += read_block(block);
   }
   const double lines = static_cast<double>(bytes) / 64.0;
   return sum > 0 ? seconds_since(t0) / rounds / lines * 1e9 : 0.0;
@@ -104,6 +126,11 @@ struct ThreadsBenchCommand {
 };
 
 void run_threads_bench(const ThreadsBenchCommand& c) {
+  // two threads on one CPU would measure the scheduler, not the cores
+  cpu_set_t cpus;
+  if (sched_getaffinity(0, sizeof(cpus), &cpus) == 0 && CPU_COUNT(&cpus) < 2)
+    throw Error("bench threads: this process may run on " + std::to_string(CPU_COUNT(&cpus)) +
+                " CPU; it needs 2 (check taskset, the cgroup's cpuset, OMP_PLACES)");
   std::vector<double> region, trip, handoff, same;
   // the lines first: once a region has run, OpenMP's threads may go on
   // spinning (OMP_WAIT_POLICY=active) on the core these need

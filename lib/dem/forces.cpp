@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <utility>
 
+#include "core/error.h"
 #include "dem/contact_law.h"
 
 namespace screwdem {
@@ -188,9 +190,12 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
     if (!b) b = std::make_unique<ContactBlockStorage>();
 
   bool all_ended = true;
+  int team = nt;
 #pragma omp parallel num_threads(nt) reduction(&& : all_ended)
   {
     const int t = omp_get_thread_num();
+    // every range needs its thread (OMP_DYNAMIC or a thread limit could give fewer)
+    if (t == 0) team = omp_get_num_threads();
     const std::size_t lo = ws.ranges.lo(t), hi = ws.ranges.hi(t);
     std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec3::Zero());
     std::fill(p.torque.begin() + lo, p.torque.begin() + hi, Vec3::Zero());
@@ -304,9 +309,14 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
         }
       }
     }
-    // this thread's particles are complete: no later thread spills backwards
+    // this thread's particles are complete: no later thread spills backwards,
+    // and the barrier above also means that no earlier thread still reads
+    // this thread's velocities as partners when the kick changes them
     if (end) all_ended = end(lo, hi);
   }
+  if (team != nt)
+    throw Error("forces: OpenMP gave " + std::to_string(team) + " threads of the " +
+                std::to_string(nt) + " asked for (unset OMP_DYNAMIC and OMP_THREAD_LIMIT)");
   state.body_force.assign(n_bodies, Vec3::Zero());
   state.body_torque.assign(n_bodies, Vec3::Zero());
   for (int u = 0; u < nt; ++u)

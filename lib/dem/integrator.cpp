@@ -56,8 +56,9 @@ bool kick_impl(const Scene& scene, Particles& p, std::size_t lo, std::size_t hi)
 
 DriftResult kick_drift(const Scene& scene, Particles& p, const ThreadRanges& ranges, int threads) {
   const int nt = std::max(1, threads);
-  const ThreadRanges even = ranges.fit(p.size(), nt) ? ThreadRanges{} : even_ranges(p.size(), nt);
-  const ThreadRanges& r = ranges.fit(p.size(), nt) ? ranges : even;
+  const bool fits = ranges.fit(p.size(), nt);
+  const ThreadRanges even = fits ? ThreadRanges{} : even_ranges(p.size(), nt);
+  const ThreadRanges& r = fits ? ranges : even;
   return scene.effects.gravity ? kick_drift_impl<true>(scene, p, r)
                                : kick_drift_impl<false>(scene, p, r);
 }

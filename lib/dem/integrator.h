@@ -3,7 +3,6 @@
 
 #include <cstddef>
 
-#include "core/vec3.h"
 #include "dem/particles.h"
 #include "dem/scene.h"
 #include "dem/thread_ranges.h"

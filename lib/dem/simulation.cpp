@@ -184,8 +184,8 @@ void Simulation::step() {
   // half: each thread kicks its own particles with F(t + dt) as soon as their
   // forces are complete, inside the force stage's parallel region
   Particles& p = state_.particles;
-  const bool finite = forces_(scene_, state_, workspace_, threads,
-                              [&](std::size_t lo, std::size_t hi) { return kick(scene_, p, lo, hi); });
+  auto second_half = [&](std::size_t lo, std::size_t hi) { return kick(scene_, p, lo, hi); };
+  const bool finite = forces_(scene_, state_, workspace_, threads, second_half);
   if (!finite) check_state("forces and second half kick");
   clock.lap(Stage::forces);
 

@@ -89,9 +89,8 @@ class Simulation {
   std::uint64_t settle_check_every_ = 1;
   double last_ke_ = 0;
   std::vector<std::string> warnings_;
-  std::vector<std::uint64_t> warned_;
+  std::vector<std::uint64_t> warned_;  // particle ids warned about a deep overlap
   StageTimes stage_times_{};
-  // particle ids warned about a deep overlap
 };
 
 /// The number of threads "0 = all cores" means here.

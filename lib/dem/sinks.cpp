@@ -7,12 +7,6 @@
 
 namespace screwdem {
 
-std::size_t remove_particles(const Scene& scene, State& state) {
-  std::size_t leaving = 0;
-  for (const Vec3& x : state.particles.position) leaving += leaves(scene, x) ? 1 : 0;
-  return remove_particles(scene, state, leaving);
-}
-
 std::size_t remove_particles(const Scene& scene, State& state, std::size_t leaving) {
   // most steps remove nothing
   if (leaving == 0) return 0;

@@ -25,8 +25,4 @@ inline bool leaves(const Scene& scene, const Vec3& x) {
 /// no scan. Returns how many were removed.
 std::size_t remove_particles(const Scene& scene, State& state, std::size_t leaving);
 
-/// The same, counting the leaving particles itself (a state edited from
-/// outside the step).
-std::size_t remove_particles(const Scene& scene, State& state);
-
 }  // namespace screwdem

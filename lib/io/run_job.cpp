@@ -353,7 +353,8 @@ RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
   r.stepping_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   double in_stages = 0;
   for (int k = 0; k < kStages; ++k) {
-    const double t = sim.stage_times()[static_cast<std::size_t>(k)] - stage_times_before_loop[static_cast<std::size_t>(k)];
+    const auto at = static_cast<std::size_t>(k);
+    const double t = sim.stage_times()[at] - stage_times_before_loop[at];
     r.stage_times.emplace_back(stage_name(static_cast<Stage>(k)), t);
     in_stages += t;
   }

@@ -51,8 +51,10 @@ struct RunSummary {
   /// sampling and checkpoints), s and particle-steps/s
   double stepping_time = 0;
   double stepping_particle_steps_per_second = 0;
-  /// Where the stepping loop's time went: each stage of a step, and
-  /// "output" (sampling, snapshots, checkpoints, progress: the loop's rest), s
+  /// Where this invocation's stepping loop's time went (a resumed run's
+  /// only, like stepping_time; unlike wall_time and rebuilds): each stage of
+  /// a step, and "output" (sampling, snapshots, checkpoints, progress: the
+  /// loop's rest), s
   std::vector<std::pair<std::string, double>> stage_times;
   std::uint64_t rebuilds = 0;  ///< neighbour list rebuilds since t = 0 (a resumed run's included)
   int threads = 1;
