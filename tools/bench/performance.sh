@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The figures of docs/performance.md: the DEM core, the turning feeder and
-# the signed-distance queries, each a median of several timings. Run it on a
+# The figures of docs/performance.md: the DEM core, the turning feeder, the
+# signed-distance queries and what a second thread costs, each a median of
+# several timings. Run it on a
 # quiet machine (nothing else running); timings on a shared machine are
 # only comparable as ratios within one run.
 #
@@ -18,4 +19,6 @@ mkdir -p "$out"
 "$bin" bench core --repeats 5 | tee "$out/core.txt"
 "$bin" bench feeder --repeats 3 | tee "$out/feeder.txt"
 "$bin" bench sdf --cache --repeats 5 | tee "$out/sdf.txt"
+OMP_WAIT_POLICY=active "$bin" bench threads --repeats 5 | tee "$out/threads.txt"
+OMP_WAIT_POLICY=passive "$bin" bench threads --repeats 5 | tail -n +3 | head -1 | tee -a "$out/threads.txt"
 echo "# load after: $(cut -d' ' -f1-3 /proc/loadavg)" | tee -a "$out/machine.txt"
