@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 #include "dem/diagnostics.h"
 #include "dem/forces.h"
@@ -173,16 +174,29 @@ TEST_CASE("1000 particles in a closed box without damping or friction conserve e
   CHECK(sim.state().ledger.lost == 0);
 }
 
-TEST_CASE("two runs with the same thread count are bitwise equal", "[simulation]") {
-  // enough particles that a step really uses two threads (kParticlesPerThread)
+namespace {
+
+// a box bin of side `width` and `height` m filled (2 mm from its walls) with
+// `count` moving particles, every effect on, cohesion 5 |mg|: a bed that
+// keeps many contacts changing, for the threading tests
+Scene cohesive_filled_bin(double width, double height, int count) {
   TestEffects fx;
   fx.gravity = fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
-  const Scene scene = test::make_scene(
-      fx,
-      "[contact]\ncohesion = 5\n"
-      "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.09, 0.09, 0.09]\n"
-      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.088, 0.088, 0.088] }\n"
-      "count = 4500\nvelocity = [0.3, -0.2, 0.1]\n");
+  std::ostringstream t;
+  t << "[contact]\ncohesion = 5\n"
+    << "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\n"
+    << "max = [" << width << ", " << width << ", " << height << "]\n"
+    << "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [" << width - 0.002
+    << ", " << width - 0.002 << ", " << height - 0.002 << "] }\n"
+    << "count = " << count << "\nvelocity = [0.3, -0.2, 0.1]\n";
+  return test::make_scene(fx, t.str());
+}
+
+}  // namespace
+
+TEST_CASE("two runs with the same thread count are bitwise equal", "[simulation]") {
+  // enough particles that a step really uses two threads (kParticlesPerThread)
+  const Scene scene = cohesive_filled_bin(0.09, 0.09, 4500);
   auto run = [&]() {
     Simulation sim(scene, 2);
     REQUIRE(sim.active_threads() == 2);
@@ -202,14 +216,7 @@ TEST_CASE("the force stage gives the same forces on 1 to 3 threads with its spil
   // each thread owns a range of particles and spills forces on partners past
   // it; a lost or doubled spill would change some particle's force by a whole
   // contact, far above the rounding of a sum in another order
-  TestEffects fx;
-  fx.gravity = fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
-  const Scene scene = test::make_scene(
-      fx,
-      "[contact]\ncohesion = 5\n"
-      "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.06, 0.06, 0.09]\n"
-      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.058, 0.058, 0.088] }\n"
-      "count = 2400\nvelocity = [0.3, -0.2, 0.1]\n");
+  const Scene scene = cohesive_filled_bin(0.06, 0.09, 2400);
   Simulation sim(scene, 1);
   for (int k = 0; k < 5000; ++k) sim.step();
   REQUIRE(contact_census(scene, sim.state()).particle_contacts > 1500);

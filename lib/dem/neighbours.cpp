@@ -117,13 +117,23 @@ void detach_contacts(const Scene& scene, State& state) {
   state.rebuild_needed = true;
 }
 
-void track_removed_particles(State& state, const std::vector<char>& removed) {
-  if (state.detached) return;
+namespace {
+
+// list_slot, made explicit where it is empty (lists and particles agreed)
+std::vector<std::uint32_t>& list_slots(State& state, std::size_t particles_in_lists) {
   std::vector<std::uint32_t>& slot = state.list_slot;
   if (slot.empty()) {
-    slot.resize(removed.size());
+    slot.resize(particles_in_lists);
     std::iota(slot.begin(), slot.end(), 0u);
   }
+  return slot;
+}
+
+}  // namespace
+
+void track_removed_particles(State& state, const std::vector<char>& removed) {
+  if (state.detached) return;
+  std::vector<std::uint32_t>& slot = list_slots(state, removed.size());
   std::size_t kept = 0;
   for (std::size_t k = 0; k < slot.size(); ++k)
     if (!removed[k]) slot[kept++] = slot[k];
@@ -132,13 +142,7 @@ void track_removed_particles(State& state, const std::vector<char>& removed) {
 
 void track_appended_particle(State& state) {
   if (state.detached) return;
-  std::vector<std::uint32_t>& slot = state.list_slot;
-  const std::size_t before = state.particles.size() - 1;
-  if (slot.empty()) {
-    slot.resize(before);
-    std::iota(slot.begin(), slot.end(), 0u);
-  }
-  slot.push_back(State::kNewSlot);
+  list_slots(state, state.particles.size() - 1).push_back(State::kNewSlot);
 }
 
 bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads) {
