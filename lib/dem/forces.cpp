@@ -21,17 +21,10 @@ namespace screwdem {
 inline constexpr int kBlock = 128;
 inline constexpr std::uint32_t kWall = 0xffffffffu;
 inline constexpr std::size_t kBodyPad = 8;  // 192 bytes: more than a cache line
-// The work of a particle, a pair entry and a wall entry in balance_threads,
-// in units of a pair test. A wall entry's cost depends on its part: an
-// analytic wall is queried every step and is cheap; a level set's query is
-// dearer, but between queries an entry costs only the check that the
-// particle has not travelled its free distance ([neighbours]
-// wall_free_travel), so its weight is higher in the first step on fresh
-// lists, which queries every entry. Measured in the turning feeder on two
-// threads: with these, both threads end the contact loop together in both
-// kinds of step (docs/performance.md).
-inline constexpr std::uint64_t kParticleWork = 2, kPairWork = 1, kAnalyticWallWork = 2,
-                               kLevelSetWallWork = 6, kLevelSetQueryWork = 30;
+// the work of a particle, a pair entry and a wall entry in balance_threads
+// (measured in the turning feeder: with these both threads end the contact
+// loop together)
+inline constexpr std::uint64_t kParticleWork = 2, kPairWork = 1, kWallWork = 4;
 
 struct ContactBlockStorage {
   int size = 0;
@@ -136,35 +129,26 @@ void scatter_block(const Scene& scene, ContactBlock& b, const ForceSink& sink) {
 }
 
 // Each thread's particles: contiguous ranges of equal estimated work (list
-// entries, weighed as above), so that no thread waits at the end of the
-// contact loop; and how far each thread's partners reach past its range. A
-// function of the lists and of whether this step queries every wall, so
-// results stay the same for a thread count.
-void balance_threads(const Scene& scene, const State& state, int nt, bool query_all,
-                     ForceWorkspace& ws) {
+// entries; a wall entry weighs more, a query being dearer than a pair
+// test), so that no thread waits at the end of the contact loop; and how far
+// each thread's partners reach past its range. A function of the lists
+// only, so results stay the same for a thread count.
+void balance_threads(const State& state, int nt, ForceWorkspace& ws) {
   const std::size_t n = state.particles.size();
-  if (ws.ranges.fit(n, nt) && ws.ranges_rebuild == state.rebuilds &&
-      ws.ranges_query_all == query_all)
-    return;
+  if (ws.ranges.fit(n, nt) && ws.ranges_rebuild == state.rebuilds) return;
   const PairList& pairs = state.pairs;
   const WallList& walls = state.walls;
-  const std::uint64_t level_set_work = query_all ? kLevelSetQueryWork : kLevelSetWallWork;
-  std::vector<std::uint64_t> work_before(n + 1, 0);
-  if (nt > 1)
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint64_t w = kParticleWork + kPairWork * (pairs.offset[i + 1] - pairs.offset[i]);
-      for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k)
-        w += scene.wall_parts[walls.part[k]].free_travel ? level_set_work : kAnalyticWallWork;
-      work_before[i + 1] = work_before[i] + w;
-    }
-  const std::uint64_t total = work_before[n];
+  auto work_before = [&](std::size_t i) {
+    return kParticleWork * i + kPairWork * pairs.offset[i] + kWallWork * walls.offset[i];
+  };
+  const std::uint64_t total = work_before(n);
   std::vector<std::size_t>& begin = ws.ranges.begin;
   begin.assign(static_cast<std::size_t>(nt) + 1, n);
   begin[0] = 0;
   std::size_t i = 0;
   for (int t = 1; t < nt; ++t) {
     const std::uint64_t goal = total * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(nt);
-    while (i < n && work_before[i] < goal) ++i;
+    while (i < n && work_before(i) < goal) ++i;
     begin[static_cast<std::size_t>(t)] = i;
   }
   ws.spill_end.assign(static_cast<std::size_t>(nt), 0);
@@ -175,7 +159,6 @@ void balance_threads(const Scene& scene, const State& state, int nt, bool query_
     ws.spill_end[static_cast<std::size_t>(t)] = end;
   }
   ws.ranges_rebuild = state.rebuilds;
-  ws.ranges_query_all = query_all;
 }
 
 template <class Fx>
@@ -192,13 +175,12 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
   WallList& walls = state.walls;
   // a list fresh from a rebuild or a checkpoint: every wall is queried once
   const bool free_travel = scene.wall_free_travel;
-  const bool query_all = !free_travel || walls.free_travel.size() != walls.part.size();
   if (free_travel && walls.free_travel.size() != walls.part.size()) {
     walls.free_travel.assign(walls.part.size(), 0.0);
     walls.anchor.assign(walls.part.size(), Vec3::Zero());
   }
 
-  balance_threads(scene, state, nt, query_all, ws);
+  balance_threads(state, nt, ws);
   ws.force.resize(nt);
   ws.torque.resize(nt);
   ws.body_force.resize(nt);

@@ -28,7 +28,6 @@ struct ForceWorkspace {
   ThreadRanges ranges;                 ///< also the integrator's
   std::vector<std::size_t> spill_end;  ///< [thread]: one past its farthest partner
   std::uint64_t ranges_rebuild = 0;
-  bool ranges_query_all = false;  ///< ranges for a step that queries every wall
   ForceWorkspace();
   ~ForceWorkspace();
   ForceWorkspace(ForceWorkspace&&) noexcept;
