@@ -71,6 +71,21 @@ TEST_CASE("unknown names and syntax errors are refused clearly", "[scene_file]")
   CHECK_THAT(error_of(kBase + "[gravity]\nvector = [0, 0, nan]\n"), Contains("finite"));
 }
 
+TEST_CASE("the thread balance is named in the scene, lists by default", "[scene_file]") {
+  auto with = [](const std::string& line) {
+    std::string t = kBase;
+    const std::string key = "threads = 1\n";
+    return t.replace(t.find(key), key.size(), key + line);
+  };
+  CHECK(read_scene_text(kBase, "s.toml").thread_balance == Scene::ThreadBalance::lists);
+  CHECK_THAT(read_scene_text(kBase, "s.toml").resolved_text, Contains("thread_balance = 'lists'"));
+  CHECK(read_scene_text(with("thread_balance = \"measured\"\n"), "s.toml").thread_balance ==
+        Scene::ThreadBalance::measured);
+  const std::string e = error_of(with("thread_balance = \"fastest\"\n"));
+  CHECK_THAT(e, Contains("scene.thread_balance"));
+  CHECK_THAT(e, Contains("expected one of"));
+}
+
 TEST_CASE("a time step just below the stable limit runs, just above it is refused",
           "[scene_file][hard]") {
   const Scene ok = read_scene_text(kBase + "[time_step]\nrayleigh_fraction = 0.499\n", "ok.toml");

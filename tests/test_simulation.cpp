@@ -9,6 +9,7 @@
 #include "dem/diagnostics.h"
 #include "dem/forces.h"
 #include "dem/simulation.h"
+#include "dem/thread_ranges.h"
 #include "support.h"
 
 using namespace screwdem;
@@ -268,4 +269,67 @@ TEST_CASE("the force stage gives the same forces on 1 to 3 threads with its spil
     CHECK((many.body_force[0] - one.body_force[0]).norm() < 1e-12 * one.body_force[0].norm() + 1e-15);
     CHECK(many.pairs.history == one.pairs.history);
   }
+}
+
+TEST_CASE("measured shares follow the threads' speeds, smoothed and bounded", "[simulation]") {
+  const std::vector<double> even{0.5, 0.5};
+  // equal speeds keep the shares
+  const std::vector<double> same = shares_from_speeds(even, {100, 100}, {1.0, 1.0});
+  CHECK(same[0] == Approx(0.5));
+  // thread 0 took twice as long for the same work: it runs at half the speed,
+  // so it should get a third; half of the way there from a half
+  const std::vector<double> slow0 = shares_from_speeds(even, {100, 100}, {2.0, 1.0});
+  CHECK(slow0[0] == Approx(0.5 * 0.5 + 0.5 / 3.0));
+  CHECK(slow0[0] + slow0[1] == Approx(1.0));
+  // repeated, the shares converge to the speeds' ratio
+  std::vector<double> s = even;
+  for (int k = 0; k < 40; ++k) {
+    const std::vector<double> work{1000 * s[0], 1000 * s[1]};
+    s = shares_from_speeds(s, work, {work[0] / 1.0, work[1] / 3.0});  // speeds 1 and 3
+  }
+  CHECK(s[0] == Approx(0.25).margin(1e-6));
+  // no time or no work measured: the old shares; a stalled thread keeps a tenth of its share
+  CHECK(shares_from_speeds(slow0, {100, 100}, {0.0, 1.0}) == slow0);
+  CHECK(shares_from_speeds(slow0, {0, 100}, {1.0, 1.0}) == slow0);
+  const std::vector<double> stalled = shares_from_speeds({0.05, 0.95}, {5, 95}, {1e6, 1.0});
+  CHECK(stalled[0] == Approx(0.05).epsilon(0.05));  // the floor, before the shares are normalised
+}
+
+TEST_CASE("measured balance moves work off a slow thread and keeps the forces", "[simulation]") {
+  const Scene scene = cohesive_filled_bin(0.06, 0.09, 2400);
+  Simulation sim(scene, 1);
+  for (int k = 0; k < 2000; ++k) sim.step();
+  REQUIRE(contact_census(scene, sim.state()).particle_contacts > 1000);
+  const ForceKernel forces = select_force_kernel(scene.effects);
+  State one = sim.state();
+  ForceWorkspace ws1;
+  REQUIRE(forces(scene, one, ws1, 1, {}));
+
+  State state = sim.state();
+  ForceWorkspace ws;
+  ws.measured_balance = true;
+  REQUIRE(forces(scene, state, ws, 2, {}));
+  REQUIRE(ws.share.size() == 2);
+  CHECK(ws.share[0] == Approx(0.5));
+  const std::size_t even_split = ws.ranges.hi(0);
+  // as if thread 0 had run at a third of thread 1's speed since the ranges
+  // were set; the next lists (a rebuild) take the shares from it
+  REQUIRE(ws.loop_time.size() == 2);
+  ws.loop_time[0].seconds = 3.0 * ws.range_work[0];
+  ws.loop_time[1].seconds = 1.0 * ws.range_work[1];
+  // (the same state again, its histories not yet advanced by the first call)
+  State again = sim.state();
+  again.rebuilds = state.rebuilds + 1;
+  REQUIRE(forces(scene, again, ws, 2, {}));
+  CHECK(ws.share[0] == Approx(0.5 * 0.5 + 0.5 * 0.25));
+  CHECK(ws.ranges.hi(0) < even_split);
+  // the particles of the moved split still get every contact once
+  double largest = 0, worst = 0;
+  for (std::size_t i = 0; i < one.particles.size(); ++i) {
+    largest = std::max(largest, one.particles.force[i].norm());
+    worst = std::max(worst, (again.particles.force[i] - one.particles.force[i]).norm());
+  }
+  INFO("largest force difference " << worst << " N of " << largest << " N");
+  CHECK(worst < 1e-12 * largest);
+  CHECK(again.pairs.history == one.pairs.history);
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -132,7 +133,8 @@ void scatter_block(const Scene& scene, ContactBlock& b, const ForceSink& sink) {
 // entries; a wall entry weighs more, a query being dearer than a pair
 // test), so that no thread waits at the end of the contact loop; and how far
 // each thread's partners reach past its range. A function of the lists
-// only, so results stay the same for a thread count.
+// only, so results stay the same for a thread count; with measured balance,
+// of the threads' measured speeds too.
 void balance_threads(const State& state, int nt, ForceWorkspace& ws) {
   const std::size_t n = state.particles.size();
   if (ws.ranges.fit(n, nt) && ws.ranges_rebuild == state.rebuilds) return;
@@ -142,14 +144,36 @@ void balance_threads(const State& state, int nt, ForceWorkspace& ws) {
     return kParticleWork * i + kPairWork * pairs.offset[i] + kWallWork * walls.offset[i];
   };
   const std::uint64_t total = work_before(n);
+  const auto nts = static_cast<std::size_t>(nt);
+  const bool measured = ws.measured_balance && nt > 1;
+  if (measured) {
+    if (ws.share.size() != nts) {
+      ws.share.assign(nts, 1.0 / nt);
+    } else if (ws.loop_time.size() == nts) {
+      std::vector<double> seconds(nts);
+      for (std::size_t t = 0; t < nts; ++t) seconds[t] = ws.loop_time[t].seconds;
+      ws.share = shares_from_speeds(ws.share, ws.range_work, seconds);
+    }
+  }
   std::vector<std::size_t>& begin = ws.ranges.begin;
-  begin.assign(static_cast<std::size_t>(nt) + 1, n);
+  begin.assign(nts + 1, n);
   begin[0] = 0;
   std::size_t i = 0;
+  double before = 0;  // the shares of the threads before t
   for (int t = 1; t < nt; ++t) {
-    const std::uint64_t goal = total * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(nt);
+    before += measured ? ws.share[static_cast<std::size_t>(t) - 1] : 0.0;
+    const std::uint64_t goal =
+        measured ? static_cast<std::uint64_t>(static_cast<double>(total) * before)
+                 : total * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(nt);
     while (i < n && work_before(i) < goal) ++i;
     begin[static_cast<std::size_t>(t)] = i;
+  }
+  if (measured) {
+    ws.range_work.resize(nts);
+    for (int t = 0; t < nt; ++t)
+      ws.range_work[static_cast<std::size_t>(t)] =
+          static_cast<double>(work_before(ws.ranges.hi(t)) - work_before(ws.ranges.lo(t)));
+    ws.loop_time.assign(nts, {});
   }
   ws.spill_end.assign(static_cast<std::size_t>(nt), 0);
   for (int t = 0; t < nt; ++t) {
@@ -217,6 +241,8 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       scatter_block<Fx>(scene, block, sink);
     };
 
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point loop_start = ws.measured_balance ? Clock::now() : Clock::time_point{};
     for (std::size_t i = lo; i < hi; ++i) {
       const Vec3 xi = p.position[i];
       const Vec3 vi = p.velocity[i];
@@ -296,6 +322,9 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       compute_block<Fx>(table, dt, block);
       scatter_block<Fx>(scene, block, sink);
     }
+    if (ws.measured_balance && static_cast<std::size_t>(t) < ws.loop_time.size())
+      ws.loop_time[static_cast<std::size_t>(t)].seconds +=
+          std::chrono::duration<double>(Clock::now() - loop_start).count();
     // every thread's last block is in its buffers before any spill is summed
     if (nt > 1) {
 #pragma omp barrier

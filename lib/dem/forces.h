@@ -28,6 +28,16 @@ struct ForceWorkspace {
   ThreadRanges ranges;                 ///< also the integrator's
   std::vector<std::size_t> spill_end;  ///< [thread]: one past its farthest partner
   std::uint64_t ranges_rebuild = 0;
+  /// [scene] thread_balance = "measured": ranges of each thread's share of
+  /// the work (shares_from_speeds), from the contact loop times since the
+  /// ranges were last set.
+  bool measured_balance = false;
+  std::vector<double> share;       ///< [thread]: fraction of the work
+  std::vector<double> range_work;  ///< [thread]: the work its range holds
+  struct alignas(64) LoopTime {    // a cache line each: every thread adds to its own
+    double seconds = 0;
+  };
+  std::vector<LoopTime> loop_time;  ///< [thread]: contact loop, s
   ForceWorkspace();
   ~ForceWorkspace();
   ForceWorkspace(ForceWorkspace&&) noexcept;

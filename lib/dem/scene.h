@@ -88,6 +88,13 @@ struct Scene {
   std::string resolved_text;  ///< the scene with every default filled in (TOML)
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0 = all cores
+  /// How the force stage splits particles between threads: by the work the
+  /// contact lists count (bitwise reproducible for a thread count), or by
+  /// each thread's measured speed as well (for cores of unequal speed, as on
+  /// shared VMs; results then depend on timing, as with LAMMPS's
+  /// `fix balance ... weight time`).
+  enum class ThreadBalance { lists, measured };
+  ThreadBalance thread_balance = ThreadBalance::lists;
 
   // world
   Aabb domain;  ///< particles leaving it are removed and counted as lost, m

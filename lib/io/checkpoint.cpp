@@ -39,6 +39,7 @@ std::string normalised(const std::string& resolved, bool bed) {
     if (toml::table* sub = t[table].as_table()) sub->erase(key);
   };
   erase("scene", "threads");
+  erase("scene", "thread_balance");  // how the threads split the work, not what they compute
   erase("neighbours", "wall_free_travel");  // exact: the same state with it on or off
   erase("output", "checkpoint_interval");
   erase("output", "checkpoint_at_settle");

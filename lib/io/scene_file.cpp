@@ -76,6 +76,9 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
   s.name = meta.text("name", "scene");
   s.seed = static_cast<std::uint64_t>(meta.integer("seed", 1, 0, std::int64_t{1} << 62));
   s.threads = static_cast<int>(meta.integer("threads", 0, 0, 1024));
+  s.thread_balance = meta.text("thread_balance", "lists", {"lists", "measured"}) == "measured"
+                         ? Scene::ThreadBalance::measured
+                         : Scene::ThreadBalance::lists;
   meta.finish();
 
   TomlTable fx = root.table("effects");

@@ -14,7 +14,8 @@
 #
 #   tools/peer/compare_liggghts.sh [--steps N] [--repeats R] [--flow-time S]
 #                                  [--small N] [--wait passive|active]
-#                                  [--np2 auto|yes|no] [--work DIR]
+#                                  [--np2 auto|yes|no] [--balance lists|measured]
+#                                  [--work DIR]
 #
 # Installs liggghts and time with apt-get if missing (as root). Runs on as
 # many cores as it is given: timings on a shared machine are noisy, so the
@@ -24,11 +25,15 @@
 # OpenMP threads, mpi_yield_when_idle for LIGGGHTS's Open MPI processes. On
 # a machine whose cores other jobs share, a spinning thread takes the core
 # its partner needs and two threads run slower than one.
+# --balance sets the scene's [scene] thread_balance for screwdem's runs:
+# lists (the default: bitwise reproducible) or measured (each thread's share
+# follows its core's measured speed; for vCPUs of unequal speed).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 screwdem=${SCREWDEM:-$root/build/release/bin/screwdem}
-steps=2000 repeats=3 flow_time=0.4 small=1000 wait=passive np2=auto work=$root/build/peer-compare
+steps=2000 repeats=3 flow_time=0.4 small=1000 wait=passive np2=auto balance=lists
+work=$root/build/peer-compare
 while [[ $# -gt 0 ]]; do
   case $1 in
     --steps) steps=$2; shift 2 ;;
@@ -37,11 +42,16 @@ while [[ $# -gt 0 ]]; do
     --small) small=$2; shift 2 ;;
     --wait) wait=$2; shift 2 ;;
     --np2) np2=$2; shift 2 ;;
+    --balance) balance=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
-    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
     *) echo "compare_liggghts: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+case $balance in
+  lists|measured) ;;
+  *) echo "compare_liggghts: --balance lists or measured" >&2; exit 2 ;;
+esac
 [[ -x $screwdem ]] || { echo "compare_liggghts: build screwdem first ($screwdem)" >&2; exit 1; }
 
 # ------------------------------------------------------------ packages
@@ -68,11 +78,12 @@ cd "$work"
 # the reduced feeder without refill and measurements; [run] duration and
 # [output] may differ from the bed's scene (checkpoint.h, bed_hash)
 scene() {  # scene DURATION STEADY_AFTER OUT [PARTICLES]
-  awk -v dur="$1" -v np="${4:-}" '
+  awk -v dur="$1" -v np="${4:-}" -v bal="$balance" '
     /^\[measure/ || /^\[\[measure/ || /^\[output\]/ { skip = 1 }
     /^\[/ && !/^\[measure/ && !/^\[\[measure/ && !/^\[output\]/ { skip = 0 }
     skip { next }
     /^refill *=/ { print "refill = false"; next }
+    /^thread_balance *=/ { print "thread_balance = \"" bal "\""; next }
     /^duration *=/ { print "duration = " dur; next }
     /^particles *=/ && np != "" { print "particles = " np; next }
     { print }' "$root/data/scenes/feeder-reduced.toml" > "$3"
@@ -169,7 +180,7 @@ if [[ $np2 != no ]]; then
 fi
 
 load0=$(cut -d' ' -f1-3 /proc/loadavg)
-echo "timing: $particles particles, $steps steps (dt = $dt s), $repeats repeats, alternating"
+echo "timing: $particles particles, $steps steps (dt = $dt s), $repeats repeats, alternating; screwdem thread_balance = $balance"
 for ((r = 1; r <= repeats; r++)); do
   run_screwdem "sd1-$r" 1 time.toml
   run_liggghts "lg1-$r" 1 deck-time
