@@ -305,10 +305,11 @@ TEST_CASE("measured balance moves work off a slow thread and keeps the forces", 
   ForceWorkspace ws1;
   REQUIRE(forces(scene, one, ws1, 1, {}));
 
+  Scene measured = scene;
+  measured.thread_balance = Scene::ThreadBalance::measured;
   State state = sim.state();
   ForceWorkspace ws;
-  ws.measured_balance = true;
-  REQUIRE(forces(scene, state, ws, 2, {}));
+  REQUIRE(forces(measured, state, ws, 2, {}));
   REQUIRE(ws.share.size() == 2);
   CHECK(ws.share[0] == Approx(0.5));
   const std::size_t even_split = ws.ranges.hi(0);
@@ -320,7 +321,7 @@ TEST_CASE("measured balance moves work off a slow thread and keeps the forces", 
   // (the same state again, its histories not yet advanced by the first call)
   State again = sim.state();
   again.rebuilds = state.rebuilds + 1;
-  REQUIRE(forces(scene, again, ws, 2, {}));
+  REQUIRE(forces(measured, again, ws, 2, {}));
   CHECK(ws.share[0] == Approx(0.5 * 0.5 + 0.5 * 0.25));
   CHECK(ws.ranges.hi(0) < even_split);
   // the particles of the moved split still get every contact once

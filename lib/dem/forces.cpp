@@ -135,7 +135,7 @@ void scatter_block(const Scene& scene, ContactBlock& b, const ForceSink& sink) {
 // each thread's partners reach past its range. A function of the lists
 // only, so results stay the same for a thread count; with measured balance,
 // of the threads' measured speeds too.
-void balance_threads(const State& state, int nt, ForceWorkspace& ws) {
+void balance_threads(const State& state, int nt, bool measured, ForceWorkspace& ws) {
   const std::size_t n = state.particles.size();
   if (ws.ranges.fit(n, nt) && ws.ranges_rebuild == state.rebuilds) return;
   const PairList& pairs = state.pairs;
@@ -145,7 +145,6 @@ void balance_threads(const State& state, int nt, ForceWorkspace& ws) {
   };
   const std::uint64_t total = work_before(n);
   const auto nts = static_cast<std::size_t>(nt);
-  const bool measured = ws.measured_balance && nt > 1;
   if (measured) {
     if (ws.share.size() != nts) {
       ws.share.assign(nts, 1.0 / nt);
@@ -204,7 +203,9 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
     walls.anchor.assign(walls.part.size(), Vec3::Zero());
   }
 
-  balance_threads(state, nt, ws);
+  // measured balance: each thread times its loop (one thread has nothing to balance)
+  const bool timed = scene.thread_balance == Scene::ThreadBalance::measured && nt > 1;
+  balance_threads(state, nt, timed, ws);
   ws.force.resize(nt);
   ws.torque.resize(nt);
   ws.body_force.resize(nt);
@@ -242,7 +243,7 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
     };
 
     using Clock = std::chrono::steady_clock;
-    const Clock::time_point loop_start = ws.measured_balance ? Clock::now() : Clock::time_point{};
+    const Clock::time_point loop_start = timed ? Clock::now() : Clock::time_point{};
     for (std::size_t i = lo; i < hi; ++i) {
       const Vec3 xi = p.position[i];
       const Vec3 vi = p.velocity[i];
@@ -322,7 +323,7 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       compute_block<Fx>(table, dt, block);
       scatter_block<Fx>(scene, block, sink);
     }
-    if (ws.measured_balance && static_cast<std::size_t>(t) < ws.loop_time.size())
+    if (timed)
       ws.loop_time[static_cast<std::size_t>(t)].seconds +=
           std::chrono::duration<double>(Clock::now() - loop_start).count();
     // every thread's last block is in its buffers before any spill is summed

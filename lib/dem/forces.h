@@ -31,7 +31,6 @@ struct ForceWorkspace {
   /// [scene] thread_balance = "measured": ranges of each thread's share of
   /// the work (shares_from_speeds), from the contact loop times since the
   /// ranges were last set.
-  bool measured_balance = false;
   std::vector<double> share;       ///< [thread]: fraction of the work
   std::vector<double> range_work;  ///< [thread]: the work its range holds
   struct alignas(64) LoopTime {    // a cache line each: every thread adds to its own

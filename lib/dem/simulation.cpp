@@ -66,7 +66,6 @@ class StageClock {
 void Simulation::set_up(int threads) {
   threads_ = resolve_threads(threads > 0 ? threads : scene_.threads);
   forces_ = select_force_kernel(scene_.effects);
-  workspace_.measured_balance = scene_.thread_balance == Scene::ThreadBalance::measured;
   grid_ = CellGrid(scene_.domain, 2.0 * scene_.max_radius + list_margin(scene_));
   settle_check_every_ = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::llround(scene_.output.series_interval / scene_.dt)));
