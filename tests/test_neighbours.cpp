@@ -253,3 +253,57 @@ TEST_CASE(
   INFO("largest difference of a particle's position between the skins: " << worst << " m");
   CHECK(worst < 1e-9);
 }
+
+TEST_CASE("a rebuild keeps each wall entry's free travel through removals and insertions",
+          "[neighbours]") {
+  // a miss's free travel ([neighbours] wall_free_travel) bounds the distance
+  // to the part, whatever the lists: the rebuild carries it by particle and
+  // part, so the step after a rebuild need not query every wall again
+  test::TestEffects fx;
+  fx.friction = true;
+  const Scene scene = test::make_scene(
+      fx, kTwoSizes + "[[walls]]\nname = \"box\"\nmaterial = \"glass\"\nshape = \"box\"\n"
+                      "min = [0, 0, 0]\nmax = [0.05, 0.04, 0.03]\n");
+  REQUIRE(scene.wall_free_travel);
+  CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
+  State state = listed_bed(scene, grid);
+  // a distinct room and anchor in every wall slot, keyed by id and part
+  auto room = [](std::uint64_t id, std::uint32_t part) { return 1e-4 * double(id + 1) + 1e-7 * part; };
+  auto anchor = [](std::uint64_t id, std::uint32_t part) { return Vec3(double(id), double(part), 1.0); };
+  WallList& w = state.walls;
+  w.free_travel.assign(w.part.size(), 0.0);
+  w.anchor.assign(w.part.size(), Vec3::Zero());
+  for (std::size_t i = 0; i < state.particles.size(); ++i)
+    for (std::uint32_t k = w.offset[i]; k < w.offset[i + 1]; ++k) {
+      w.free_travel[k] = room(state.particles.id[i], w.part[k]);
+      w.anchor[k] = anchor(state.particles.id[i], w.part[k]);
+    }
+  std::vector<char> remove(state.particles.size(), 0);
+  remove[7] = remove[23] = 1;
+  State detached = state;
+  track_removed_particles(state, remove);
+  state.particles.remove_flagged(remove);
+  add_particle(scene, state, 0, Vec3(0.02, 0.005, 0.0021), Vec3::Zero());
+  state.rebuild_needed = true;
+  REQUIRE(update_neighbours(scene, state, grid, 2));
+
+  const Particles& p = state.particles;
+  REQUIRE(state.walls.free_travel.size() == state.walls.part.size());
+  REQUIRE(state.walls.anchor.size() == state.walls.part.size());
+  std::size_t carried = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k) {
+      // the particle inserted since has no room yet: its first step queries
+      const bool inserted = p.id[i] == 50;
+      CHECK(state.walls.free_travel[k] == (inserted ? 0.0 : room(p.id[i], state.walls.part[k])));
+      CHECK(state.walls.anchor[k] ==
+            (inserted ? Vec3(Vec3::Zero()) : anchor(p.id[i], state.walls.part[k])));
+      carried += inserted ? 0 : 1;
+    }
+  CHECK(carried >= 48);
+
+  // a detached state (lists dropped) has nothing to carry: every wall is queried
+  detach_contacts(scene, detached);
+  REQUIRE(update_neighbours(scene, detached, grid, 2));
+  CHECK(detached.walls.free_travel.empty());
+}

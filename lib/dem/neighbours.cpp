@@ -66,10 +66,13 @@ Vec3 old_pair_history(const PairList& old, std::uint32_t a, std::uint32_t b) {
   return Vec3::Zero();
 }
 
-Vec3 old_wall_history(const WallList& old, std::uint32_t a, std::uint32_t part) {
+// the entry of slot a against a wall part in lists numbered by old slots,
+// or kNoEntry
+constexpr std::uint32_t kNoEntry = ~std::uint32_t{0};
+std::uint32_t old_wall_entry(const WallList& old, std::uint32_t a, std::uint32_t part) {
   for (std::uint32_t k = old.offset[a]; k < old.offset[a + 1]; ++k)
-    if (old.part[k] == part) return old.history[k].isZero(0.0) ? Vec3::Zero() : old.history[k];
-  return Vec3::Zero();
+    if (old.part[k] == part) return k;
+  return kNoEntry;
 }
 
 }  // namespace
@@ -154,6 +157,14 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   const bool transfer = friction && !state.detached;
   PairList old_pairs = std::move(state.pairs);
   WallList old_walls = std::move(state.walls);
+  // so do the skipped wall queries' free travels ([neighbours]
+  // wall_free_travel): a miss's room is a bound on the distance to the part,
+  // not on the lists, so it holds across a rebuild; without it the first
+  // step after each rebuild queries every wall again (twice a usual step's
+  // cost in the turning feeder, docs/performance.md)
+  const bool carry_travel = scene.wall_free_travel && !state.detached &&
+                            old_walls.free_travel.size() == old_walls.part.size() &&
+                            old_walls.anchor.size() == old_walls.part.size();
   state.pairs = PairList{};
   state.walls = WallList{};
   Particles& p = state.particles;
@@ -169,7 +180,7 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   std::vector<std::uint32_t> from_list;
   {
     std::vector<std::size_t> order(grid.order().begin(), grid.order().end());
-    if (transfer) {
+    if (transfer || carry_travel) {
       from_list.resize(n);
       for (std::size_t k = 0; k < n; ++k)
         from_list[k] = state.list_slot.empty() ? static_cast<std::uint32_t>(order[k])
@@ -271,8 +282,12 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
           const std::uint32_t b = from_list[state.pairs.partner[k]];
           if (b != kNew) state.pairs.history[k] = old_pair_history(old_pairs, a, b);
         }
-        for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k)
-          state.walls.history[k] = old_wall_history(old_walls, a, state.walls.part[k]);
+        for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k) {
+          const std::uint32_t e = old_wall_entry(old_walls, a, state.walls.part[k]);
+          if (e == kNoEntry) continue;
+          const Vec3& h = old_walls.history[e];
+          state.walls.history[k] = h.isZero(0.0) ? Vec3::Zero() : h;
+        }
       }
     } else if (!carry.empty()) {
 #pragma omp parallel for num_threads(nt) schedule(static)
@@ -285,6 +300,23 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
         for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k)
           state.walls.history[k] =
               find_carry(carry.wall_keys, carry.wall_values, wall_key(id[i], state.walls.part[k]));
+      }
+    }
+  }
+  if (carry_travel) {
+    WallList& walls = state.walls;
+    walls.free_travel.assign(walls.part.size(), 0.0);
+    walls.anchor.assign(walls.part.size(), Vec3::Zero());
+    constexpr std::uint32_t kNew = State::kNewSlot;
+#pragma omp parallel for num_threads(nt) schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t a = from_list[i];
+      if (a == kNew) continue;
+      for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k) {
+        const std::uint32_t e = old_wall_entry(old_walls, a, walls.part[k]);
+        if (e == kNoEntry) continue;
+        walls.free_travel[k] = old_walls.free_travel[e];
+        walls.anchor[k] = old_walls.anchor[e];
       }
     }
   }
