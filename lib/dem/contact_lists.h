@@ -27,7 +27,9 @@ struct WallList {
   /// Skipped wall queries ([neighbours] wall_free_travel): where the
   /// particle was in the part's body frame at its last miss (m) and how far
   /// it may move from there before it could touch the part (m; 0: query
-  /// next step). Size W or 0; a rebuild clears them, the forces refill.
+  /// next step). Size W or 0: a rebuild carries them by particle and part
+  /// (a room bounds the distance to the part, whatever the lists); a
+  /// checkpoint does not keep them, and the forces then fill them again.
   std::vector<Vec3> anchor;
   std::vector<double> free_travel;
 };

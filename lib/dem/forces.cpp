@@ -196,7 +196,8 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
   const PairCoefficients* table = scene.contact_table.data();
   const PairList& pairs = state.pairs;
   WallList& walls = state.walls;
-  // a list fresh from a rebuild or a checkpoint: every wall is queried once
+  // lists from a checkpoint or a detached state: every wall is queried once
+  // (a rebuild carries the rooms it had)
   const bool free_travel = scene.wall_free_travel;
   if (free_travel && walls.free_travel.size() != walls.part.size()) {
     walls.free_travel.assign(walls.part.size(), 0.0);
