@@ -115,6 +115,15 @@ namespace {
 // 50 particles on the floor of a box, in lists with a distinct history in
 // every pair and wall slot: f(lower id, higher id) as the lower id's, and
 // g(id) against the floor
+// the two sizes with friction, in a box wall
+Scene friction_in_a_box() {
+  test::TestEffects fx;
+  fx.friction = true;
+  return test::make_scene(
+      fx, kTwoSizes + "[[walls]]\nname = \"box\"\nmaterial = \"glass\"\nshape = \"box\"\n"
+                      "min = [0, 0, 0]\nmax = [0.05, 0.04, 0.03]\n");
+}
+
 State listed_bed(const Scene& scene, CellGrid& grid) {
   State state;
   for (int k = 0; k < 50; ++k)
@@ -142,11 +151,7 @@ TEST_CASE(
   // steps track removals and insertions (State::list_slot) and the rebuild
   // reads the old lists through the slot map; the id-keyed carry of a
   // detached state is the reference
-  test::TestEffects fx;
-  fx.friction = true;
-  const Scene scene = test::make_scene(
-      fx, kTwoSizes + "[[walls]]\nname = \"box\"\nmaterial = \"glass\"\nshape = \"box\"\n"
-                      "min = [0, 0, 0]\nmax = [0.05, 0.04, 0.03]\n");
+  const Scene scene = friction_in_a_box();
   CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
   const State bed = listed_bed(scene, grid);
   REQUIRE(bed.walls.part.size() >= 50);
@@ -259,11 +264,7 @@ TEST_CASE("a rebuild keeps each wall entry's free travel through removals and in
   // a miss's free travel ([neighbours] wall_free_travel) bounds the distance
   // to the part, whatever the lists: the rebuild carries it by particle and
   // part, so the step after a rebuild need not query every wall again
-  test::TestEffects fx;
-  fx.friction = true;
-  const Scene scene = test::make_scene(
-      fx, kTwoSizes + "[[walls]]\nname = \"box\"\nmaterial = \"glass\"\nshape = \"box\"\n"
-                      "min = [0, 0, 0]\nmax = [0.05, 0.04, 0.03]\n");
+  const Scene scene = friction_in_a_box();
   REQUIRE(scene.wall_free_travel);
   CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
   State state = listed_bed(scene, grid);
