@@ -266,14 +266,16 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   concatenate(pair_counts, pair_items, state.pairs.offset, state.pairs.partner, n);
   concatenate(wall_counts, wall_items, state.walls.offset, state.walls.part, n);
 
-  // bring the histories across
+  // bring the histories across: from the old lists through the slot map
+  // (the usual case; wall entries below, with their free travel) or, for a
+  // detached state, from the id-keyed carry
+  constexpr std::uint32_t kNew = State::kNewSlot;
   if (friction) {
     const auto& id = p.id;
     const HistoryCarry& carry = state.carry;
     state.pairs.history.assign(state.pairs.partner.size(), Vec3::Zero());
     state.walls.history.assign(state.walls.part.size(), Vec3::Zero());
     if (transfer) {
-      constexpr std::uint32_t kNew = State::kNewSlot;
 #pragma omp parallel for num_threads(nt) schedule(dynamic, 256)
       for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t a = from_list[i];
@@ -281,12 +283,6 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
         for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {
           const std::uint32_t b = from_list[state.pairs.partner[k]];
           if (b != kNew) state.pairs.history[k] = old_pair_history(old_pairs, a, b);
-        }
-        for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k) {
-          const std::uint32_t e = old_wall_entry(old_walls, a, state.walls.part[k]);
-          if (e == kNoEntry) continue;
-          const Vec3& h = old_walls.history[e];
-          state.walls.history[k] = h.isZero(0.0) ? Vec3::Zero() : h;
         }
       }
     } else if (!carry.empty()) {
@@ -303,11 +299,13 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
       }
     }
   }
-  if (carry_travel) {
+  // each wall entry found once in the old lists, for its history and its free travel
+  if (transfer || carry_travel) {
     WallList& walls = state.walls;
-    walls.free_travel.assign(walls.part.size(), 0.0);
-    walls.anchor.assign(walls.part.size(), Vec3::Zero());
-    constexpr std::uint32_t kNew = State::kNewSlot;
+    if (carry_travel) {
+      walls.free_travel.assign(walls.part.size(), 0.0);
+      walls.anchor.assign(walls.part.size(), Vec3::Zero());
+    }
 #pragma omp parallel for num_threads(nt) schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t a = from_list[i];
@@ -315,8 +313,14 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
       for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k) {
         const std::uint32_t e = old_wall_entry(old_walls, a, walls.part[k]);
         if (e == kNoEntry) continue;
-        walls.free_travel[k] = old_walls.free_travel[e];
-        walls.anchor[k] = old_walls.anchor[e];
+        if (transfer) {
+          const Vec3& h = old_walls.history[e];
+          walls.history[k] = h.isZero(0.0) ? Vec3::Zero() : h;
+        }
+        if (carry_travel) {
+          walls.free_travel[k] = old_walls.free_travel[e];
+          walls.anchor[k] = old_walls.anchor[e];
+        }
       }
     }
   }
