@@ -226,7 +226,9 @@ TEST_CASE("the force stage gives the same forces on 1 to 3 threads with its spil
     State state = sim.state();
     ForceWorkspace ws;
     // what each thread's end call sees: its particles' forces must be
-    // complete by then (the second half kick uses them there)
+    // complete by then (the second half kick uses them there). The call
+    // then scrambles their velocities, as a wild kick would: a thread that
+    // still read one of them as a partner would get another force and history
     const std::size_t n = state.particles.size();
     std::vector<Vec3> seen_force(n, Vec3::Constant(std::nan(""))), seen_torque = seen_force;
     std::vector<int> ended(n, 0);
@@ -235,6 +237,8 @@ TEST_CASE("the force stage gives the same forces on 1 to 3 threads with its spil
         seen_force[i] = state.particles.force[i];
         seen_torque[i] = state.particles.torque[i];
         ++ended[i];
+        state.particles.velocity[i] += Vec3(30.0, -20.0, 10.0);
+        state.particles.angular_velocity[i] += Vec3(-900.0, 500.0, 700.0);
       }
       return true;
     }));
