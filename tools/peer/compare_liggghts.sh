@@ -15,7 +15,7 @@
 #   tools/peer/compare_liggghts.sh [--steps N] [--repeats R] [--flow-time S]
 #                                  [--small N] [--wait passive|active]
 #                                  [--np2 auto|yes|no] [--balance lists|measured]
-#                                  [--work DIR]
+#                                  [--cores yes|no] [--work DIR]
 #
 # Installs liggghts and time with apt-get if missing (as root). Runs on as
 # many cores as it is given: timings on a shared machine are noisy, so the
@@ -28,11 +28,16 @@
 # --balance sets the scene's [scene] thread_balance for screwdem's runs:
 # lists (the default: bitwise reproducible) or measured (each thread's share
 # follows its core's measured speed; for vCPUs of unequal speed).
+# --cores yes also runs, in each repeat, screwdem's 1-thread run pinned to
+# each of the first two cores alone and then on both at once (taskset):
+# what these two cores give two independent runs at that moment, the
+# ceiling the 2-thread run is measured against, and the throughput of a
+# batch (`screwdem sweep` runs one case per core, 1 thread each).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 screwdem=${SCREWDEM:-$root/build/release/bin/screwdem}
-steps=2000 repeats=3 flow_time=0.4 small=1000 wait=passive np2=auto balance=lists
+steps=2000 repeats=3 flow_time=0.4 small=1000 wait=passive np2=auto balance=lists cores=no
 work=$root/build/peer-compare
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -43,14 +48,20 @@ while [[ $# -gt 0 ]]; do
     --wait) wait=$2; shift 2 ;;
     --np2) np2=$2; shift 2 ;;
     --balance) balance=$2; shift 2 ;;
+    --cores) cores=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
-    -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,35p' "$0"; exit 0 ;;
     *) echo "compare_liggghts: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 case $balance in
   lists|measured) ;;
   *) echo "compare_liggghts: --balance lists or measured" >&2; exit 2 ;;
+esac
+case $cores in
+  no) ;;
+  yes) (($(nproc) >= 2)) || { echo "compare_liggghts: --cores yes needs 2 cores, this process has $(nproc)" >&2; exit 2; } ;;
+  *) echo "compare_liggghts: --cores yes or no" >&2; exit 2 ;;
 esac
 [[ -x $screwdem ]] || { echo "compare_liggghts: build screwdem first ($screwdem)" >&2; exit 1; }
 
@@ -126,10 +137,11 @@ export_deck deck-time "$time_run"
 rss_of() { sed -n 's/.*Maximum resident set size (kbytes): \([0-9]*\).*/\1/p' "$1"; }
 wall_of() { awk -F': ' '/Elapsed \(wall clock\)/ { n = split($2, a, ":"); s = 0; for (i = 1; i <= n; i++) s = s * 60 + a[i]; print s }' "$1"; }
 
-run_screwdem() {  # NAME THREADS SCENE [BED]
-  local name=$1
+run_screwdem() {  # NAME THREADS SCENE [BED]; pinned to core $pin if set
+  local name=$1 launch=()
+  [[ -n ${pin:-} ]] && launch=(taskset -c "$pin")
   rm -rf "$name"
-  /usr/bin/time -v -o "$name.time" "$screwdem" run "$3" --from "${4:-bed}/settled.h5" --out "$name" -t "$2" -q \
+  "${launch[@]}" /usr/bin/time -v -o "$name.time" "$screwdem" run "$3" --from "${4:-bed}/settled.h5" --out "$name" -t "$2" -q \
     > "$name.log" 2>&1
   local j=$name/summary.json
   # the stepping loop's rate, like LIGGGHTS's Loop time (not the bed's reading or the plots)
@@ -143,6 +155,19 @@ run_screwdem() {  # NAME THREADS SCENE [BED]
     END { printf "%d\n", (b - a) / dt + 0.5 }' "$j" > "$name.steps"
   rss_of "$name.time" > "$name.rss"
   wall_of "$name.time" > "$name.wall"
+}
+
+# the 1-thread run on each of the first two cores alone, then on both at
+# once: NAME-c0, NAME-c1 (alone) and NAME-p0, NAME-p1 (together)
+run_cores() {  # NAME
+  local cpu
+  mapfile -t cpu < <(taskset -pc $$ | sed 's/.*: //' | tr ',' '\n' |
+    awk -F- '{ for (c = $1; c <= ($2 == "" ? $1 : $2); c++) print c }' | head -2)
+  pin=${cpu[0]} run_screwdem "$1-c0" 1 time.toml
+  pin=${cpu[1]} run_screwdem "$1-c1" 1 time.toml
+  pin=${cpu[0]} run_screwdem "$1-p0" 1 time.toml &
+  pin=${cpu[1]} run_screwdem "$1-p1" 1 time.toml
+  wait
 }
 
 run_liggghts() {  # NAME NP DECK [PARTICLES]
@@ -188,6 +213,18 @@ for ((r = 1; r <= repeats; r++)); do
   ((can_np2)) && run_liggghts "lg2-$r" 2 deck-time
   echo "  repeat $r: screwdem 1t $(cat "sd1-$r.rate"), 2t $(cat "sd2-$r.rate"); liggghts 1p $(cat "lg1-$r.rate")" \
     "$( ((can_np2)) && echo "2p $(cat "lg2-$r.rate")")  particle-steps/s"
+  if [[ $cores == yes ]]; then
+    run_cores "sdc-$r"
+    # per repeat: the mean of the two cores alone, and the two at once
+    awk -v a="$(cat "sdc-$r-c0.rate")" -v b="$(cat "sdc-$r-c1.rate")" \
+        'BEGIN { printf "%.6g\n", (a + b) / 2 }' > "sdc-$r.alone"
+    awk -v a="$(cat "sdc-$r-p0.rate")" -v b="$(cat "sdc-$r-p1.rate")" 'BEGIN { printf "%.6g\n", a + b }' > "sdc-$r.pair"
+    awk -v t="$(cat "sd2-$r.rate")" -v m="$(cat "sdc-$r.alone")" -v p="$(cat "sdc-$r.pair")" 'BEGIN {
+      printf "%.4f\n", t / m > "/dev/stderr"; printf "%.4f\n", t / p }' > "sdc-$r.eff" 2> "sdc-$r.speedup"
+    echo "    cores: 1t alone on each $(cat "sdc-$r-c0.rate"), $(cat "sdc-$r-c1.rate"); both at once" \
+      "$(cat "sdc-$r-p0.rate") + $(cat "sdc-$r-p1.rate"); 2t / mean alone $(cat "sdc-$r.speedup")," \
+      "2t / both at once $(cat "sdc-$r.eff")"
+  fi
 done
 median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 med() { for ((r = 1; r <= repeats; r++)); do cat "$1-$r.$2"; done | median; }
@@ -239,6 +276,14 @@ awk -v a="$(med sd1 rate)" -v b="$(med sd2 rate)" -v c="$base" -v d="$( ((can_np
   printf "screwdem 2 threads / 1 thread: %.2f", b / a
   if (d > 0) printf "; LIGGGHTS 2 processes / 1: %.2f", d / c
   printf "\n" }'
+if [[ $cores == yes ]]; then
+  awk -v m="$(med sdc alone)" -v p="$(med sdc pair)" -v t="$(med sd2 rate)" -v s="$(med sdc speedup)" \
+      -v e="$(med sdc eff)" 'BEGIN {
+    printf "the first two cores (1 thread pinned to each, medians): alone %.3g (mean of the two), both at once %.3g:\n", m, p
+    printf "  two independent runs (a batch: screwdem sweep) get %.2fx a core\n", p / m
+    printf "  screwdem 2 threads / mean of the two cores alone: %.2f (median of the repeats %.2f)\n", t / m, s
+    printf "  screwdem 2 threads / the two independent runs: %.2f (median of the repeats %.2f)\n", t / p, e }'
+fi
 if [[ $flow_time != 0 ]]; then
   echo
   printf "| %-31s | steps | discharged | lost | flowrate, second half (1/s) | p-steps/s |\n" \
