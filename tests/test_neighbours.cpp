@@ -62,6 +62,43 @@ TEST_CASE("neighbour lists equal brute force on random configurations", "[neighb
   }
 }
 
+TEST_CASE("a cell's forward runs are its 13 forward cells in linear order", "[neighbours]") {
+  // grids one, two and several cells wide, so that every face cuts a row
+  for (const Vec3& size : {Vec3(0.05, 0.04, 0.03), Vec3(0.01, 0.04, 0.03), Vec3(0.05, 0.01, 0.01),
+                          Vec3(0.02, 0.02, 0.05)}) {
+    CellGrid binned(Aabb{Vec3::Zero(), size}, 0.01);
+    Random rng(7);
+    std::vector<Vec3> positions(400);
+    for (Vec3& x : positions) x = rng.uniform(Vec3::Zero(), size);
+    binned.bin(positions);
+    const auto& start = binned.start();
+    const Int3 dims = binned.dims();
+    for (std::uint32_t c = 0; c < binned.cell_count(); ++c) {
+      // the reference: each of the 13 offsets after c in linear order, inside the grid
+      std::vector<std::uint32_t> expected;
+      const Int3 cc = binned.coords(c);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (!(dz > 0 || (dz == 0 && (dy > 0 || (dy == 0 && dx > 0))))) continue;
+            const Int3 nc = cc + Int3(dx, dy, dz);
+            if (!binned.inside(nc)) continue;
+            const std::uint32_t l = binned.linear(nc);
+            REQUIRE(l > c);
+            for (std::uint32_t k = start[l]; k < start[l + 1]; ++k) expected.push_back(k);
+          }
+      CellGrid::Run runs[5];
+      const int n = binned.forward_runs(c, runs);
+      std::vector<std::uint32_t> got;
+      for (int r = 0; r < n; ++r)
+        for (std::uint32_t k = runs[r].from; k < runs[r].to; ++k) got.push_back(k);
+      INFO("grid " << dims.transpose() << ", cell " << c << " at " << cc.transpose());
+      REQUIRE(n <= 5);
+      CHECK(got == expected);
+    }
+  }
+}
+
 TEST_CASE("a rebuild happens only when a particle has moved half the skin", "[neighbours]") {
   test::TestEffects fx;
   const Scene scene = test::make_scene(fx, kTwoSizes);

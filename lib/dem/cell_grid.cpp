@@ -23,12 +23,23 @@ CellGrid::CellGrid(const Aabb& domain, double cell_size)
   // cells are at least cell_size wide: stretch them to cover the domain exactly
   for (int k = 0; k < 3; ++k) inv_width_[k] = dims_[k] / domain.size()[k];
   start_.assign(static_cast<std::size_t>(cells) + 1, 0);
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const bool forward = dz > 0 || (dz == 0 && (dy > 0 || (dy == 0 && dx > 0)));
-        if (forward) forward_.push_back(Int3(dx, dy, dz));
-      }
+}
+
+int CellGrid::forward_runs(std::uint32_t c, Run (&runs)[5]) const {
+  const Int3 cc = coords(c);
+  int n = 0;
+  // the next cell along x (dz = 0, dy = 0, dx = +1)
+  if (cc.x() + 1 < dims_.x()) runs[n++] = {start_[c + 1], start_[c + 2]};
+  // the rows dx = -1..1 of (dz, dy) = (0, +1), then (+1, -1), (+1, 0), (+1, +1):
+  // the forward cells in increasing linear order, cut at the grid's faces
+  constexpr int rows[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
+  const int x_lo = std::max(cc.x() - 1, 0), x_hi = std::min(cc.x() + 1, dims_.x() - 1);
+  for (const auto& row : rows) {
+    const int z = cc.z() + row[0], y = cc.y() + row[1];
+    if (y < 0 || y >= dims_.y() || z >= dims_.z()) continue;
+    runs[n++] = {start_[linear(Int3(x_lo, y, z))], start_[linear(Int3(x_hi, y, z)) + 1]};
+  }
+  return n;
 }
 
 std::uint32_t CellGrid::cell_of(const Vec3& p) const {

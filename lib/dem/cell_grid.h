@@ -31,9 +31,18 @@ class CellGrid {
   const Int3& dims() const { return dims_; }
   std::size_t cell_count() const { return start_.empty() ? 0 : start_.size() - 1; }
   double cell_size() const { return cell_size_; }
-  /// Offsets of the 13 neighbour cells that come after a cell in linear
-  /// order (the half stencil); the caller skips those outside the grid.
-  const std::vector<Int3>& forward_stencil() const { return forward_; }
+  /// Particles [from, to) of `order`: the particles of cells next to each
+  /// other in linear order.
+  struct Run {
+    std::uint32_t from, to;
+  };
+  /// The particles of the neighbour cells that come after cell c in linear
+  /// order (the half stencil: 13 cells, fewer at the grid's faces), in
+  /// increasing order, as at most 5 runs: the cell after c along x, then
+  /// four rows of up to three cells each, adjacent along x. Returns the
+  /// number of runs. Particles in a row are one run, so a search loops
+  /// over 5 spans instead of 13 cells.
+  int forward_runs(std::uint32_t c, Run (&runs)[5]) const;
   Int3 coords(std::uint32_t cell) const;
   std::uint32_t linear(const Int3& c) const {
     return static_cast<std::uint32_t>(c.x() + dims_.x() * (c.y() + dims_.y() * c.z()));
@@ -47,7 +56,6 @@ class CellGrid {
   double cell_size_ = 1;
   Vec3 inv_width_ = Vec3::Ones();  // cells per metre along each axis
   Int3 dims_ = Int3::Ones();
-  std::vector<Int3> forward_;
   std::vector<std::uint32_t> cell_, order_, start_;
 };
 

@@ -196,7 +196,6 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
 
   const double margin = list_margin(scene);
   const auto& start = grid.start();
-  const auto& stencil = grid.forward_stencil();
   const std::size_t n_parts = scene.wall_parts.size();
   const int nt = std::max(1, threads);
   // many more chunks than threads, taken as threads come free: particles are
@@ -217,6 +216,10 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
     std::vector<std::uint32_t> pc, pi, wc, wi;
     pc.reserve(hi - lo);
     wc.reserve(hi - lo);
+    // the forward cells' particles, the same for every particle of a cell
+    CellGrid::Run runs[5];
+    int n_runs = 0;
+    std::uint32_t runs_of = ~std::uint32_t{0};
     for (std::size_t i = lo; i < hi; ++i) {
       const Vec3 xi = p.position[i];
       const double ri = p.radius[i];
@@ -232,14 +235,12 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
         }
       };
       const std::uint32_t c = cell[i];
-      scan(static_cast<std::uint32_t>(i) + 1, start[c + 1]);
-      const Int3 cc = grid.coords(c);
-      for (const Int3& d : stencil) {
-        const Int3 nc = cc + d;
-        if (!grid.inside(nc)) continue;
-        const std::uint32_t l = grid.linear(nc);
-        scan(start[l], start[l + 1]);
+      if (c != runs_of) {
+        n_runs = grid.forward_runs(c, runs);
+        runs_of = c;
       }
+      scan(static_cast<std::uint32_t>(i) + 1, start[c + 1]);
+      for (int r = 0; r < n_runs; ++r) scan(runs[r].from, runs[r].to);
       pc.push_back(found);
 
       // wall parts within reach
