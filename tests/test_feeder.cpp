@@ -7,7 +7,10 @@
 #include <string>
 
 #include "analysis/flowrate.h"
+#include "core/random.h"
+#include "dem/neighbours.h"
 #include "dem/simulation.h"
+#include "dem/sources.h"
 #include "io/scene_file.h"
 #include "support.h"
 
@@ -79,6 +82,40 @@ bool inside_feeder(const FeederInfo& f, const Vec3& p, double r) {
 }
 
 }  // namespace
+
+TEST_CASE("a rebuild lists the same wall parts with the cells' part lists as without",
+          "[feeder][neighbours]") {
+  const SceneSetup setup = feeder(600, 5, false);
+  const Scene& scene = setup.scene;
+  // particles anywhere in the domain, against every wall and the blade, and
+  // a few just outside it, which fall back to testing every part
+  State state;
+  Random rng(11);
+  const Vec3 outside = Vec3::Constant(0.001);
+  for (int k = 0; k < 4000; ++k) {
+    const bool out = k % 200 == 0;
+    add_particle(scene, state, 0,
+                 out ? rng.uniform(scene.domain.lo - outside, scene.domain.hi + outside)
+                     : rng.uniform(scene.domain.lo, scene.domain.hi),
+                 Vec3::Zero());
+  }
+  const double cell = 2 * scene.max_radius + list_margin(scene);
+  CellGrid every_part(scene.domain, cell), by_cell(scene.domain, cell);
+  tag_wall_parts(scene, by_cell);
+  REQUIRE(by_cell.tagged());
+  REQUIRE_FALSE(every_part.tagged());
+  // the lists must prune: far fewer tags than cells times parts
+  std::size_t tags = 0;
+  for (std::uint32_t c = 0; c < by_cell.cell_count(); ++c) tags += by_cell.tags_end(c) - by_cell.tags_begin(c);
+  CHECK(tags < by_cell.cell_count() * scene.wall_parts.size() / 2);
+  State a = state, b = state;
+  REQUIRE(update_neighbours(scene, a, every_part, 1));
+  REQUIRE(update_neighbours(scene, b, by_cell, 2));
+  CHECK(a.walls.part.size() > 1000);
+  CHECK(a.walls.offset == b.walls.offset);
+  CHECK(a.walls.part == b.walls.part);
+  CHECK(a.particles.id == b.particles.id);
+}
 
 TEST_CASE("the feeder conserves particles and keeps them inside its walls", "[feeder]") {
   const SceneSetup setup = feeder(600, 5.0, true);

@@ -53,6 +53,33 @@ std::uint32_t CellGrid::cell_of(const Vec3& p) const {
   return linear(c);
 }
 
+Aabb CellGrid::box() const {
+  return Aabb{origin_, origin_ + Vec3(dims_.cast<double>().cwiseQuotient(inv_width_))};
+}
+
+Aabb CellGrid::cell_box(std::uint32_t c) const {
+  const Vec3 width = Vec3::Ones().cwiseQuotient(inv_width_);
+  const Vec3 lo = origin_ + coords(c).cast<double>().cwiseProduct(width);
+  return Aabb{lo, lo + width};
+}
+
+void CellGrid::tag_cells(std::uint32_t tags,
+                         const std::function<bool(const Aabb&, std::uint32_t)>& touches) {
+  tag_start_.clear();
+  tags_.clear();
+  const std::size_t cells = cell_count();
+  if (cells > kMaxTaggedCells) return;
+  tag_start_.assign(cells + 1, 0);
+  for (std::uint32_t c = 0; c < cells; ++c) {
+    const Aabb b = cell_box(c);
+    for (std::uint32_t t = 0; t < tags; ++t)
+      if (touches(b, t)) tags_.push_back(t);
+    if (tags_.size() > std::numeric_limits<std::uint32_t>::max())
+      throw Error("cell grid: more than 2^32 cell tags; enlarge the cells");
+    tag_start_[c + 1] = static_cast<std::uint32_t>(tags_.size());
+  }
+}
+
 Int3 CellGrid::coords(std::uint32_t cell) const {
   const int x = static_cast<int>(cell % static_cast<std::uint32_t>(dims_.x()));
   const std::uint32_t rest = cell / static_cast<std::uint32_t>(dims_.x());

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/aabb.h"
@@ -43,6 +44,21 @@ class CellGrid {
   /// number of runs. Particles in a row are one run, so a search loops
   /// over 5 spans instead of 13 cells.
   int forward_runs(std::uint32_t c, Run (&runs)[5]) const;
+
+  /// The grid's box and cell c's box, m (cells are stretched to cover the domain).
+  Aabb box() const;
+  Aabb cell_box(std::uint32_t c) const;
+  /// Lists, for each cell, the tags t < tags (small integers: the neighbour
+  /// search tags the wall parts) for which touches(cell box, t) is true,
+  /// once: the lists depend on the grid's cells only, not on bin(). Does
+  /// nothing on grids of more than kMaxTaggedCells cells, where the lists
+  /// would take more memory than they save time; tagged() tells.
+  static constexpr std::size_t kMaxTaggedCells = std::size_t{1} << 23;  // 32 MB of offsets
+  void tag_cells(std::uint32_t tags, const std::function<bool(const Aabb&, std::uint32_t)>& touches);
+  bool tagged() const { return !tag_start_.empty(); }
+  const std::uint32_t* tags_begin(std::uint32_t c) const { return tags_.data() + tag_start_[c]; }
+  const std::uint32_t* tags_end(std::uint32_t c) const { return tags_.data() + tag_start_[c + 1]; }
+
   Int3 coords(std::uint32_t cell) const;
   std::uint32_t linear(const Int3& c) const {
     return static_cast<std::uint32_t>(c.x() + dims_.x() * (c.y() + dims_.y() * c.z()));
@@ -57,6 +73,7 @@ class CellGrid {
   Vec3 inv_width_ = Vec3::Ones();  // cells per metre along each axis
   Int3 dims_ = Int3::Ones();
   std::vector<std::uint32_t> cell_, order_, start_;
+  std::vector<std::uint32_t> tag_start_, tags_;  // per cell, as start_ and order_
 };
 
 }  // namespace screwdem

@@ -148,6 +148,20 @@ void track_appended_particle(State& state) {
   list_slots(state, state.particles.size() - 1).push_back(State::kNewSlot);
 }
 
+void tag_wall_parts(const Scene& scene, CellGrid& grid) {
+  // a particle of the cell within reach of a part has its centre within its
+  // reach of the part's bounds, so the cell's centre is within that reach
+  // plus half the cell's diagonal (and a rounding's worth: a particle on a
+  // cell face may fall either side)
+  const double reach = scene.max_radius + list_margin(scene);
+  grid.tag_cells(static_cast<std::uint32_t>(scene.wall_parts.size()),
+                 [&](const Aabb& cell, std::uint32_t g) {
+                   const double half_diagonal = 0.5 * cell.size().norm();
+                   return scene.wall_parts[g].reach.near(cell.centre(),
+                                                         (reach + half_diagonal) * (1 + 1e-9));
+                 });
+}
+
 bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads) {
   const double half_skin = 0.5 * scene.skin;
   if (!state.rebuild_needed && state.max_displacement2 <= half_skin * half_skin) return false;
@@ -197,6 +211,11 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   const double margin = list_margin(scene);
   const auto& start = grid.start();
   const std::size_t n_parts = scene.wall_parts.size();
+  // every part, for particles outside the grid's box (binned into an edge
+  // cell that need not be near them) and grids without the cells' parts
+  std::vector<std::uint32_t> all_parts(n_parts);
+  std::iota(all_parts.begin(), all_parts.end(), 0u);
+  const Aabb grid_box = grid.box();
   const int nt = std::max(1, threads);
   // many more chunks than threads, taken as threads come free: particles are
   // sorted by cell, so equal halves would give one thread the trough and its
@@ -243,10 +262,14 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
       for (int r = 0; r < n_runs; ++r) scan(runs[r].from, runs[r].to);
       pc.push_back(found);
 
-      // wall parts within reach
+      // wall parts within reach, of those the cell can touch
       std::uint32_t walls = 0;
       const double reach = ri + margin;
-      for (std::size_t g = 0; g < n_parts; ++g) {
+      const bool by_cell = grid.tagged() && grid_box.contains(xi);
+      const std::uint32_t* part = by_cell ? grid.tags_begin(c) : all_parts.data();
+      const std::uint32_t* parts_end = by_cell ? grid.tags_end(c) : all_parts.data() + n_parts;
+      for (; part != parts_end; ++part) {
+        const std::uint32_t g = *part;
         const WallPart& wp = scene.wall_parts[g];
         if (!wp.reach.near(xi, reach)) continue;
         if (!wp.reach.rotating) {
@@ -254,7 +277,7 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
           const Shape& shape = *scene.bodies[wp.body].parts[wp.part];
           if (!shape.sample(xi, reach, s) || s.distance >= reach) continue;
         }
-        wi.push_back(static_cast<std::uint32_t>(g));
+        wi.push_back(g);
         ++walls;
       }
       wc.push_back(walls);

@@ -28,6 +28,13 @@ void track_appended_particle(State& state);
 /// if rebuilt.
 bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads);
 
+/// Lists on `grid`, once, the wall parts each of its cells can come within
+/// the largest list reach of (R_max + list margin), so that a rebuild tests
+/// a particle against its cell's parts only instead of every part. The
+/// lists a rebuild makes are the same with or without (Simulation tags its
+/// grid; a grid too large to tag is searched without).
+void tag_wall_parts(const Scene& scene, CellGrid& grid);
+
 /// The same lists by brute force, O(N^2); for tests.
 PairList brute_force_pairs(const Scene& scene, const State& state);
 

@@ -67,6 +67,7 @@ void Simulation::set_up(int threads) {
   threads_ = resolve_threads(threads > 0 ? threads : scene_.threads);
   forces_ = select_force_kernel(scene_.effects);
   grid_ = CellGrid(scene_.domain, 2.0 * scene_.max_radius + list_margin(scene_));
+  tag_wall_parts(scene_, grid_);
   settle_check_every_ = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::llround(scene_.output.series_interval / scene_.dt)));
 }
