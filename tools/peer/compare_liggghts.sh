@@ -170,6 +170,8 @@ run_cores() {  # NAME
   wait
 }
 
+calc() { awk "BEGIN { printf \"%.6g\\n\", $1 }"; }  # EXPRESSION: its value
+
 run_liggghts() {  # NAME NP DECK [PARTICLES]
   local name=$1 launch=(liggghts) n0=${4:-$particles}
   [[ $2 -gt 1 ]] && launch=(mpirun -np "$2" --bind-to none liggghts)
@@ -216,11 +218,10 @@ for ((r = 1; r <= repeats; r++)); do
   if [[ $cores == yes ]]; then
     run_cores "sdc-$r"
     # per repeat: the mean of the two cores alone, and the two at once
-    awk -v a="$(cat "sdc-$r-c0.rate")" -v b="$(cat "sdc-$r-c1.rate")" \
-        'BEGIN { printf "%.6g\n", (a + b) / 2 }' > "sdc-$r.alone"
-    awk -v a="$(cat "sdc-$r-p0.rate")" -v b="$(cat "sdc-$r-p1.rate")" 'BEGIN { printf "%.6g\n", a + b }' > "sdc-$r.pair"
-    awk -v t="$(cat "sd2-$r.rate")" -v m="$(cat "sdc-$r.alone")" -v p="$(cat "sdc-$r.pair")" 'BEGIN {
-      printf "%.4f\n", t / m > "/dev/stderr"; printf "%.4f\n", t / p }' > "sdc-$r.eff" 2> "sdc-$r.speedup"
+    calc "($(cat "sdc-$r-c0.rate") + $(cat "sdc-$r-c1.rate")) / 2" > "sdc-$r.alone"
+    calc "$(cat "sdc-$r-p0.rate") + $(cat "sdc-$r-p1.rate")" > "sdc-$r.pair"
+    calc "$(cat "sd2-$r.rate") / $(cat "sdc-$r.alone")" > "sdc-$r.speedup"
+    calc "$(cat "sd2-$r.rate") / $(cat "sdc-$r.pair")" > "sdc-$r.eff"
     echo "    cores: 1t alone on each $(cat "sdc-$r-c0.rate"), $(cat "sdc-$r-c1.rate"); both at once" \
       "$(cat "sdc-$r-p0.rate") + $(cat "sdc-$r-p1.rate"); 2t / mean alone $(cat "sdc-$r.speedup")," \
       "2t / both at once $(cat "sdc-$r.eff")"
