@@ -345,3 +345,51 @@ TEST_CASE("a rebuild keeps each wall entry's free travel through removals and in
   REQUIRE(update_neighbours(scene, detached, grid, 2));
   CHECK(detached.walls.free_travel.empty());
 }
+
+TEST_CASE("a rebuild's lists, histories and free travels do not depend on the owners' ranges",
+          "[neighbours]") {
+  // each thread sorts and lists the slots it owns in the force stage
+  // (update_neighbours' owners), helped by the others when it is done: the
+  // result must be that of one thread, whatever the ranges
+  const Scene scene = friction_in_a_box();
+  CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
+  State bed = listed_bed(scene, grid);
+  WallList& w = bed.walls;
+  w.free_travel.assign(w.part.size(), 0.0);
+  w.anchor.assign(w.part.size(), Vec3::Zero());
+  for (std::size_t k = 0; k < w.part.size(); ++k) {
+    w.free_travel[k] = 1e-5 * double(k + 1);
+    w.anchor[k] = Vec3(double(k), 1.0, 2.0);
+  }
+  // positions swapped end for end, so that the sort moves every particle
+  // across the ranges (the pairs still near keep their histories)
+  auto& x = bed.particles.position;
+  for (std::size_t k = 0; k < x.size() / 2; ++k) std::swap(x[k], x[x.size() - 1 - k]);
+  bed.rebuild_needed = true;
+  State one = bed;
+  REQUIRE(update_neighbours(scene, one, grid, 1));
+  REQUIRE(one.pairs.partner.size() > 50);
+  const std::size_t n = bed.particles.size();
+  const std::pair<int, ThreadRanges> cases[] = {
+      {2, ThreadRanges{{0, 17, n}}},
+      {2, ThreadRanges{{0, n, n}}},         // one range empty
+      {3, ThreadRanges{{0, 1, 2, n}}},      // one thread holds nearly all
+      {2, ThreadRanges{{0, 10, 20}}},       // does not fit the particles: even ranges
+      {3, ThreadRanges{{0, 25, n}}},        // nor the threads
+  };
+  for (const auto& [threads, owners] : cases) {
+    State s = bed;
+    REQUIRE(update_neighbours(scene, s, grid, threads, owners));
+    CHECK(s.particles.id == one.particles.id);
+    CHECK(s.particles.position == one.particles.position);
+    CHECK(s.particles.position_at_rebuild == one.particles.position);
+    CHECK(s.pairs.offset == one.pairs.offset);
+    CHECK(s.pairs.partner == one.pairs.partner);
+    CHECK(s.pairs.history == one.pairs.history);
+    CHECK(s.walls.offset == one.walls.offset);
+    CHECK(s.walls.part == one.walls.part);
+    CHECK(s.walls.history == one.walls.history);
+    CHECK(s.walls.free_travel == one.walls.free_travel);
+    CHECK(s.walls.anchor == one.walls.anchor);
+  }
+}

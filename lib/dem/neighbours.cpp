@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "dem/owner_chunks.h"
 #include "dem/thread_ranges.h"
 
 namespace screwdem {
@@ -34,11 +35,9 @@ Vec3 find_carry(const std::vector<std::uint64_t>& keys, const std::vector<Vec3>&
   return values[static_cast<std::size_t>(it - keys.begin())];
 }
 
-// concatenate per-thread CSR pieces (each covering a contiguous chunk of i) in order
-template <class T>
-void concatenate(const std::vector<std::vector<std::uint32_t>>& counts,
-                 const std::vector<std::vector<T>>& items, std::vector<std::uint32_t>& offset,
-                 std::vector<T>& out, std::size_t n) {
+// CSR offsets from per-chunk counts (chunks of contiguous slots, in order)
+void set_offsets(const std::vector<std::vector<std::uint32_t>>& counts,
+                 std::vector<std::uint32_t>& offset, std::size_t n) {
   offset.assign(n + 1, 0);
   std::size_t i = 0;
   for (const auto& c : counts)
@@ -46,9 +45,6 @@ void concatenate(const std::vector<std::vector<std::uint32_t>>& counts,
       offset[i + 1] = offset[i] + k;
       ++i;
     }
-  out.clear();
-  out.reserve(offset[n]);
-  for (const auto& v : items) out.insert(out.end(), v.begin(), v.end());
 }
 
 // the history of a against b in lists numbered by old slots, zero if the
@@ -162,7 +158,8 @@ void tag_wall_parts(const Scene& scene, CellGrid& grid) {
                  });
 }
 
-bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads) {
+bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads,
+                       const ThreadRanges& owners_hint) {
   const double half_skin = 0.5 * scene.skin;
   if (!state.rebuild_needed && state.max_displacement2 <= half_skin * half_skin) return false;
   const bool friction = scene.effects.tangential_friction;
@@ -187,25 +184,25 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
                                                   : state.list_slot.size() != n))
     throw Error("neighbours: the contact lists do not match the particles (a particle was "
                 "added or removed without track_appended_particle or track_removed_particles)");
+  const int nt = std::max(1, threads);
+  // each pass below writes a slot's data on the core that owns the slot in
+  // the force stage: particles barely move between rebuilds, so a slot's
+  // owner before the sort is mostly its owner after (docs/performance.md)
+  const ThreadRanges owners =
+      owners_hint.threads() == nt && owners_hint.fit(n, nt) ? owners_hint : even_ranges(n, nt);
 
   // sort particles by cell so that neighbours are near in memory; from_list
   // is each new slot's slot in the old lists
   grid.bin(p.position);
+  const std::vector<std::uint32_t>& order = grid.order();
   std::vector<std::uint32_t> from_list;
-  {
-    std::vector<std::size_t> order(grid.order().begin(), grid.order().end());
-    if (transfer || carry_travel) {
-      from_list.resize(n);
-      for (std::size_t k = 0; k < n; ++k)
-        from_list[k] = state.list_slot.empty() ? static_cast<std::uint32_t>(order[k])
-                                               : state.list_slot[order[k]];
-    }
-    p.permute(order);
+  if (transfer || carry_travel) {
+    from_list.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+      from_list[k] = state.list_slot.empty() ? order[k] : state.list_slot[order[k]];
   }
+  p.permute(order, owners);
   state.list_slot.clear();
-  std::vector<std::uint32_t> cell(n);
-  for (std::size_t k = 0; k < n; ++k) cell[k] = grid.cell_of_particle()[grid.order()[k]];
-  p.position_at_rebuild = p.position;
   state.max_displacement2 = 0;
 
   const double margin = list_margin(scene);
@@ -216,136 +213,151 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   std::vector<std::uint32_t> all_parts(n_parts);
   std::iota(all_parts.begin(), all_parts.end(), 0u);
   const Aabb grid_box = grid.box();
-  const int nt = std::max(1, threads);
-  // many more chunks than threads, taken as threads come free: particles are
-  // sorted by cell, so equal halves would give one thread the trough and its
-  // walls and the other the open bin above. Each chunk's lists are its own,
-  // concatenated in order, so the lists do not depend on who built which
-  const int n_chunks = nt == 1 ? 1 : static_cast<int>(std::min<std::size_t>(n / 64 + 1, 32 * nt));
-  const ThreadRanges chunks = even_ranges(n, n_chunks);
+  // many more chunks than threads: particles are sorted by cell, so a range
+  // of equal force work need not be one of equal search work (the trough
+  // and its walls against the open bin above), and a thread that is done
+  // helps. Each chunk's lists are its own, put in place in order, so the
+  // lists do not depend on who built which
+  const std::size_t chunk = nt == 1 ? n : std::max<std::size_t>(64, n / (32 * static_cast<std::size_t>(nt)));
+  OwnerChunks search_chunks(owners, chunk);
+  const std::size_t n_chunks = search_chunks.count();
   std::vector<std::vector<std::uint32_t>> pair_counts(n_chunks), pair_items(n_chunks),
       wall_counts(n_chunks), wall_items(n_chunks);
 
-#pragma omp parallel for num_threads(nt) schedule(dynamic, 1)
-  for (int t = 0; t < n_chunks; ++t) {
-    const std::size_t lo = chunks.lo(t), hi = chunks.hi(t);
-    // built in the thread's own vectors and moved into place at the end:
-    // neighbouring chunks' vector headers share cache lines, and a push_back
-    // into them from two threads made each thread as slow as both together
-    std::vector<std::uint32_t> pc, pi, wc, wi;
-    pc.reserve(hi - lo);
-    wc.reserve(hi - lo);
-    // the forward cells' particles, the same for every particle of a cell
-    CellGrid::Run runs[5];
-    int n_runs = 0;
-    std::uint32_t runs_of = ~std::uint32_t{0};
-    for (std::size_t i = lo; i < hi; ++i) {
-      const Vec3 xi = p.position[i];
-      const double ri = p.radius[i];
-      std::uint32_t found = 0;
-      // own cell: partners after i; forward cells: all of them
-      auto scan = [&](std::uint32_t from, std::uint32_t to) {
-        for (std::uint32_t j = from; j < to; ++j) {
-          const double reach = ri + p.radius[j] + margin;
-          if ((p.position[j] - xi).squaredNorm() < reach * reach) {
-            pi.push_back(j);
-            ++found;
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    std::size_t g = 0;
+    while (search_chunks.next(t, g)) {
+      const std::size_t lo = search_chunks.lo(g), hi = search_chunks.hi(g);
+      // built in the thread's own vectors and moved into place at the end:
+      // neighbouring chunks' vector headers share cache lines, and a push_back
+      // into them from two threads made each thread as slow as both together
+      std::vector<std::uint32_t> pc, pi, wc, wi;
+      pc.reserve(hi - lo);
+      wc.reserve(hi - lo);
+      // the forward cells' particles, the same for every particle of a cell
+      CellGrid::Run runs[5];
+      int n_runs = 0;
+      std::uint32_t runs_of = ~std::uint32_t{0};
+      for (std::size_t i = lo; i < hi; ++i) {
+        const Vec3 xi = p.position[i];
+        p.position_at_rebuild[i] = xi;
+        const double ri = p.radius[i];
+        std::uint32_t found = 0;
+        // own cell: partners after i; forward cells: all of them
+        auto scan = [&](std::uint32_t from, std::uint32_t to) {
+          for (std::uint32_t j = from; j < to; ++j) {
+            const double reach = ri + p.radius[j] + margin;
+            if ((p.position[j] - xi).squaredNorm() < reach * reach) {
+              pi.push_back(j);
+              ++found;
+            }
+          }
+        };
+        const std::uint32_t c = grid.cell_of_particle()[order[i]];
+        if (c != runs_of) {
+          n_runs = grid.forward_runs(c, runs);
+          runs_of = c;
+        }
+        scan(static_cast<std::uint32_t>(i) + 1, start[c + 1]);
+        for (int r = 0; r < n_runs; ++r) scan(runs[r].from, runs[r].to);
+        pc.push_back(found);
+
+        // wall parts within reach, of those the cell can touch
+        std::uint32_t walls = 0;
+        const double reach = ri + margin;
+        const bool by_cell = grid.tagged() && grid_box.contains(xi);
+        const std::uint32_t* part = by_cell ? grid.tags_begin(c) : all_parts.data();
+        const std::uint32_t* parts_end = by_cell ? grid.tags_end(c) : all_parts.data() + n_parts;
+        for (; part != parts_end; ++part) {
+          const std::uint32_t gp = *part;
+          const WallPart& wp = scene.wall_parts[gp];
+          if (!wp.reach.near(xi, reach)) continue;
+          if (!wp.reach.rotating) {
+            SurfaceSample s;
+            const Shape& shape = *scene.bodies[wp.body].parts[wp.part];
+            if (!shape.sample(xi, reach, s) || s.distance >= reach) continue;
+          }
+          wi.push_back(gp);
+          ++walls;
+        }
+        wc.push_back(walls);
+      }
+      pair_counts[g] = std::move(pc);
+      pair_items[g] = std::move(pi);
+      wall_counts[g] = std::move(wc);
+      wall_items[g] = std::move(wi);
+    }
+  }
+
+  // the lists in place, and what they bring across from the old lists:
+  // histories through the slot map (the usual case) and the wall entries'
+  // free travel. Histories are written for every entry there, so they are
+  // not zeroed first (Eigen leaves a new Vec3 unset)
+  PairList& pairs = state.pairs;
+  WallList& walls = state.walls;
+  set_offsets(pair_counts, pairs.offset, n);
+  set_offsets(wall_counts, walls.offset, n);
+  pairs.partner.resize(pairs.offset[n]);
+  walls.part.resize(walls.offset[n]);
+  if (transfer) {
+    pairs.history.resize(pairs.partner.size());
+    walls.history.resize(walls.part.size());
+  } else if (friction) {
+    pairs.history.assign(pairs.partner.size(), Vec3::Zero());
+    walls.history.assign(walls.part.size(), Vec3::Zero());
+  }
+  if (carry_travel) {
+    walls.free_travel.resize(walls.part.size());
+    walls.anchor.resize(walls.part.size());
+  }
+  constexpr std::uint32_t kNew = State::kNewSlot;
+  OwnerChunks place_chunks(owners, chunk);
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    std::size_t g = 0;
+    while (place_chunks.next(t, g)) {
+      const std::size_t lo = place_chunks.lo(g), hi = place_chunks.hi(g);
+      std::copy(pair_items[g].begin(), pair_items[g].end(), pairs.partner.begin() + pairs.offset[lo]);
+      std::copy(wall_items[g].begin(), wall_items[g].end(), walls.part.begin() + walls.offset[lo]);
+      if (!transfer && !carry_travel) continue;
+      for (std::size_t i = lo; i < hi; ++i) {
+        const std::uint32_t a = from_list[i];
+        if (transfer)
+          for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+            const std::uint32_t b = a == kNew ? kNew : from_list[pairs.partner[k]];
+            pairs.history[k] = b == kNew ? Vec3::Zero() : old_pair_history(old_pairs, a, b);
+          }
+        // each wall entry found once in the old lists, for its history and its free travel
+        for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k) {
+          const std::uint32_t e = a == kNew ? kNoEntry : old_wall_entry(old_walls, a, walls.part[k]);
+          if (transfer)
+            walls.history[k] = e == kNoEntry || old_walls.history[e].isZero(0.0)
+                                   ? Vec3::Zero()
+                                   : old_walls.history[e];
+          if (carry_travel) {
+            walls.free_travel[k] = e == kNoEntry ? 0.0 : old_walls.free_travel[e];
+            walls.anchor[k] = e == kNoEntry ? Vec3::Zero() : old_walls.anchor[e];
           }
         }
-      };
-      const std::uint32_t c = cell[i];
-      if (c != runs_of) {
-        n_runs = grid.forward_runs(c, runs);
-        runs_of = c;
       }
-      scan(static_cast<std::uint32_t>(i) + 1, start[c + 1]);
-      for (int r = 0; r < n_runs; ++r) scan(runs[r].from, runs[r].to);
-      pc.push_back(found);
-
-      // wall parts within reach, of those the cell can touch
-      std::uint32_t walls = 0;
-      const double reach = ri + margin;
-      const bool by_cell = grid.tagged() && grid_box.contains(xi);
-      const std::uint32_t* part = by_cell ? grid.tags_begin(c) : all_parts.data();
-      const std::uint32_t* parts_end = by_cell ? grid.tags_end(c) : all_parts.data() + n_parts;
-      for (; part != parts_end; ++part) {
-        const std::uint32_t g = *part;
-        const WallPart& wp = scene.wall_parts[g];
-        if (!wp.reach.near(xi, reach)) continue;
-        if (!wp.reach.rotating) {
-          SurfaceSample s;
-          const Shape& shape = *scene.bodies[wp.body].parts[wp.part];
-          if (!shape.sample(xi, reach, s) || s.distance >= reach) continue;
-        }
-        wi.push_back(g);
-        ++walls;
-      }
-      wc.push_back(walls);
     }
-    pair_counts[t] = std::move(pc);
-    pair_items[t] = std::move(pi);
-    wall_counts[t] = std::move(wc);
-    wall_items[t] = std::move(wi);
   }
-  concatenate(pair_counts, pair_items, state.pairs.offset, state.pairs.partner, n);
-  concatenate(wall_counts, wall_items, state.walls.offset, state.walls.part, n);
-
-  // bring the histories across: from the old lists through the slot map
-  // (the usual case; wall entries below, with their free travel) or, for a
-  // detached state, from the id-keyed carry
-  constexpr std::uint32_t kNew = State::kNewSlot;
-  if (friction) {
+  // a detached state: from the id-keyed carry
+  const HistoryCarry& carry = state.carry;
+  if (friction && !transfer && !carry.empty()) {
     const auto& id = p.id;
-    const HistoryCarry& carry = state.carry;
-    state.pairs.history.assign(state.pairs.partner.size(), Vec3::Zero());
-    state.walls.history.assign(state.walls.part.size(), Vec3::Zero());
-    if (transfer) {
-#pragma omp parallel for num_threads(nt) schedule(dynamic, 256)
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t a = from_list[i];
-        if (a == kNew) continue;
-        for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {
-          const std::uint32_t b = from_list[state.pairs.partner[k]];
-          if (b != kNew) state.pairs.history[k] = old_pair_history(old_pairs, a, b);
-        }
-      }
-    } else if (!carry.empty()) {
 #pragma omp parallel for num_threads(nt) schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k) {
-          const std::uint64_t j_id = id[state.pairs.partner[k]];
-          const Vec3 h = find_carry(carry.pair_keys, carry.pair_values, pair_key(id[i], j_id));
-          state.pairs.history[k] = id[i] < j_id ? h : Vec3(-h);
-        }
-        for (std::uint32_t k = state.walls.offset[i]; k < state.walls.offset[i + 1]; ++k)
-          state.walls.history[k] =
-              find_carry(carry.wall_keys, carry.wall_values, wall_key(id[i], state.walls.part[k]));
-      }
-    }
-  }
-  // each wall entry found once in the old lists, for its history and its free travel
-  if (transfer || carry_travel) {
-    WallList& walls = state.walls;
-    if (carry_travel) {
-      walls.free_travel.assign(walls.part.size(), 0.0);
-      walls.anchor.assign(walls.part.size(), Vec3::Zero());
-    }
-#pragma omp parallel for num_threads(nt) schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t a = from_list[i];
-      if (a == kNew) continue;
-      for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k) {
-        const std::uint32_t e = old_wall_entry(old_walls, a, walls.part[k]);
-        if (e == kNoEntry) continue;
-        if (transfer) {
-          const Vec3& h = old_walls.history[e];
-          walls.history[k] = h.isZero(0.0) ? Vec3::Zero() : h;
-        }
-        if (carry_travel) {
-          walls.free_travel[k] = old_walls.free_travel[e];
-          walls.anchor[k] = old_walls.anchor[e];
-        }
+      for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+        const std::uint64_t j_id = id[pairs.partner[k]];
+        const Vec3 h = find_carry(carry.pair_keys, carry.pair_values, pair_key(id[i], j_id));
+        pairs.history[k] = id[i] < j_id ? h : Vec3(-h);
       }
+      for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k)
+        walls.history[k] = find_carry(carry.wall_keys, carry.wall_values, wall_key(id[i], walls.part[k]));
     }
   }
   state.carry.clear();

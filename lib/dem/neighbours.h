@@ -5,6 +5,7 @@
 #include "dem/cell_grid.h"
 #include "dem/scene.h"
 #include "dem/state.h"
+#include "dem/thread_ranges.h"
 
 namespace screwdem {
 
@@ -25,8 +26,12 @@ void track_appended_particle(State& state);
 /// same reach, and bring the histories across: from the old lists through
 /// State::list_slot and the sort's permutation (a linear scan of each old
 /// list), or from the id-keyed carry of a detached state. O(N). Returns true
-/// if rebuilt.
-bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads);
+/// if rebuilt. `owners`: the force stage's ranges of the last steps, if they
+/// fit `threads` and the particles (else even ranges are used): each thread
+/// sorts and lists mostly the particles it steps next. The lists do not
+/// depend on them, nor on the threads.
+bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int threads,
+                       const ThreadRanges& owners = {});
 
 /// Lists on `grid`, once, the wall parts each of its cells can come within
 /// the largest list reach of (R_max + list margin), so that a rebuild tests

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "dem/particle_fields.h"
+#include "dem/thread_ranges.h"
 
 namespace screwdem {
 
@@ -24,8 +26,10 @@ struct Particles {
   /// Reserve capacity in every field.
   void reserve(std::size_t n);
   /// Reorder every field so that new slot k holds old slot order[k].
-  /// `order` must be a permutation of 0..size()-1.
-  void permute(const std::vector<std::size_t>& order);
+  /// `order` must be a permutation of 0..size()-1. Thread t of
+  /// owners.threads() writes the new slots of owners' range t (the force
+  /// stage's ranges: each core then holds the particles it steps next).
+  void permute(const std::vector<std::uint32_t>& order, const ThreadRanges& owners);
   /// Remove the slots flagged in `remove` (size() flags), keeping the order
   /// of the others.
   void remove_flagged(const std::vector<char>& remove);

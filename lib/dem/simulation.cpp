@@ -143,7 +143,7 @@ void Simulation::refresh() {
   check_state("refresh");
   warn_deep_wall_overlaps();
   state_.rebuild_needed = true;
-  update_neighbours(scene_, state_, grid_, active_threads());
+  update_neighbours(scene_, state_, grid_, active_threads(), workspace_.ranges);
   forces_(scene_, state_, workspace_, active_threads(), {});
 }
 
@@ -178,7 +178,7 @@ void Simulation::step() {
   clock.lap(Stage::sinks_sources);
 
   // 4. neighbours: rebuild the lists when the skin is used up
-  update_neighbours(scene_, state_, grid_, threads);
+  update_neighbours(scene_, state_, grid_, threads, workspace_.ranges);
   clock.lap(Stage::neighbours);
 
   // 5. forces: every contact law the scene names; and 6. integrate, second
