@@ -3,9 +3,11 @@
 #include <exception>
 
 #include "core/error.h"
+#include "core/memory_reuse.h"
 #include "tools/commands.h"
 
 int main(int argc, char** argv) {
+  screwdem::keep_freed_memory();  // no page faults for each rebuild's new lists
   CLI::App app{"screwdem: DEM of screw feeders for cohesive powders, on signed-distance geometry"};
   app.require_subcommand(1);
   screwdem::cli::add_run_command(app);

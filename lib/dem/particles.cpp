@@ -21,8 +21,19 @@ void Particles::permute(const std::vector<std::uint32_t>& order, const ThreadRan
   const ThreadRanges all = even_ranges(n, 1);
   const ThreadRanges& r = fits ? owners : all;
   const int nt = r.threads();
-  // gathered into buffers left uninitialised, then copied back in place: a
-  // new std::vector would first be zeroed, all of it by one core
+  if (nt == 1) {
+    // one pass into new arrays (two passes cost 8 % of a 16 000-particle
+    // rebuild, whose arrays do not fit the core's cache)
+    for_each_field(*this, [&order](const char*, const char*, bool, auto& v) {
+      std::remove_reference_t<decltype(v)> sorted(order.size());
+      for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = v[order[k]];
+      v.swap(sorted);
+    });
+    return;
+  }
+  // several threads: gathered into buffers left uninitialised, then copied
+  // back in place (a new std::vector would first be zeroed, all of it by one
+  // core, whose cache the other threads would then take its lines from)
 #define SCREWDEM_SORTED_BUFFER(type, name, unit, writer, snapshot) \
   std::unique_ptr<type[]> sorted_##name(new type[n]);
   SCREWDEM_PARTICLE_FIELDS(SCREWDEM_SORTED_BUFFER)

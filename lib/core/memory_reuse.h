@@ -1,0 +1,17 @@
+// How the process keeps the memory it frees.
+#pragma once
+
+namespace screwdem {
+
+/// Keep freed memory in the process for reuse instead of giving it back to
+/// the kernel (glibc's malloc; elsewhere a no-op). Each neighbour rebuild
+/// frees the old contact lists and allocates new ones of a few megabytes;
+/// with glibc's defaults the freed top of the heap goes back to the kernel
+/// and every page of the new lists costs a page fault: at 16 000 particles
+/// about a fifth of each rebuild (docs/performance.md). Allocations up to
+/// 32 MB then come from the heap; the peak memory does not change, as the
+/// old and new lists are alive together anyway. Called once by the command
+/// line tool's main; a program that embeds the library may call it too.
+void keep_freed_memory();
+
+}  // namespace screwdem
