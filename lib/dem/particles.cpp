@@ -22,8 +22,8 @@ void Particles::permute(const std::vector<std::uint32_t>& order, const ThreadRan
   const ThreadRanges& r = fits ? owners : all;
   const int nt = r.threads();
   if (nt == 1) {
-    // one pass into new arrays (two passes cost 8 % of a 16 000-particle
-    // rebuild, whose arrays do not fit the core's cache)
+    // one thread: one pass into new arrays (the cache they are zeroed in is
+    // the one that reads them)
     for_each_field(*this, [&order](const char*, const char*, bool, auto& v) {
       std::remove_reference_t<decltype(v)> sorted(order.size());
       for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = v[order[k]];
