@@ -95,18 +95,10 @@ TEST_CASE("sorting the particles by owner gives the same permutation on any rang
     REQUIRE(q.size() == n);
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t from = order[k];
-      CHECK(q.id[k] == p.id[from]);
-      CHECK(q.type[k] == p.type[from]);
-      CHECK(q.radius[k] == p.radius[from]);
-      CHECK(q.mass[k] == p.mass[from]);
-      CHECK(q.inv_mass[k] == p.inv_mass[from]);
-      CHECK(q.inv_inertia[k] == p.inv_inertia[from]);
-      CHECK(q.position[k] == p.position[from]);
-      CHECK(q.velocity[k] == p.velocity[from]);
-      CHECK(q.angular_velocity[k] == p.angular_velocity[from]);
-      CHECK(q.force[k] == p.force[from]);
-      CHECK(q.torque[k] == p.torque[from]);
-      CHECK(q.position_at_rebuild[k] == p.position_at_rebuild[from]);
+      // every field of the table, so that a field added later is checked too
+#define SCREWDEM_CHECK_FIELD(type, name, unit, writer, snapshot) CHECK(q.name[k] == p.name[from]);
+      SCREWDEM_PARTICLE_FIELDS(SCREWDEM_CHECK_FIELD)
+#undef SCREWDEM_CHECK_FIELD
     }
   }
 }
