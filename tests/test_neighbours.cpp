@@ -161,10 +161,12 @@ Scene friction_in_a_box() {
                       "min = [0, 0, 0]\nmax = [0.05, 0.04, 0.03]\n");
 }
 
-State listed_bed(const Scene& scene, CellGrid& grid) {
+State listed_bed(const Scene& scene, CellGrid& grid, int layers = 1) {
   State state;
-  for (int k = 0; k < 50; ++k)
-    add_particle(scene, state, 0, Vec3(0.002 + 0.0039 * (k % 10), 0.01 + 0.0039 * (k / 10), 0.0021),
+  for (int k = 0; k < 50 * layers; ++k)
+    add_particle(scene, state, 0,
+                 Vec3(0.002 + 0.0039 * (k % 10), 0.01 + 0.0039 * (k / 10 % 5),
+                      0.0021 + 0.0039 * (k / 50)),
                  Vec3::Zero());
   update_neighbours(scene, state, grid, 1);
   const Particles& p = state.particles;
@@ -351,9 +353,11 @@ TEST_CASE("a rebuild's lists, histories and free travels do not depend on the ow
   // each thread sorts and lists the slots it owns in the force stage
   // (update_neighbours' owners), helped by the others when it is done: the
   // result must be that of one thread, whatever the ranges
+  // 7 layers of 50: several chunks to each range, so that helpers take
+  // some from the back
   const Scene scene = friction_in_a_box();
   CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
-  State bed = listed_bed(scene, grid);
+  State bed = listed_bed(scene, grid, 7);
   WallList& w = bed.walls;
   w.free_travel.assign(w.part.size(), 0.0);
   w.anchor.assign(w.part.size(), Vec3::Zero());
@@ -368,7 +372,10 @@ TEST_CASE("a rebuild's lists, histories and free travels do not depend on the ow
   bed.rebuild_needed = true;
   State one = bed;
   REQUIRE(update_neighbours(scene, one, grid, 1));
-  REQUIRE(one.pairs.partner.size() > 50);
+  // histories carried, not only zeros, so that an entry left unwritten shows
+  const auto carried = std::count_if(one.pairs.history.begin(), one.pairs.history.end(),
+                                     [](const Vec3& h) { return !h.isZero(0.0); });
+  REQUIRE(carried > 200);
   const std::size_t n = bed.particles.size();
   const std::pair<int, ThreadRanges> cases[] = {
       {2, ThreadRanges{{0, 17, n}}},
@@ -376,6 +383,7 @@ TEST_CASE("a rebuild's lists, histories and free travels do not depend on the ow
       {3, ThreadRanges{{0, 1, 2, n}}},      // one thread holds nearly all
       {2, ThreadRanges{{0, 10, 20}}},       // does not fit the particles: even ranges
       {3, ThreadRanges{{0, 25, n}}},        // nor the threads
+      {4, ThreadRanges{{0, 50, 10, 30, n}}},  // out of order: even ranges
   };
   for (const auto& [threads, owners] : cases) {
     State s = bed;

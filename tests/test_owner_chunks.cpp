@@ -29,6 +29,11 @@ TEST_CASE("owner chunks cut each range apart, and a lone thread takes its own, t
     CHECK(chunks.hi(c) == hi[c]);
   }
   CHECK(chunks.first(1) == chunks.end(1));  // an empty range has no chunk
+  // ranges out of order do not fit (update_neighbours then cuts even ones)
+  CHECK(ranges_of({0, 10, 10, 17}).fit(17, 3));
+  CHECK_FALSE(ranges_of({0, 12, 10, 17}).fit(17, 3));
+  CHECK_FALSE(ranges_of({0, 10, 10, 17}).fit(17, 2));
+  CHECK_FALSE(ThreadRanges{}.fit(0, 0));
   // thread 2 alone: its own chunks from the front, then range 0's from the back
   std::vector<std::size_t> taken;
   std::size_t c = 0;

@@ -9,9 +9,11 @@ namespace screwdem {
 /// with glibc's defaults the freed top of the heap goes back to the kernel
 /// and every page of the new lists costs a page fault: at 16 000 particles
 /// about a fifth of each rebuild (docs/performance.md). Allocations up to
-/// 32 MB then come from the heap; the peak memory does not change, as the
-/// old and new lists are alive together anyway. Called once by the command
-/// line tool's main; a program that embeds the library may call it too.
+/// 32 MB then come from the heap (larger ones, a history array of more
+/// than 1.4 million pairs, are still mapped afresh each time). The peak
+/// memory changes little, as the old and new lists are alive together
+/// anyway, but freed memory stays resident. Called once by the command line
+/// tool's main; a program that embeds the library may call it too.
 void keep_freed_memory();
 
 }  // namespace screwdem

@@ -188,8 +188,7 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   // each pass below writes a slot's data on the core that owns the slot in
   // the force stage: particles barely move between rebuilds, so a slot's
   // owner before the sort is mostly its owner after (docs/performance.md)
-  const ThreadRanges owners =
-      owners_hint.threads() == nt && owners_hint.fit(n, nt) ? owners_hint : even_ranges(n, nt);
+  const ThreadRanges owners = owners_hint.fit(n, nt) ? owners_hint : even_ranges(n, nt);
 
   // sort particles by cell so that neighbours are near in memory; from_list
   // is each new slot's slot in the old lists

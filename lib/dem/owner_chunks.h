@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/error.h"
 #include "dem/thread_ranges.h"
 
 namespace screwdem {
@@ -23,7 +24,8 @@ namespace screwdem {
 /// ranges; which thread took a chunk does not change what the chunk holds.
 class OwnerChunks {
  public:
-  /// owners: ranges covering the slots; chunk: slots per chunk (at least 1)
+  /// owners: ranges covering the slots, in order (ThreadRanges::fit);
+  /// chunk: slots per chunk (at least 1)
   OwnerChunks(const ThreadRanges& owners, std::size_t chunk)
       : threads_(owners.threads()), first_(static_cast<std::size_t>(threads_) + 1, 0),
         cursor_(new Cursor[static_cast<std::size_t>(std::max(threads_, 1))]) {
@@ -33,7 +35,9 @@ class OwnerChunks {
       for (std::size_t lo = owners.lo(t); lo < owners.hi(t); lo += chunk)
         bounds_.push_back(std::min(lo + chunk, owners.hi(t)));
       first_[static_cast<std::size_t>(t) + 1] = bounds_.size() - 1;
+      // both ends of the range's untaken chunks fit in one 64-bit word
       const auto n = static_cast<std::uint64_t>(chunks_of(t));
+      if (n > 0xffffffffu) throw Error("owner chunks: more than 2^32 chunks in a range");
       cursor_[static_cast<std::size_t>(t)].front_back.store(n, std::memory_order_relaxed);
     }
   }
@@ -45,8 +49,10 @@ class OwnerChunks {
   std::size_t first(int t) const { return first_[static_cast<std::size_t>(t)]; }
   std::size_t end(int t) const { return first_[static_cast<std::size_t>(t) + 1]; }
 
-  /// The next chunk for thread t into `chunk`; false when none is left.
+  /// The next chunk for thread t into `chunk`; false when none is left. A
+  /// thread without a range (t at or past the ranges' count) takes nothing.
   bool next(int t, std::size_t& chunk) {
+    if (t < 0 || t >= threads_) return false;
     if (take(t, true, chunk)) return true;
     for (int d = 1; d < threads_; ++d)
       if (take((t + d) % threads_, false, chunk)) return true;

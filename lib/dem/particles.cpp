@@ -17,7 +17,7 @@ void Particles::reserve(std::size_t n) {
 
 void Particles::permute(const std::vector<std::uint32_t>& order, const ThreadRanges& owners) {
   const std::size_t n = order.size();
-  const bool fits = owners.threads() > 0 && owners.fit(n, owners.threads());
+  const bool fits = owners.fit(n, owners.threads());
   const ThreadRanges all = even_ranges(n, 1);
   const ThreadRanges& r = fits ? owners : all;
   const int nt = r.threads();

@@ -16,9 +16,10 @@ namespace screwdem {
 struct ThreadRanges {
   std::vector<std::size_t> begin;  ///< size threads + 1; begin.back() = particles
   int threads() const { return begin.empty() ? 0 : static_cast<int>(begin.size()) - 1; }
-  /// True if these ranges cover n particles with nt threads.
+  /// True if these ranges cover n particles with nt threads, in order.
   bool fit(std::size_t n, int nt) const {
-    return threads() == nt && begin.back() == n && begin[0] == 0;
+    if (nt < 1 || threads() != nt || begin[0] != 0 || begin.back() != n) return false;
+    return std::is_sorted(begin.begin(), begin.end());
   }
   std::size_t lo(int t) const { return begin[static_cast<std::size_t>(t)]; }
   std::size_t hi(int t) const { return begin[static_cast<std::size_t>(t) + 1]; }
