@@ -42,7 +42,8 @@ TEST_CASE("owner chunks cut each range apart, and a lone thread takes its own, t
   CHECK_FALSE(chunks.next(0, c));
 }
 
-TEST_CASE("owner chunks give every chunk to exactly one of several racing threads", "[neighbours]") {
+TEST_CASE("owner chunks give every chunk to exactly one of several racing threads",
+          "[neighbours]") {
   // uneven ranges, so that the threads run out at different times and help
   const int nt = 4;
   std::vector<std::size_t> begin{0, 3000, 3100, 9000, 9001};
@@ -57,7 +58,8 @@ TEST_CASE("owner chunks give every chunk to exactly one of several racing thread
       while (chunks.next(t, c)) {
 #pragma omp atomic
         ++times_taken[c];
-        if (c >= chunks.first(t) && c < chunks.end(t)) own[static_cast<std::size_t>(t)].push_back(c);
+        if (c >= chunks.first(t) && c < chunks.end(t))
+          own[static_cast<std::size_t>(t)].push_back(c);
       }
     }
     for (int k : times_taken) REQUIRE(k == 1);
@@ -68,7 +70,8 @@ TEST_CASE("owner chunks give every chunk to exactly one of several racing thread
   }
 }
 
-TEST_CASE("sorting the particles by owner gives the same permutation on any ranges", "[neighbours]") {
+TEST_CASE("sorting the particles by owner gives the same permutation on any ranges",
+          "[neighbours]") {
   const std::size_t n = 1001;
   Particles p;
   p.resize(n);

@@ -217,7 +217,8 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
   // and its walls against the open bin above), and a thread that is done
   // helps. Each chunk's lists are its own, put in place in order, so the
   // lists do not depend on who built which
-  const std::size_t chunk = nt == 1 ? n : std::max<std::size_t>(64, n / (32 * static_cast<std::size_t>(nt)));
+  const std::size_t chunk =
+      nt == 1 ? n : std::max<std::size_t>(64, n / (32 * static_cast<std::size_t>(nt)));
   OwnerChunks search_chunks(owners, chunk);
   const std::size_t n_chunks = search_chunks.count();
   std::vector<std::vector<std::uint32_t>> pair_counts(n_chunks), pair_items(n_chunks),
@@ -319,7 +320,8 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
     std::size_t g = 0;
     while (place_chunks.next(t, g)) {
       const std::size_t lo = place_chunks.lo(g), hi = place_chunks.hi(g);
-      std::copy(pair_items[g].begin(), pair_items[g].end(), pairs.partner.begin() + pairs.offset[lo]);
+      std::copy(pair_items[g].begin(), pair_items[g].end(),
+                pairs.partner.begin() + pairs.offset[lo]);
       std::copy(wall_items[g].begin(), wall_items[g].end(), walls.part.begin() + walls.offset[lo]);
       if (!transfer && !carry_travel) continue;
       for (std::size_t i = lo; i < hi; ++i) {
@@ -331,7 +333,8 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
           }
         // each wall entry found once in the old lists, for its history and its free travel
         for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k) {
-          const std::uint32_t e = a == kNew ? kNoEntry : old_wall_entry(old_walls, a, walls.part[k]);
+          const std::uint32_t e =
+              a == kNew ? kNoEntry : old_wall_entry(old_walls, a, walls.part[k]);
           if (transfer)
             walls.history[k] = e == kNoEntry || old_walls.history[e].isZero(0.0)
                                    ? Vec3::Zero()
@@ -356,7 +359,8 @@ bool update_neighbours(const Scene& scene, State& state, CellGrid& grid, int thr
         pairs.history[k] = id[i] < j_id ? h : Vec3(-h);
       }
       for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k)
-        walls.history[k] = find_carry(carry.wall_keys, carry.wall_values, wall_key(id[i], walls.part[k]));
+        walls.history[k] =
+            find_carry(carry.wall_keys, carry.wall_values, wall_key(id[i], walls.part[k]));
     }
   }
   state.carry.clear();

@@ -27,7 +27,8 @@ class OwnerChunks {
   /// owners: ranges covering the slots, in order (ThreadRanges::fit);
   /// chunk: slots per chunk (at least 1)
   OwnerChunks(const ThreadRanges& owners, std::size_t chunk)
-      : threads_(owners.threads()), first_(static_cast<std::size_t>(threads_) + 1, 0),
+      : threads_(owners.threads()),
+        first_(static_cast<std::size_t>(threads_) + 1, 0),
         cursor_(new Cursor[static_cast<std::size_t>(std::max(threads_, 1))]) {
     chunk = std::max<std::size_t>(chunk, 1);
     bounds_.push_back(threads_ > 0 ? owners.lo(0) : 0);
@@ -74,7 +75,8 @@ class OwnerChunks {
     for (;;) {
       const std::uint64_t front = now >> 32, back = now & 0xffffffffu;
       if (front >= back) return false;
-      const std::uint64_t next = from_front ? ((front + 1) << 32) | back : (front << 32) | (back - 1);
+      const std::uint64_t next =
+          from_front ? ((front + 1) << 32) | back : (front << 32) | (back - 1);
       if (word.compare_exchange_weak(now, next, std::memory_order_relaxed)) {
         chunk = first(t) + static_cast<std::size_t>(from_front ? front : back - 1);
         return true;

@@ -50,7 +50,8 @@ void Particles::permute(const std::vector<std::uint32_t>& order, const ThreadRan
     // every old slot is read before any is overwritten
 #pragma omp barrier
     for (int t = omp_get_thread_num(); t < r.threads(); t += team) {
-      const auto lo = static_cast<std::ptrdiff_t>(r.lo(t)), hi = static_cast<std::ptrdiff_t>(r.hi(t));
+      const auto lo = static_cast<std::ptrdiff_t>(r.lo(t)),
+                 hi = static_cast<std::ptrdiff_t>(r.hi(t));
 #define SCREWDEM_COPY_BACK_FIELD(type, name, unit, writer, snapshot) \
   std::copy(sorted_##name.get() + lo, sorted_##name.get() + hi, name.begin() + lo);
       SCREWDEM_PARTICLE_FIELDS(SCREWDEM_COPY_BACK_FIELD)
