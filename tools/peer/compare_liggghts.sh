@@ -32,7 +32,13 @@
 # each of the first two cores alone and then on both at once (taskset):
 # what these two cores give two independent runs at that moment, the
 # ceiling the 2-thread run is measured against, and the throughput of a
-# batch (`screwdem sweep` runs one case per core, 1 thread each).
+# batch (`screwdem sweep` runs one case per core, 1 thread each). It also
+# measures, just before and just after each 2-thread run, a cache line's
+# round trip between two threads (`screwdem bench threads`): on a VM the
+# two vCPUs sit sometimes on cores that share a cache (near, a round trip
+# under 250 ns) and sometimes not (far, about 500 ns), and the 2-thread
+# speed-up follows that placement (docs/performance.md). The summary gives
+# the speed-up for each placement.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -172,6 +178,18 @@ run_cores() {  # NAME
 
 calc() { awk "BEGIN { printf \"%.6g\\n\", $1 }"; }  # EXPRESSION: its value
 
+# a cache line there and back between two threads, ns, now (always spinning:
+# a sleeping partner would time the wake-up, not the placement)
+round_trip() {
+  OMP_WAIT_POLICY=active "$screwdem" bench threads --repeats 1 2>/dev/null |
+    sed -n 's/.*there and back between two threads | \([0-9.]*\) ns.*/\1/p'
+}
+near_ns=250  # below: the two vCPUs share a cache
+placement() {  # NS_BEFORE NS_AFTER: near, far, or changed during the run
+  awk -v a="$1" -v b="$2" -v n="$near_ns" 'BEGIN {
+    print (a < n && b < n) ? "near" : (a >= n && b >= n) ? "far" : "changed" }'
+}
+
 run_liggghts() {  # NAME NP DECK [PARTICLES]
   local name=$1 launch=(liggghts) n0=${4:-$particles}
   [[ $2 -gt 1 ]] && launch=(mpirun -np "$2" --bind-to none liggghts)
@@ -211,7 +229,9 @@ echo "timing: $particles particles, $steps steps (dt = $dt s), $repeats repeats,
 for ((r = 1; r <= repeats; r++)); do
   run_screwdem "sd1-$r" 1 time.toml
   run_liggghts "lg1-$r" 1 deck-time
+  [[ $cores == yes ]] && round_trip > "sd2-$r.rt0"
   run_screwdem "sd2-$r" 2 time.toml
+  [[ $cores == yes ]] && round_trip > "sd2-$r.rt1"
   ((can_np2)) && run_liggghts "lg2-$r" 2 deck-time
   echo "  repeat $r: screwdem 1t $(cat "sd1-$r.rate"), 2t $(cat "sd2-$r.rate"); liggghts 1p $(cat "lg1-$r.rate")" \
     "$( ((can_np2)) && echo "2p $(cat "lg2-$r.rate")")  particle-steps/s"
@@ -222,9 +242,12 @@ for ((r = 1; r <= repeats; r++)); do
     calc "$(cat "sdc-$r-p0.rate") + $(cat "sdc-$r-p1.rate")" > "sdc-$r.pair"
     calc "$(cat "sd2-$r.rate") / $(cat "sdc-$r.alone")" > "sdc-$r.speedup"
     calc "$(cat "sd2-$r.rate") / $(cat "sdc-$r.pair")" > "sdc-$r.eff"
+    placement "$(cat "sd2-$r.rt0")" "$(cat "sd2-$r.rt1")" > "sdc-$r.placement"
     echo "    cores: 1t alone on each $(cat "sdc-$r-c0.rate"), $(cat "sdc-$r-c1.rate"); both at once" \
       "$(cat "sdc-$r-p0.rate") + $(cat "sdc-$r-p1.rate"); 2t / mean alone $(cat "sdc-$r.speedup")," \
       "2t / both at once $(cat "sdc-$r.eff")"
+    echo "    placement during the 2-thread run: $(cat "sdc-$r.placement") (a cache line's round trip" \
+      "$(cat "sd2-$r.rt0") ns before, $(cat "sd2-$r.rt1") ns after)"
   fi
 done
 median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
@@ -284,6 +307,15 @@ if [[ $cores == yes ]]; then
     printf "  two independent runs (a batch: screwdem sweep) get %.2fx a core\n", p / m
     printf "  screwdem 2 threads / mean of the two cores alone: %.2f (median of the repeats %.2f)\n", t / m, s
     printf "  screwdem 2 threads / the two independent runs: %.2f (median of the repeats %.2f)\n", t / p, e }'
+  for where in near far changed; do
+    mapfile -t picked < <(for ((r = 1; r <= repeats; r++)); do
+      [[ $(cat "sdc-$r.placement") == "$where" ]] && cat "sdc-$r.speedup"; done)
+    ((${#picked[@]})) || continue
+    printf '  %s placement (%s): 2 threads / mean of the two cores alone in %d repeat(s): median %.2f, from %.2f to %.2f\n' \
+      "$where" "$(case $where in near) echo "round trip < $near_ns ns" ;; far) echo ">= $near_ns ns" ;;
+        *) echo "changed during the run" ;; esac)" "${#picked[@]}" "$(printf '%s\n' "${picked[@]}" | median)" \
+      "$(printf '%s\n' "${picked[@]}" | sort -g | head -1)" "$(printf '%s\n' "${picked[@]}" | sort -g | tail -1)"
+  done
 fi
 if [[ $flow_time != 0 ]]; then
   echo
