@@ -3,6 +3,7 @@
 // screwdem's surfaces, the damping maps onto LIGGGHTS's restitution without
 // changing the rebound, and what cannot be exported is refused by name.
 // None of it needs LIGGGHTS installed.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -46,6 +47,32 @@ std::string feeder_text(const std::string& sense, bool cohesion) {
 SceneSetup feeder(const std::string& sense = "conveying", bool cohesion = true) {
   setenv("SCREWDEM_CACHE", (std::string(SCREWDEM_BINARY_DIR) + "/test-cache").c_str(), 1);
   return read_setup_text(feeder_text(sense, cohesion), "export-test.toml");
+}
+
+// the same feeder with another bin (m) and floor height above the axis (m)
+SceneSetup feeder_with_bin(double length, double width, double height, double floor) {
+  std::string text = feeder_text("conveying", true);
+  const std::string old_bin = "bin_length = 0.072\nbin_width = 0.060\nbin_height = 0.100\n";
+  REQUIRE(text.find(old_bin) != std::string::npos);
+  text.replace(text.find(old_bin), old_bin.size(),
+               "bin_length = " + std::to_string(length) + "\nbin_width = " + std::to_string(width) +
+                   "\nbin_height = " + std::to_string(height) +
+                   "\nfloor_height = " + std::to_string(floor) + "\n");
+  setenv("SCREWDEM_CACHE", (std::string(SCREWDEM_BINARY_DIR) + "/test-cache").c_str(), 1);
+  return read_setup_text(text, "export-bin-test.toml");
+}
+
+// the smallest angle of any triangle of the mesh, degrees
+double smallest_angle(const TriangleMesh& m) {
+  double least = 180;
+  for (std::size_t t = 0; t < m.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a = m.corner(t, (k + 1) % 3) - m.corner(t, k);
+      const Vec3 b = m.corner(t, (k + 2) % 3) - m.corner(t, k);
+      least = std::min(
+          least, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI);
+    }
+  return least;
 }
 
 std::string read_text(const std::string& path) {
@@ -165,6 +192,29 @@ TEST_CASE("feeder_meshes are closed, outward and leave the hollow empty", "[ligg
   CHECK(signed_volume(turned.back().mesh) ==
         Approx(signed_volume(meshes.back().mesh)).epsilon(1e-9));
   CHECK(turned.back().mesh.vertices[5].x() == Approx(meshes.back().mesh.vertices[5].x()));
+}
+
+TEST_CASE("the walls have no slivers that LIGGGHTS refuses, from the reduced bin to the study's",
+          "[liggghts]") {
+  // LIGGGHTS aborts on a triangle with an angle under about 0.26 degrees and
+  // warns under 0.5: thin slabs along tall or long walls, and rays from the
+  // casing's opening to the top of a tall front wall, made such slivers
+  struct Bin {
+    double length, width, height, floor;
+  };
+  for (const Bin& b :
+       {Bin{0.072, 0.060, 0.100, 0.0}, Bin{0.144, 0.090, 0.200, 0.0}, Bin{0.150, 0.150, 0.300, 0.0},
+        Bin{0.150, 0.150, 0.300, 0.010}, Bin{0.150, 0.150, 0.300, 0.025}}) {
+    CAPTURE(b.length, b.width, b.height, b.floor);
+    const SceneSetup setup = feeder_with_bin(b.length, b.width, b.height, b.floor);
+    for (const ExportedMesh& m : feeder_meshes(setup, 0.001, 128)) {
+      if (m.name == "screw") continue;  // the generator's mesh, not the exporter's
+      CAPTURE(m.name);
+      CHECK(test::check_edges(m.mesh).closed());
+      CHECK(signed_volume(m.mesh) > 0);
+      CHECK(smallest_angle(m.mesh) > 1.0);
+    }
+  }
 }
 
 TEST_CASE("the deck names the laws, materials, walls, motion and outlet of the scene",

@@ -41,51 +41,150 @@ void add_quad(TriangleMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c
   m.triangles.push_back({a, c, d});
 }
 
-// A closed solid between a front and a back cap. Each cap is the strip
-// between a bottom and a top chain of the same length, n + 1 points, in
-// quads (bottom_i, bottom_i+1, top_i+1, top_i); the caps' outlines (bottom
-// forward, top backward) are joined point to point by the side quads.
-TriangleMesh strip_solid(const Chain& front_bottom, const Chain& front_top,
-                         const Chain& back_bottom, const Chain& back_top) {
-  const std::size_t n = front_bottom.size();
-  TriangleMesh m;
-  // the loops: bottom 0..n-1, then top n-1..0
-  auto loop = [n](const Chain& bottom, const Chain& top) {
-    Chain l(bottom);
-    for (std::size_t i = n; i-- > 0;) l.push_back(top[i]);
-    return l;
+// LIGGGHTS refuses a wall with a triangle whose smallest angle is under
+// about 0.26 degrees ("lower than the specified curvature") and warns under
+// 0.5. The thin slabs below would have such slivers along their long edges,
+// so each is cut into pieces no longer than this many times its shortest
+// edge (angles of 1.4 degrees or more).
+constexpr double kMaxAspect = 40;
+
+using UvChain = std::vector<std::array<double, 2>>;
+
+// A closed solid between a front and a back cap. Each cap is a stack of
+// strips between chains of the same n points (chain j to chain j + 1, in
+// quads (c_j[i], c_j[i + 1], c_j+1[i + 1], c_j+1[i])). Its outline runs along
+// the first chain, up the last points of the chains between, back along the
+// last chain and down their first points. The two outlines are joined point
+// for point by side quads, in `side_steps` equal steps from front to back.
+TriangleMesh layered_solid(const std::vector<Chain>& front, const std::vector<Chain>& back,
+                           int side_steps) {
+  const std::size_t layers = front.size(), n = front.front().size();
+  const auto at = [n](std::size_t j, std::size_t i) {
+    return static_cast<std::uint32_t>(j * n + i);
   };
-  const Chain front = loop(front_bottom, front_top), back = loop(back_bottom, back_top);
-  const auto k = static_cast<std::uint32_t>(front.size());
-  m.vertices = front;
-  m.vertices.insert(m.vertices.end(), back.begin(), back.end());
-  const auto top = [n](std::size_t i) { return static_cast<std::uint32_t>(2 * n - 1 - i); };
-  for (std::uint32_t i = 0; i + 1 < n; ++i) {
-    add_quad(m, i, i + 1, top(i + 1), top(i));                  // front cap, along the loop
-    add_quad(m, k + i, k + top(i), k + top(i + 1), k + i + 1);  // back cap, against it
-  }
-  for (std::uint32_t i = 0; i < k; ++i) {
-    const std::uint32_t j = (i + 1) % k;
-    add_quad(m, j, i, k + i, k + j);
+  std::vector<std::uint32_t> outline;
+  for (std::size_t i = 0; i < n; ++i) outline.push_back(at(0, i));
+  for (std::size_t j = 1; j + 1 < layers; ++j) outline.push_back(at(j, n - 1));
+  for (std::size_t i = n; i-- > 0;) outline.push_back(at(layers - 1, i));
+  for (std::size_t j = layers - 1; j-- > 1;) outline.push_back(at(j, 0));
+
+  TriangleMesh m;
+  for (const Chain& c : front) m.vertices.insert(m.vertices.end(), c.begin(), c.end());
+  const auto k = static_cast<std::uint32_t>(m.vertices.size());
+  for (const Chain& c : back) m.vertices.insert(m.vertices.end(), c.begin(), c.end());
+  for (std::size_t j = 0; j + 1 < layers; ++j)
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      add_quad(m, at(j, i), at(j, i + 1), at(j + 1, i + 1), at(j + 1, i));  // front cap
+      add_quad(m, k + at(j, i), k + at(j + 1, i), k + at(j + 1, i + 1),
+               k + at(j, i + 1));  // back cap, against it
+    }
+  // the sides: rings of the outline from the front's to the back's
+  const std::size_t ring = outline.size();
+  std::vector<std::uint32_t> from(outline), to(ring);
+  for (int step = 1; step <= side_steps; ++step) {
+    for (std::size_t q = 0; q < ring; ++q) {
+      if (step == side_steps) {
+        to[q] = k + outline[q];
+        continue;
+      }
+      const Vec3 a = m.vertices[outline[q]], b = m.vertices[k + outline[q]];
+      to[q] = static_cast<std::uint32_t>(m.vertices.size());
+      m.vertices.push_back(a + (b - a) * (static_cast<double>(step) / side_steps));
+    }
+    for (std::size_t q = 0; q < ring; ++q) {
+      const std::size_t r = (q + 1) % ring;
+      add_quad(m, from[r], from[q], to[q], to[r]);
+    }
+    from = to;
   }
   orient_outward(m);
   return m;
 }
 
-// the same cross-section (chains of (u, v) points) swept from s0 to s1
-TriangleMesh prism(const std::function<Vec3(double s, double u, double v)>& at, double s0,
-                   double s1, const std::vector<std::array<double, 2>>& bottom,
-                   const std::vector<std::array<double, 2>>& top) {
-  auto chain = [&](double s, const std::vector<std::array<double, 2>>& uv) {
-    Chain c;
-    for (const auto& p : uv) c.push_back(at(s, p[0], p[1]));
-    return c;
-  };
-  return strip_solid(chain(s0, bottom), chain(s0, top), chain(s1, bottom), chain(s1, top));
+double distance(const std::array<double, 2>& a, const std::array<double, 2>& b) {
+  return std::hypot(b[0] - a[0], b[1] - a[1]);
 }
 
-// a closed profile (x, r) turned about the x axis in `segments` steps
-TriangleMesh revolve_x(const std::vector<std::array<double, 2>>& profile, int segments) {
+std::array<double, 2> between(const std::array<double, 2>& a, const std::array<double, 2>& b,
+                              double f) {
+  return {a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f};
+}
+
+// The cross-section between `bottom` and `top` (chains of equal length) as
+// layers of chains with no segment longer than `longest`: each segment cut
+// into equal pieces, as many on both chains, and chains between the two
+// where they lie farther apart.
+std::vector<UvChain> layers_between(const UvChain& bottom, const UvChain& top, double longest) {
+  UvChain b{bottom.front()}, t{top.front()};
+  for (std::size_t i = 0; i + 1 < bottom.size(); ++i) {
+    const double d = std::max(distance(bottom[i], bottom[i + 1]), distance(top[i], top[i + 1]));
+    const int pieces = std::max(1, static_cast<int>(std::ceil(d / longest)));
+    for (int k = 1; k <= pieces; ++k) {
+      b.push_back(between(bottom[i], bottom[i + 1], static_cast<double>(k) / pieces));
+      t.push_back(between(top[i], top[i + 1], static_cast<double>(k) / pieces));
+    }
+  }
+  double apart = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) apart = std::max(apart, distance(b[i], t[i]));
+  const int count = std::max(1, static_cast<int>(std::ceil(apart / longest)));
+  std::vector<UvChain> layers;
+  for (int j = 0; j <= count; ++j) {
+    UvChain c;
+    for (std::size_t i = 0; i < b.size(); ++i)
+      c.push_back(between(b[i], t[i], static_cast<double>(j) / count));
+    layers.push_back(c);
+  }
+  return layers;
+}
+
+// the shortest edge a prism of this cross-section and length would have
+double shortest_edge(const UvChain& bottom, const UvChain& top, double length) {
+  double e = length;
+  for (std::size_t i = 0; i < bottom.size(); ++i) {
+    e = std::min(e, distance(bottom[i], top[i]));
+    if (i + 1 < bottom.size())
+      e = std::min({e, distance(bottom[i], bottom[i + 1]), distance(top[i], top[i + 1])});
+  }
+  return e;
+}
+
+// the same cross-section (chains of (u, v) points) swept from s0 to s1, cut
+// so that no triangle is a sliver (kMaxAspect)
+TriangleMesh prism(const std::function<Vec3(double s, double u, double v)>& at, double s0,
+                   double s1, const UvChain& bottom, const UvChain& top) {
+  const double length = std::abs(s1 - s0);
+  const double longest = kMaxAspect * shortest_edge(bottom, top, length);
+  const std::vector<UvChain> layers = layers_between(bottom, top, longest);
+  auto chains = [&](double s) {
+    std::vector<Chain> cs;
+    for (const UvChain& uv : layers) {
+      Chain c;
+      for (const auto& p : uv) c.push_back(at(s, p[0], p[1]));
+      cs.push_back(c);
+    }
+    return cs;
+  };
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / longest)));
+  return layered_solid(chains(s0), chains(s1), steps);
+}
+
+// a closed profile (x, r) turned about the x axis in `segments` steps, its
+// long sides cut so that no triangle is a sliver (kMaxAspect)
+TriangleMesh revolve_x(const UvChain& outline, int segments) {
+  double shortest = 2 * M_PI / segments * outline.front()[1];
+  for (std::size_t j = 0; j < outline.size(); ++j) {
+    shortest = std::min(shortest, 2 * M_PI / segments * outline[j][1]);
+    shortest = std::min(shortest, distance(outline[j], outline[(j + 1) % outline.size()]));
+  }
+  UvChain profile;
+  for (std::size_t j = 0; j < outline.size(); ++j) {
+    const auto& a = outline[j];
+    const auto& b = outline[(j + 1) % outline.size()];
+    const int pieces =
+        std::max(1, static_cast<int>(std::ceil(distance(a, b) / (kMaxAspect * shortest))));
+    for (int k = 0; k < pieces; ++k)
+      profile.push_back(between(a, b, static_cast<double>(k) / pieces));
+  }
   TriangleMesh m;
   const auto np = static_cast<std::uint32_t>(profile.size());
   for (int k = 0; k < segments; ++k) {
@@ -269,19 +368,15 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
                  prism(x_prism, -L - t, -L, {{-yw, zb - t}, {yw, zb - t}}, {{-yw, H}, {yw, H}})});
 
   // the front wall with the casing's opening, widening at 45 degrees through the slab
-  {
-    auto chains = [&](double x, double r, Chain& bottom, Chain& top) {
-      bottom.clear();
-      top.clear();
-      if (hf >= r) {  // the opening is under the floor: a plain wall
-        bottom = {Vec3(x, -yw, hf), Vec3(x, yw, hf)};
-        top = {Vec3(x, -yw, H), Vec3(x, yw, H)};
-        return;
-      }
-      // the circle from its left to its right crossing of the floor, joined to
-      // the wall's outline by rays from the axis: strips from the circle
-      // straight up would be too thin near the floor for LIGGGHTS (it aborts
-      // on slivers); the two rays nearest the top corners are moved onto them
+  if (hf >= rc) {  // the opening is under the floor: a plain wall
+    const UvChain bottom{{-yw, hf}, {yw, hf}}, top{{-yw, H}, {yw, H}};
+    out.push_back({"bin_front", bin, prism(x_prism, 0, t, bottom, top)});
+  } else {
+    // the circle from its left to its right crossing of the floor, joined to
+    // the wall's outline by rays from the axis: strips from the circle
+    // straight up would be too thin near the floor for LIGGGHTS (it aborts
+    // on slivers); the two rays nearest the top corners are moved onto them
+    auto rays = [&](double x, double r, Chain& bottom, Chain& top) {
       const double phi0 = std::asin(hf / r);
       std::vector<double> phi(half + 1);
       for (int k = 0; k <= half; ++k) phi[k] = (M_PI - phi0) - (M_PI - 2 * phi0) * k / half;
@@ -307,11 +402,36 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
         else
           top.emplace_back(x, H * c / sn, H);  // on the top edge
       }
+      return (M_PI - 2 * phi0) / half;  // the rays' spacing, rad
     };
     Chain fb, ft, bb, bt;
-    chains(0.0, rc, fb, ft);
-    chains(t, rc + t, bb, bt);
-    out.push_back({"bin_front", bin, strip_solid(fb, ft, bb, bt)});
+    const double spacing = std::min(rays(0.0, rc, fb, ft), rays(t, rc + t, bb, bt));
+    // rings between circle and outline, spaced geometrically along each ray
+    // so that a strip is at most kMaxAspect times as long as it is wide (a
+    // moved ray may sit half a spacing from its neighbour)
+    const auto ratio = [](const Vec3& inner, const Vec3& outer) {
+      return std::hypot(outer.y(), outer.z()) / std::hypot(inner.y(), inner.z());
+    };
+    double widest = 1;
+    for (std::size_t k = 0; k < fb.size(); ++k)
+      widest = std::max({widest, ratio(fb[k], ft[k]), ratio(bb[k], bt[k])});
+    const int rings = std::max(
+        1, static_cast<int>(std::ceil(std::log(widest) / std::log1p(kMaxAspect * spacing / 2))));
+    auto cap = [rings, &ratio](const Chain& inner, const Chain& outer) {
+      std::vector<Chain> layers(static_cast<std::size_t>(rings) + 1);
+      for (std::size_t k = 0; k < inner.size(); ++k) {
+        const double q = ratio(inner[k], outer[k]);
+        for (int j = 0; j <= rings; ++j) {
+          const double along = static_cast<double>(j) / rings;
+          const double frac = j == rings      ? 1.0
+                              : q - 1 < 1e-12 ? along
+                                              : (std::pow(q, along) - 1) / (q - 1);
+          layers[static_cast<std::size_t>(j)].push_back(inner[k] + (outer[k] - inner[k]) * frac);
+        }
+      }
+      return layers;
+    };
+    out.push_back({"bin_front", bin, layered_solid(cap(fb, ft), cap(bb, bt), 1)});
   }
   // the sides, past the back and front walls and below the floor
   out.push_back(
