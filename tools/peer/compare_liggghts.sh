@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # screwdem against LIGGGHTS-PUBLIC 3.8 on the same rotating-screw feeder:
 # one settled bed of the reduced feeder (data/scenes/feeder-reduced.toml,
+# or the feeder scene given by --scene, such as data/scenes/feeder-16k.toml;
 # refill off so both codes convey the same particles), exported with
 # `screwdem export liggghts`, then the same steps with the screw turning in
 # both codes, alternating, repeated; prints particle-steps/s per core
@@ -15,7 +16,7 @@
 #   tools/peer/compare_liggghts.sh [--steps N] [--repeats R] [--flow-time S]
 #                                  [--small N] [--wait passive|active]
 #                                  [--np2 auto|yes|no] [--balance lists|measured]
-#                                  [--cores yes|no] [--work DIR]
+#                                  [--cores yes|no] [--scene FILE] [--work DIR]
 #
 # Installs liggghts and time with apt-get if missing (as root). Runs on as
 # many cores as it is given: timings on a shared machine are noisy, so the
@@ -39,11 +40,17 @@
 # under 250 ns) and sometimes not (far, about 500 ns), and the 2-thread
 # speed-up follows that placement (docs/performance.md). The summary gives
 # the speed-up for each placement.
+# --scene takes another feeder scene as the base of every run (its bin,
+# particle count and all; for example data/scenes/feeder-16k.toml). The
+# bed is settled once per scene and kept in the work folder (--work,
+# default build/peer-compare): give each scene its own work folder to keep
+# both beds.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 screwdem=${SCREWDEM:-$root/build/release/bin/screwdem}
 steps=2000 repeats=3 flow_time=0.4 small=1000 wait=passive np2=auto balance=lists cores=no
+base_scene=$root/data/scenes/feeder-reduced.toml
 work=$root/build/peer-compare
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -55,8 +62,10 @@ while [[ $# -gt 0 ]]; do
     --np2) np2=$2; shift 2 ;;
     --balance) balance=$2; shift 2 ;;
     --cores) cores=$2; shift 2 ;;
+    --scene) base_scene=$(realpath -e "$2") ||
+               { echo "compare_liggghts: --scene $2: no such file" >&2; exit 2; }; shift 2 ;;
     --work) work=$2; shift 2 ;;
-    -h|--help) sed -n '2,35p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^set -euo/{/^set -euo/d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
     *) echo "compare_liggghts: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -103,7 +112,7 @@ scene() {  # scene DURATION STEADY_AFTER OUT [PARTICLES]
     /^thread_balance *=/ { print "thread_balance = \"" bal "\""; next }
     /^duration *=/ { print "duration = " dur; next }
     /^particles *=/ && np != "" { print "particles = " np; next }
-    { print }' "$root/data/scenes/feeder-reduced.toml" > "$3"
+    { print }' "$base_scene" > "$3"
   cat >> "$3" <<EOF
 
 [measure]
@@ -119,9 +128,14 @@ EOF
 }
 
 scene 0.001 0.0005 bed.toml
-if [[ ! -f bed/settled.h5 ]]; then
-  echo "settling the bed (screwdem, once; kept in $work/bed)"
-  "$screwdem" run bed.toml --out bed -q > bed.log 2>&1
+# settled once per scene: a bed of another scene (an earlier --scene in the
+# same --work) is settled again
+if [[ ! -f bed/settled.h5 ]] || ! cmp -s bed.toml bed/scene.toml; then
+  echo "settling the bed (screwdem, once per scene; kept in $work/bed)"
+  rm -rf bed
+  "$screwdem" run bed.toml --out bed -q > bed.log 2>&1 ||
+    { echo "compare_liggghts: settling failed, see $work/bed.log" >&2; exit 1; }
+  cp bed.toml bed/scene.toml
 fi
 dt=$(sed -n 's/.*"time_step_s": \([0-9.e+-]*\),.*/\1/p' bed/summary.json)
 time_run=$(awk -v n="$steps" -v dt="$dt" 'BEGIN { printf "%.12g", n * dt }')
@@ -265,7 +279,12 @@ fi
 if ((small > 0)); then
   echo "memory: a bed of $small particles, 300 steps in each code"
   scene 0.001 0.0005 bed-small.toml "$small"
-  [[ -f bed-small/settled.h5 ]] || "$screwdem" run bed-small.toml --out bed-small -q > bed-small.log 2>&1
+  if [[ ! -f bed-small/settled.h5 ]] || ! cmp -s bed-small.toml bed-small/scene.toml; then
+    rm -rf bed-small
+    "$screwdem" run bed-small.toml --out bed-small -q > bed-small.log 2>&1 ||
+      { echo "compare_liggghts: settling the small bed failed, see $work/bed-small.log" >&2; exit 1; }
+    cp bed-small.toml bed-small/scene.toml
+  fi
   scene "$(awk -v dt="$dt" 'BEGIN { printf "%.12g", 300 * dt }')" 0.001 time-small.toml "$small"
   export_deck deck-small "$(awk -v dt="$dt" 'BEGIN { printf "%.12g", 300 * dt }')" time-small.toml bed-small
   run_screwdem sd-small 1 time-small.toml bed-small
@@ -285,7 +304,7 @@ row() {  # LABEL PREFIX CORES
 }
 echo
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; $(date -u +%F)"
-echo "scene: feeder-reduced, refill off, from one settled bed of $particles particles; waiting: $wait"
+echo "scene: $(sed -n 's/^name *= *"\(.*\)".*/\1/p' bed.toml | head -1) ($base_scene), refill off, from one settled bed of $particles particles; waiting: $wait"
 echo "load average before the runs: $load0"
 echo
 echo "| code                   | cores | steps  | p-steps/s  | per core   | x lg1  | wall s | kB/p   | out  | lost |"
