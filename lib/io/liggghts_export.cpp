@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
@@ -45,7 +46,8 @@ void add_quad(TriangleMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c
 // about 0.26 degrees ("lower than the specified curvature") and warns under
 // 0.5. The thin slabs below would have such slivers along their long edges,
 // so each is cut into pieces no longer than this many times its shortest
-// edge (angles of 1.4 degrees or more).
+// edge (angles of about 1.4 degrees or more; 1.1 on the front wall's sides,
+// whose outline follows its rays).
 constexpr double kMaxAspect = 40;
 
 using UvChain = std::vector<std::array<double, 2>>;
@@ -153,7 +155,10 @@ double shortest_edge(const UvChain& bottom, const UvChain& top, double length) {
 TriangleMesh prism(const std::function<Vec3(double s, double u, double v)>& at, double s0,
                    double s1, const UvChain& bottom, const UvChain& top) {
   const double length = std::abs(s1 - s0);
-  const double longest = kMaxAspect * shortest_edge(bottom, top, length);
+  // a zero edge (a point where the chains meet) sets no scale: no cut then
+  const double shortest = shortest_edge(bottom, top, length);
+  const double longest =
+      shortest > 0 ? kMaxAspect * shortest : std::numeric_limits<double>::infinity();
   const std::vector<UvChain> layers = layers_between(bottom, top, longest);
   auto chains = [&](double s) {
     std::vector<Chain> cs;
@@ -176,12 +181,13 @@ TriangleMesh revolve_x(const UvChain& outline, int segments) {
     shortest = std::min(shortest, 2 * M_PI / segments * outline[j][1]);
     shortest = std::min(shortest, distance(outline[j], outline[(j + 1) % outline.size()]));
   }
+  const double longest =
+      shortest > 0 ? kMaxAspect * shortest : std::numeric_limits<double>::infinity();
   UvChain profile;
   for (std::size_t j = 0; j < outline.size(); ++j) {
     const auto& a = outline[j];
     const auto& b = outline[(j + 1) % outline.size()];
-    const int pieces =
-        std::max(1, static_cast<int>(std::ceil(distance(a, b) / (kMaxAspect * shortest))));
+    const int pieces = std::max(1, static_cast<int>(std::ceil(distance(a, b) / longest)));
     for (int k = 0; k < pieces; ++k)
       profile.push_back(between(a, b, static_cast<double>(k) / pieces));
   }
