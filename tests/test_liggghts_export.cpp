@@ -202,19 +202,39 @@ TEST_CASE("the walls have no slivers that LIGGGHTS refuses, from the reduced bin
   struct Bin {
     double length, width, height, floor;
   };
-  for (const Bin& b :
-       {Bin{0.072, 0.060, 0.100, 0.0}, Bin{0.144, 0.090, 0.200, 0.0}, Bin{0.150, 0.150, 0.300, 0.0},
-        Bin{0.150, 0.150, 0.300, 0.010}, Bin{0.150, 0.150, 0.300, 0.025}}) {
-    CAPTURE(b.length, b.width, b.height, b.floor);
-    const SceneSetup setup = feeder_with_bin(b.length, b.width, b.height, b.floor);
-    for (const ExportedMesh& m : feeder_meshes(setup, 0.001, 128)) {
-      if (m.name == "screw") continue;  // the generator's mesh, not the exporter's
-      CAPTURE(m.name);
-      CHECK(test::check_edges(m.mesh).closed());
-      CHECK(signed_volume(m.mesh) > 0);
-      CHECK(smallest_angle(m.mesh) > 1.0);
+  struct Cut {
+    int facets;
+    double thickness;
+  };
+  const double rc = 0.02;  // the casing's radius
+  for (const Bin& b : {Bin{0.072, 0.060, 0.100, 0.0}, Bin{0.144, 0.090, 0.200, 0.0},
+                       Bin{0.150, 0.150, 0.300, 0.0}, Bin{0.150, 0.150, 0.300, 0.010},
+                       Bin{0.150, 0.150, 0.300, 0.0205}, Bin{0.150, 0.150, 0.300, 0.025}})
+    for (const Cut& c : {Cut{128, 0.001}, Cut{32, 0.001}, Cut{128, 0.00025}}) {
+      CAPTURE(b.length, b.width, b.height, b.floor, c.facets, c.thickness);
+      const SceneSetup setup = feeder_with_bin(b.length, b.width, b.height, b.floor);
+      for (const ExportedMesh& m : feeder_meshes(setup, c.thickness, c.facets)) {
+        if (m.name == "screw") continue;  // the generator's mesh, not the exporter's
+        CAPTURE(m.name);
+        const test::EdgeReport edges = test::check_edges(m.mesh);
+        CAPTURE(edges.first_problem);
+        CHECK(edges.closed());
+        CHECK(signed_volume(m.mesh) > 0);
+        CHECK(smallest_angle(m.mesh) > 1.0);
+        // the cuts keep the shape: the back wall is a plain box behind the bin
+        if (m.name == "bin_back") {
+          const double t = c.thickness, yw = b.width / 2 + t, zb = std::min(b.floor, 0.0) - rc;
+          CHECK(signed_volume(m.mesh) == Approx(t * 2 * yw * (b.height - zb + t)).epsilon(1e-9));
+        }
+      }
     }
-  }
+  // a floor just under the casing's top leaves an opening too thin to mesh:
+  // refused by name, not folded
+  CHECK_THROWS_WITH(feeder_meshes(feeder_with_bin(0.150, 0.150, 0.300, 0.0197), 0.001, 128),
+                    Contains("floor height 0.0197 m"));
+  // and a wall far too thin for its bin is refused, not cut into millions
+  CHECK_THROWS_WITH(feeder_meshes(feeder_with_bin(0.150, 0.150, 0.300, 0.0), 1e-7, 128),
+                    Contains("give a thicker wall"));
 }
 
 TEST_CASE("the deck names the laws, materials, walls, motion and outlet of the scene",

@@ -46,8 +46,7 @@ void add_quad(TriangleMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c
 // about 0.26 degrees ("lower than the specified curvature") and warns under
 // 0.5. The thin slabs below would have such slivers along their long edges,
 // so each is cut into pieces no longer than this many times its shortest
-// edge (angles of about 1.4 degrees or more; 1.1 on the front wall's sides,
-// whose outline follows its rays).
+// edge (angles of about 1.4 degrees or more).
 constexpr double kMaxAspect = 40;
 
 using UvChain = std::vector<std::array<double, 2>>;
@@ -103,6 +102,23 @@ TriangleMesh layered_solid(const std::vector<Chain>& front, const std::vector<Ch
   return m;
 }
 
+std::string fmt(double v);  // a number as the deck writes it (below)
+
+// the most pieces an edge is cut into: more means a wall far too thin for
+// its size, and millions of triangles
+constexpr int kMostPieces = 4096;
+
+// how many pieces of at most `longest` a length needs
+int pieces(double length, double longest) {
+  const double n = std::ceil(length / longest);
+  if (!(n <= kMostPieces))
+    throw Error("wall thickness: an edge of " + fmt(length) + " m would need " +
+                (std::isfinite(n) ? std::to_string(static_cast<long long>(n)) : "infinitely many") +
+                " pieces of at most " + fmt(longest) +
+                " m; give a thicker wall (--wall-thickness) for a bin this size");
+  return std::max(1, static_cast<int>(n));
+}
+
 double distance(const std::array<double, 2>& a, const std::array<double, 2>& b) {
   return std::hypot(b[0] - a[0], b[1] - a[1]);
 }
@@ -120,15 +136,15 @@ std::vector<UvChain> layers_between(const UvChain& bottom, const UvChain& top, d
   UvChain b{bottom.front()}, t{top.front()};
   for (std::size_t i = 0; i + 1 < bottom.size(); ++i) {
     const double d = std::max(distance(bottom[i], bottom[i + 1]), distance(top[i], top[i + 1]));
-    const int pieces = std::max(1, static_cast<int>(std::ceil(d / longest)));
-    for (int k = 1; k <= pieces; ++k) {
-      b.push_back(between(bottom[i], bottom[i + 1], static_cast<double>(k) / pieces));
-      t.push_back(between(top[i], top[i + 1], static_cast<double>(k) / pieces));
+    const int cut = pieces(d, longest);
+    for (int k = 1; k <= cut; ++k) {
+      b.push_back(between(bottom[i], bottom[i + 1], static_cast<double>(k) / cut));
+      t.push_back(between(top[i], top[i + 1], static_cast<double>(k) / cut));
     }
   }
   double apart = 0;
   for (std::size_t i = 0; i < b.size(); ++i) apart = std::max(apart, distance(b[i], t[i]));
-  const int count = std::max(1, static_cast<int>(std::ceil(apart / longest)));
+  const int count = pieces(apart, longest);
   std::vector<UvChain> layers;
   for (int j = 0; j <= count; ++j) {
     UvChain c;
@@ -169,7 +185,7 @@ TriangleMesh prism(const std::function<Vec3(double s, double u, double v)>& at, 
     }
     return cs;
   };
-  const int steps = std::max(1, static_cast<int>(std::ceil(length / longest)));
+  const int steps = pieces(length, longest);
   return layered_solid(chains(s0), chains(s1), steps);
 }
 
@@ -187,9 +203,8 @@ TriangleMesh revolve_x(const UvChain& outline, int segments) {
   for (std::size_t j = 0; j < outline.size(); ++j) {
     const auto& a = outline[j];
     const auto& b = outline[(j + 1) % outline.size()];
-    const int pieces = std::max(1, static_cast<int>(std::ceil(distance(a, b) / longest)));
-    for (int k = 0; k < pieces; ++k)
-      profile.push_back(between(a, b, static_cast<double>(k) / pieces));
+    const int cut = pieces(distance(a, b), longest);
+    for (int k = 0; k < cut; ++k) profile.push_back(between(a, b, static_cast<double>(k) / cut));
   }
   TriangleMesh m;
   const auto np = static_cast<std::uint32_t>(profile.size());
@@ -381,21 +396,34 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
     // the circle from its left to its right crossing of the floor, joined to
     // the wall's outline by rays from the axis: strips from the circle
     // straight up would be too thin near the floor for LIGGGHTS (it aborts
-    // on slivers); the two rays nearest the top corners are moved onto them
-    auto rays = [&](double x, double r, Chain& bottom, Chain& top) {
+    // on slivers); the two rays nearest the top corners are moved onto them,
+    // the same two in both caps
+    const auto angles = [&](double r) {
       const double phi0 = std::asin(hf / r);
       std::vector<double> phi(half + 1);
       for (int k = 0; k <= half; ++k) phi[k] = (M_PI - phi0) - (M_PI - 2 * phi0) * k / half;
-      const auto nearest = [&phi](double a, int lo, int hi) {
-        int best = lo;
-        for (int k = lo; k <= hi; ++k)
-          if (std::abs(phi[k] - a) < std::abs(phi[best] - a)) best = k;
-        return best;
-      };
-      const int kl = nearest(std::atan2(H, -yw), 1, half - 2);
-      const int kr = nearest(std::atan2(H, yw), kl + 1, half - 1);
-      phi[kl] = std::atan2(H, -yw);
-      phi[kr] = std::atan2(H, yw);
+      return phi;
+    };
+    const double corner_l = std::atan2(H, -yw), corner_r = std::atan2(H, yw);
+    const std::vector<double> front_phi = angles(rc);
+    // the corners must lie inside the fan, a ray or more from its ends
+    if (!(corner_r > front_phi[half - 1] && corner_l < front_phi[1]))
+      throw Error("floor height " + fmt(hf) + " m: the casing's opening above the floor is " +
+                  "too thin for the LIGGGHTS export's front wall; give a floor at most " +
+                  fmt(0.9 * rc * std::sin(corner_r)) +
+                  " m above the axis, or at the casing's top (" + fmt(rc) + " m) or above");
+    const auto nearest = [&front_phi](double a, int lo, int hi) {
+      int best = lo;
+      for (int k = lo; k <= hi; ++k)
+        if (std::abs(front_phi[k] - a) < std::abs(front_phi[best] - a)) best = k;
+      return best;
+    };
+    const int kl = nearest(corner_l, 1, half - 2);
+    const int kr = nearest(corner_r, kl + 1, half - 1);
+    auto rays = [&](double x, double r, Chain& bottom, Chain& top) {
+      std::vector<double> phi = angles(r);
+      phi[kl] = corner_l;
+      phi[kr] = corner_r;
       for (int k = 0; k <= half; ++k) {
         const double c = std::cos(phi[k]), sn = std::sin(phi[k]);
         bottom.emplace_back(x, r * c, r * sn);
@@ -408,10 +436,20 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
         else
           top.emplace_back(x, H * c / sn, H);  // on the top edge
       }
-      return (M_PI - 2 * phi0) / half;  // the rays' spacing, rad
+      return (M_PI - 2 * std::asin(hf / r)) / half;  // the rays' spacing, rad
     };
     Chain fb, ft, bb, bt;
     const double spacing = std::min(rays(0.0, rc, fb, ft), rays(t, rc + t, bb, bt));
+    // where rays meet the sides at a grazing angle, the outline between two
+    // of them is long against the slab's thickness: points between them
+    // there, on every ring (on the circle they fall on its chords)
+    std::vector<int> between_rays(fb.size() - 1);
+    int most_between = 1;
+    for (std::size_t k = 0; k + 1 < fb.size(); ++k) {
+      const double d = std::max((ft[k + 1] - ft[k]).norm(), (bt[k + 1] - bt[k]).norm());
+      between_rays[k] = pieces(d, kMaxAspect * t);
+      most_between = std::max(most_between, between_rays[k]);
+    }
     // rings between circle and outline, spaced geometrically along each ray
     // so that a strip is at most kMaxAspect times as long as it is wide (a
     // moved ray may sit half a spacing from its neighbour)
@@ -421,9 +459,11 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
     double widest = 1;
     for (std::size_t k = 0; k < fb.size(); ++k)
       widest = std::max({widest, ratio(fb[k], ft[k]), ratio(bb[k], bt[k])});
-    const int rings = std::max(
-        1, static_cast<int>(std::ceil(std::log(widest) / std::log1p(kMaxAspect * spacing / 2))));
-    auto cap = [rings, &ratio](const Chain& inner, const Chain& outer) {
+    const int rings =
+        std::max(1, static_cast<int>(std::ceil(
+                        std::log(widest) / std::log1p(kMaxAspect * spacing / (2 * most_between)))));
+    if (rings > kMostPieces) throw Error("bin_front: " + std::to_string(rings) + " rings");
+    auto cap = [&](const Chain& inner, const Chain& outer) {
       std::vector<Chain> layers(static_cast<std::size_t>(rings) + 1);
       for (std::size_t k = 0; k < inner.size(); ++k) {
         const double q = ratio(inner[k], outer[k]);
@@ -434,6 +474,14 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
                                               : (std::pow(q, along) - 1) / (q - 1);
           layers[static_cast<std::size_t>(j)].push_back(inner[k] + (outer[k] - inner[k]) * frac);
         }
+      }
+      for (Chain& layer : layers) {
+        Chain fine{layer.front()};
+        for (std::size_t k = 0; k + 1 < layer.size(); ++k)
+          for (int p = 1; p <= between_rays[k]; ++p)
+            fine.push_back(layer[k] +
+                           (layer[k + 1] - layer[k]) * (static_cast<double>(p) / between_rays[k]));
+        layer = fine;
       }
       return layers;
     };
