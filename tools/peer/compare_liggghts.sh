@@ -127,16 +127,20 @@ checkpoint_at_settle = true
 EOF
 }
 
+# settle NAME.toml into NAME/, once per scene: a bed of another scene (an
+# earlier --scene in the same --work) is settled again
+settle() {  # NAME
+  local name=$1
+  [[ -f $name/settled.h5 ]] && cmp -s "$name.toml" "$name/scene.toml" && return 0
+  echo "settling $name (screwdem, once per scene; kept in $work/$name)"
+  rm -rf "$name"
+  "$screwdem" run "$name.toml" --out "$name" -q > "$name.log" 2>&1 ||
+    { echo "compare_liggghts: settling $name failed, see $work/$name.log" >&2; exit 1; }
+  cp "$name.toml" "$name/scene.toml"
+}
+
 scene 0.001 0.0005 bed.toml
-# settled once per scene: a bed of another scene (an earlier --scene in the
-# same --work) is settled again
-if [[ ! -f bed/settled.h5 ]] || ! cmp -s bed.toml bed/scene.toml; then
-  echo "settling the bed (screwdem, once per scene; kept in $work/bed)"
-  rm -rf bed
-  "$screwdem" run bed.toml --out bed -q > bed.log 2>&1 ||
-    { echo "compare_liggghts: settling failed, see $work/bed.log" >&2; exit 1; }
-  cp bed.toml bed/scene.toml
-fi
+settle bed
 dt=$(sed -n 's/.*"time_step_s": \([0-9.e+-]*\),.*/\1/p' bed/summary.json)
 time_run=$(awk -v n="$steps" -v dt="$dt" 'BEGIN { printf "%.12g", n * dt }')
 scene "$time_run" "$(awk -v t="$time_run" 'BEGIN { print t / 2 }')" time.toml
@@ -279,12 +283,7 @@ fi
 if ((small > 0)); then
   echo "memory: a bed of $small particles, 300 steps in each code"
   scene 0.001 0.0005 bed-small.toml "$small"
-  if [[ ! -f bed-small/settled.h5 ]] || ! cmp -s bed-small.toml bed-small/scene.toml; then
-    rm -rf bed-small
-    "$screwdem" run bed-small.toml --out bed-small -q > bed-small.log 2>&1 ||
-      { echo "compare_liggghts: settling the small bed failed, see $work/bed-small.log" >&2; exit 1; }
-    cp bed-small.toml bed-small/scene.toml
-  fi
+  settle bed-small
   scene "$(awk -v dt="$dt" 'BEGIN { printf "%.12g", 300 * dt }')" 0.001 time-small.toml "$small"
   export_deck deck-small "$(awk -v dt="$dt" 'BEGIN { printf "%.12g", 300 * dt }')" time-small.toml bed-small
   run_screwdem sd-small 1 time-small.toml bed-small
