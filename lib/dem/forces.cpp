@@ -21,7 +21,6 @@ namespace screwdem {
 // and histories back to the particles).
 inline constexpr int kBlock = 128;
 inline constexpr std::uint32_t kWall = 0xffffffffu;
-inline constexpr std::size_t kBodyPad = 8;  // 192 bytes: more than a cache line
 // the work of a particle, a pair entry and a wall entry in balance_threads
 // (measured in the turning feeder: with these both threads end the contact
 // loop together)
@@ -45,6 +44,40 @@ struct ContactBlockStorage {
 };
 
 using ContactBlock = ContactBlockStorage;
+
+// Unused bytes around each thread's buffers. Two threads' data must not
+// share a cache line, and must not lie just past each other's either: a
+// core streaming to the end of its buffer prefetches the lines after it,
+// and on the project's VM (cores ~500 ns apart) thread 0's prefetches of
+// the start of thread 1's block, allocated right after its own, made
+// thread 1's contact loop 20 to 30 % slower whenever both loops ran.
+// Alignment to 64 bytes alone (192 bytes apart) did not help; 256 and 1024
+// bytes did (docs/performance.md, "the contact blocks' neighbours").
+inline constexpr std::size_t kGuardBytes = 1024;
+
+// A zeroed buffer of Vec3 with kGuardBytes of its own on each side.
+class GuardedVec3s {
+ public:
+  Vec3* zeroed(std::size_t n) {
+    buffer_.assign(n + 2 * kGuard, Vec3::Zero());
+    return buffer_.data() + kGuard;
+  }
+  Vec3* data() { return buffer_.data() + kGuard; }
+
+ private:
+  static constexpr std::size_t kGuard = (kGuardBytes + sizeof(Vec3) - 1) / sizeof(Vec3);
+  std::vector<Vec3> buffer_;
+};
+
+// One thread's working memory in the force stage, allocated by that thread
+// (its own malloc arena, first touched on its own core).
+struct alignas(64) ThreadScratch {
+  char guard_before[kGuardBytes];
+  ContactBlock block;
+  char guard_after[kGuardBytes];
+  GuardedVec3s spill_force, spill_torque;  // [particle - ranges.hi(t)]
+  GuardedVec3s body_force, body_torque;    // [body]
+};
 
 namespace {
 
@@ -207,13 +240,7 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
   // measured balance: each thread times its loop (one thread has nothing to balance)
   const bool timed = scene.thread_balance == Scene::ThreadBalance::measured && nt > 1;
   balance_threads(state, nt, timed, ws);
-  ws.force.resize(nt);
-  ws.torque.resize(nt);
-  ws.body_force.resize(nt);
-  ws.body_torque.resize(nt);
-  ws.blocks.resize(nt);
-  for (auto& b : ws.blocks)
-    if (!b) b = std::make_unique<ContactBlockStorage>();
+  ws.scratch.resize(static_cast<std::size_t>(nt));
 
   bool all_ended = true;
   int team = nt;
@@ -225,16 +252,18 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
     const std::size_t lo = ws.ranges.lo(t), hi = ws.ranges.hi(t);
     std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec3::Zero());
     std::fill(p.torque.begin() + lo, p.torque.begin() + hi, Vec3::Zero());
-    ws.force[t].assign(ws.spill_end[t] - hi, Vec3::Zero());
-    ws.torque[t].assign(ws.spill_end[t] - hi, Vec3::Zero());
-    // padded past the bodies: every wall contact adds to these, and two
-    // threads' small buffers would otherwise share a cache line
-    ws.body_force[t].assign(n_bodies + kBodyPad, Vec3::Zero());
-    ws.body_torque[t].assign(n_bodies + kBodyPad, Vec3::Zero());
-    const ForceSink sink{p.force.data(),        p.torque.data(),        static_cast<std::uint32_t>(hi),
-                         ws.force[t].data(),    ws.torque[t].data(),    ws.body_force[t].data(),
-                         ws.body_torque[t].data()};
-    ContactBlock& block = *ws.blocks[t];
+    std::unique_ptr<ThreadScratch>& mine = ws.scratch[static_cast<std::size_t>(t)];
+    if (!mine) mine = std::make_unique<ThreadScratch>();
+    ThreadScratch& scratch = *mine;
+    const std::size_t spills = ws.spill_end[static_cast<std::size_t>(t)] - hi;
+    const ForceSink sink{p.force.data(),
+                         p.torque.data(),
+                         static_cast<std::uint32_t>(hi),
+                         scratch.spill_force.zeroed(spills),
+                         scratch.spill_torque.zeroed(spills),
+                         scratch.body_force.zeroed(n_bodies),
+                         scratch.body_torque.zeroed(n_bodies)};
+    ContactBlock& block = scratch.block;
     block.size = 0;
     Vec3 no_history = Vec3::Zero();
     auto flush_if_full = [&] {
@@ -334,9 +363,11 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       for (int u = 0; u < t; ++u) {
         const std::size_t spill_lo = ws.ranges.hi(u);
         const std::size_t from = std::max(lo, spill_lo), to = std::min(hi, ws.spill_end[u]);
+        const Vec3* spill_force = ws.scratch[static_cast<std::size_t>(u)]->spill_force.data();
+        const Vec3* spill_torque = ws.scratch[static_cast<std::size_t>(u)]->spill_torque.data();
         for (std::size_t i = from; i < to; ++i) {
-          p.force[i] += ws.force[u][i - spill_lo];
-          p.torque[i] += ws.torque[u][i - spill_lo];
+          p.force[i] += spill_force[i - spill_lo];
+          p.torque[i] += spill_torque[i - spill_lo];
         }
       }
     }
@@ -350,11 +381,14 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
                 std::to_string(nt) + " asked for (unset OMP_DYNAMIC and OMP_THREAD_LIMIT)");
   state.body_force.assign(n_bodies, Vec3::Zero());
   state.body_torque.assign(n_bodies, Vec3::Zero());
-  for (int u = 0; u < nt; ++u)
+  for (const auto& scratch : ws.scratch) {
+    const Vec3* body_force = scratch->body_force.data();
+    const Vec3* body_torque = scratch->body_torque.data();
     for (std::size_t b = 0; b < n_bodies; ++b) {
-      state.body_force[b] += ws.body_force[u][b];
-      state.body_torque[b] += ws.body_torque[u][b];
+      state.body_force[b] += body_force[b];
+      state.body_torque[b] += body_torque[b];
     }
+  }
   return all_ended;
 }
 

@@ -13,7 +13,7 @@
 
 namespace screwdem {
 
-struct ContactBlockStorage;  // a block of contacts computed together (forces.cpp)
+struct ThreadScratch;  // one thread's block of contacts and spill buffers (forces.cpp)
 
 /// What the threads of the force stage need besides the particles. Thread
 /// t owns the particles of ranges (of equal work, from the lists of rebuild
@@ -22,9 +22,7 @@ struct ContactBlockStorage;  // a block of contacts computed together (forces.cp
 /// in thread order, so results are bitwise the same for a given thread
 /// count. Also each thread's block of contacts.
 struct ForceWorkspace {
-  std::vector<std::vector<Vec3>> force, torque;  ///< [thread][particle - ranges.hi(t)]: spills
-  std::vector<std::vector<Vec3>> body_force, body_torque;  ///< [thread][body]
-  std::vector<std::unique_ptr<ContactBlockStorage>> blocks;  ///< [thread]
+  std::vector<std::unique_ptr<ThreadScratch>> scratch;  ///< [thread], made by that thread
   ThreadRanges ranges;                 ///< also the integrator's
   std::vector<std::size_t> spill_end;  ///< [thread]: one past its farthest partner
   std::uint64_t ranges_rebuild = 0;
