@@ -319,9 +319,9 @@ TEST_CASE("measured balance moves work off a slow thread and keeps the forces", 
   const std::size_t even_split = ws.ranges.hi(0);
   // as if thread 0 had run at a third of thread 1's speed since the ranges
   // were set; the next lists (a rebuild) take the shares from it
-  REQUIRE(ws.loop_time.size() == 2);
-  ws.loop_time[0].seconds = 3.0 * ws.range_work[0];
-  ws.loop_time[1].seconds = 1.0 * ws.range_work[1];
+  REQUIRE(ws.stage_time.size() == 2);
+  ws.stage_time[0].seconds = 3.0 * ws.range_work[0];
+  ws.stage_time[1].seconds = 1.0 * ws.range_work[1];
   // (the same state again, its histories not yet advanced by the first call)
   State again = sim.state();
   again.rebuilds = state.rebuilds + 1;

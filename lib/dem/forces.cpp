@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "core/error.h"
@@ -80,6 +81,21 @@ struct alignas(64) ThreadScratch {
 };
 
 namespace {
+
+// Spins until another thread's loop of this stage has ended: at once as a
+// rule, since the balance ends the loops together. Yields after a while,
+// so that a thread waiting on a descheduled one gives its core back.
+void wait_for_loop_end(const std::atomic<std::uint64_t>& loop_end, std::uint64_t stage) {
+  for (int spins = 0; loop_end.load(std::memory_order_acquire) != stage; ++spins) {
+    if (spins < 4096) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
+}
 
 // one slot of the block filled from a contact's geometry
 void put(ContactBlock& b, std::uint32_t i, std::uint32_t j, std::uint32_t coeff, Vec3* history,
@@ -181,9 +197,9 @@ void balance_threads(const State& state, int nt, bool measured, ForceWorkspace& 
   if (measured) {
     if (ws.share.size() != nts) {
       ws.share.assign(nts, 1.0 / nt);
-    } else if (ws.loop_time.size() == nts) {
+    } else if (ws.stage_time.size() == nts) {
       std::vector<double> seconds(nts);
-      for (std::size_t t = 0; t < nts; ++t) seconds[t] = ws.loop_time[t].seconds;
+      for (std::size_t t = 0; t < nts; ++t) seconds[t] = ws.stage_time[t].seconds;
       ws.share = shares_from_speeds(ws.share, ws.range_work, seconds);
     }
   }
@@ -205,7 +221,7 @@ void balance_threads(const State& state, int nt, bool measured, ForceWorkspace& 
     for (int t = 0; t < nt; ++t)
       ws.range_work[static_cast<std::size_t>(t)] =
           static_cast<double>(work_before(ws.ranges.hi(t)) - work_before(ws.ranges.lo(t)));
-    ws.loop_time.assign(nts, {});
+    ws.stage_time.assign(nts, {});
   }
   ws.spill_end.assign(static_cast<std::size_t>(nt), 0);
   for (int t = 0; t < nt; ++t) {
@@ -237,10 +253,16 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
     walls.anchor.assign(walls.part.size(), Vec3::Zero());
   }
 
-  // measured balance: each thread times its loop (one thread has nothing to balance)
+  // measured balance: each thread times its part of the stage (one thread
+  // has nothing to balance)
   const bool timed = scene.thread_balance == Scene::ThreadBalance::measured && nt > 1;
   balance_threads(state, nt, timed, ws);
   ws.scratch.resize(static_cast<std::size_t>(nt));
+  if (ws.loop_end_threads != nt) {
+    ws.loop_end = std::make_unique<ForceWorkspace::LoopEnd[]>(static_cast<std::size_t>(nt));
+    ws.loop_end_threads = nt;
+  }
+  const std::uint64_t stage = ++ws.stages;
 
   bool all_ended = true;
   int team = nt;
@@ -274,6 +296,7 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
 
     using Clock = std::chrono::steady_clock;
     const Clock::time_point loop_start = timed ? Clock::now() : Clock::time_point{};
+    double waited = 0;  // s, for the earlier threads' loops to end
     for (std::size_t i = lo; i < hi; ++i) {
       const Vec3 xi = p.position[i];
       const Vec3 vi = p.velocity[i];
@@ -353,12 +376,21 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       compute_block<Fx>(table, dt, block);
       scatter_block<Fx>(scene, block, sink);
     }
-    if (timed)
-      ws.loop_time[static_cast<std::size_t>(t)].seconds +=
-          std::chrono::duration<double>(Clock::now() - loop_start).count();
-    // every thread's last block is in its buffers before any spill is summed
-    if (nt > 1) {
-#pragma omp barrier
+    if (nt == 1) {
+      if (end) all_ended = end(lo, hi);
+    } else {
+      // No barrier: this thread's spills are complete and it reads no
+      // other thread's particles from here on; the particles that no
+      // earlier thread reads as partners are kicked at once, the others
+      // once those threads' loops have ended (their spills are in then)
+      ws.loop_end[t].stage.store(stage, std::memory_order_release);
+      std::size_t read_by_earlier = lo;
+      for (int u = 0; u < t; ++u) read_by_earlier = std::max(read_by_earlier, ws.spill_end[u]);
+      const std::size_t shared_end = std::min(hi, read_by_earlier);
+      bool ended = end ? end(shared_end, hi) : true;
+      const Clock::time_point wait_start = timed ? Clock::now() : Clock::time_point{};
+      for (int u = 0; u < t; ++u) wait_for_loop_end(ws.loop_end[u].stage, stage);
+      if (timed) waited = std::chrono::duration<double>(Clock::now() - wait_start).count();
       // the earlier threads' spills onto this thread's particles, in thread order
       for (int u = 0; u < t; ++u) {
         const std::size_t spill_lo = ws.ranges.hi(u);
@@ -370,11 +402,15 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
           p.torque[i] += spill_torque[i - spill_lo];
         }
       }
+      // complete now: no later thread spills backwards
+      if (end) ended = end(lo, shared_end) && ended;
+      all_ended = ended;
     }
-    // this thread's particles are complete: no later thread spills backwards,
-    // and the barrier above also means that no earlier thread still reads
-    // this thread's velocities as partners when the kick changes them
-    if (end) all_ended = end(lo, hi);
+    // the whole stage's work, spill sums and kick included, but not the
+    // wait: a thread's wait is the others' lateness, not its own slowness
+    if (timed)
+      ws.stage_time[static_cast<std::size_t>(t)].seconds +=
+          std::chrono::duration<double>(Clock::now() - loop_start).count() - waited;
   }
   if (team != nt)
     throw Error("forces: OpenMP gave " + std::to_string(team) + " threads of the " +

@@ -2,7 +2,9 @@
 // the scene loads (a kernel per combination of effects, no per-contact flag).
 #pragma once
 
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -27,14 +29,26 @@ struct ForceWorkspace {
   std::vector<std::size_t> spill_end;  ///< [thread]: one past its farthest partner
   std::uint64_t ranges_rebuild = 0;
   /// [scene] thread_balance = "measured": ranges of each thread's share of
-  /// the work (shares_from_speeds), from the contact loop times since the
-  /// ranges were last set.
+  /// the work (shares_from_speeds), from the threads' times in the force
+  /// stage since the ranges were last set.
   std::vector<double> share;       ///< [thread]: fraction of the work
   std::vector<double> range_work;  ///< [thread]: the work its range holds
-  struct alignas(64) LoopTime {    // a cache line each: every thread adds to its own
+  struct alignas(128) StageTime {  // two lines each: every thread adds to its own
     double seconds = 0;
   };
-  std::vector<LoopTime> loop_time;  ///< [thread]: contact loop, s
+  /// [thread]: its contact loop, spill sums and second half kick, without
+  /// its waits for other threads, s
+  std::vector<StageTime> stage_time;
+  /// [thread]: the number of the last force stage whose contact loop the
+  /// thread has ended (its spills complete, its reads of later threads'
+  /// particles done). A later thread waits on it before it sums those
+  /// spills and kicks the particles that the earlier thread read.
+  struct alignas(128) LoopEnd {  // two lines each: no neighbour's line is prefetched with it
+    std::atomic<std::uint64_t> stage{0};
+  };
+  std::unique_ptr<LoopEnd[]> loop_end;
+  int loop_end_threads = 0;
+  std::uint64_t stages = 0;  ///< force stages run
   ForceWorkspace();
   ~ForceWorkspace();
   ForceWorkspace(ForceWorkspace&&) noexcept;
