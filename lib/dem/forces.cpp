@@ -56,11 +56,15 @@ using ContactBlock = ContactBlockStorage;
 // bytes did (docs/performance.md, "the contact blocks' neighbours").
 inline constexpr std::size_t kGuardBytes = 1024;
 
-// A zeroed buffer of Vec3 with kGuardBytes of its own on each side.
+// A zeroed buffer of Vec3 with kGuardBytes of its own on each side (the
+// guards are zeroed once, when the size changes; the buffer every time).
 class GuardedVec3s {
  public:
   Vec3* zeroed(std::size_t n) {
-    buffer_.assign(n + 2 * kGuard, Vec3::Zero());
+    if (buffer_.size() != n + 2 * kGuard)
+      buffer_.assign(n + 2 * kGuard, Vec3::Zero());
+    else
+      std::fill(buffer_.begin() + kGuard, buffer_.end() - kGuard, Vec3::Zero());
     return buffer_.data() + kGuard;
   }
   Vec3* data() { return buffer_.data() + kGuard; }
