@@ -262,10 +262,9 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
   const bool timed = scene.thread_balance == Scene::ThreadBalance::measured && nt > 1;
   balance_threads(state, nt, timed, ws);
   ws.scratch.resize(static_cast<std::size_t>(nt));
-  if (ws.loop_end_threads != nt) {
-    ws.loop_end = std::make_unique<ForceWorkspace::LoopEnd[]>(static_cast<std::size_t>(nt));
-    ws.loop_end_threads = nt;
-  }
+  // atomics do not move: a new vector when the thread count changes
+  if (ws.loop_end.size() != static_cast<std::size_t>(nt))
+    ws.loop_end = std::vector<ForceWorkspace::LoopEnd>(static_cast<std::size_t>(nt));
   const std::uint64_t stage = ++ws.stages;
 
   bool all_ended = true;
@@ -387,13 +386,13 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       // other thread's particles from here on; the particles that no
       // earlier thread reads as partners are kicked at once, the others
       // once those threads' loops have ended (their spills are in then)
-      ws.loop_end[t].stage.store(stage, std::memory_order_release);
+      ws.loop_end[static_cast<std::size_t>(t)].stage.store(stage, std::memory_order_release);
       std::size_t read_by_earlier = lo;
       for (int u = 0; u < t; ++u) read_by_earlier = std::max(read_by_earlier, ws.spill_end[u]);
       const std::size_t shared_end = std::min(hi, read_by_earlier);
       bool ended = end ? end(shared_end, hi) : true;
       const Clock::time_point wait_start = timed ? Clock::now() : Clock::time_point{};
-      for (int u = 0; u < t; ++u) wait_for_loop_end(ws.loop_end[u].stage, stage);
+      for (int u = 0; u < t; ++u) wait_for_loop_end(ws.loop_end[static_cast<std::size_t>(u)].stage, stage);
       if (timed) waited = std::chrono::duration<double>(Clock::now() - wait_start).count();
       // the earlier threads' spills onto this thread's particles, in thread order
       for (int u = 0; u < t; ++u) {

@@ -46,8 +46,7 @@ struct ForceWorkspace {
   struct alignas(128) LoopEnd {  // two lines each: no neighbour's line is prefetched with it
     std::atomic<std::uint64_t> stage{0};
   };
-  std::unique_ptr<LoopEnd[]> loop_end;
-  int loop_end_threads = 0;
+  std::vector<LoopEnd> loop_end;
   std::uint64_t stages = 0;  ///< force stages run
   ForceWorkspace();
   ~ForceWorkspace();
