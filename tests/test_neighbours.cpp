@@ -401,3 +401,32 @@ TEST_CASE("a rebuild's lists, histories and free travels do not depend on the ow
     CHECK(s.walls.anchor == one.walls.anchor);
   }
 }
+
+TEST_CASE("the lists survive the last particle leaving and a later fill lists as usual",
+          "[neighbours]") {
+  // an emptied bin: every particle discharged in one step; the empty slot
+  // list must not be mistaken for lists that still hold the old particles
+  const Scene scene = friction_in_a_box();
+  CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
+  for (const bool rebuild_before_refill : {true, false}) {
+    State state = listed_bed(scene, grid);
+    REQUIRE(!state.pairs.partner.empty());
+    const std::vector<char> all(state.particles.size(), 1);
+    track_removed_particles(state, all);
+    state.particles.remove_flagged(all);
+    REQUIRE(state.particles.size() == 0);
+    if (rebuild_before_refill) {
+      REQUIRE(update_neighbours(scene, state, grid, 2));
+      CHECK(state.pairs.offset == std::vector<std::uint32_t>{0});
+      CHECK(state.walls.offset == std::vector<std::uint32_t>{0});
+    }
+    // refill: two touching particles near the floor are listed with each other and the box
+    add_particle(scene, state, 0, Vec3(0.02, 0.02, 0.0021), Vec3::Zero());
+    add_particle(scene, state, 0, Vec3(0.0239, 0.02, 0.0021), Vec3::Zero());
+    REQUIRE(update_neighbours(scene, state, grid, 2));
+    CHECK(id_pairs(state.pairs, state.particles) ==
+          id_pairs(brute_force_pairs(scene, state), state.particles));
+    CHECK(state.pairs.partner.size() == 1);
+    CHECK(state.walls.part.size() >= 2);
+  }
+}

@@ -96,3 +96,39 @@ TEST_CASE("a time step just below the stable limit runs, just above it is refuse
   const Scene forced = read_scene_text(kBase + "[time_step]\nrayleigh_fraction = 0.6\nforce = true\n", "f.toml");
   CHECK(forced.dt > 0.5 * forced.rayleigh_time);
 }
+
+TEST_CASE("a fill count no packing can hold is refused with the figures before allocation",
+          "[scene_file]") {
+  // 4 mm particles: a 0.1 m box holds at most 0.74 x 1e-3 / 3.35e-8 = 22 100
+  const std::string random_fill =
+      "[[fill]]\ntype = \"p\"\nregion = { min = [0.01, 0.01, 0.01], max = [0.09, 0.09, 0.09] }\n"
+      "count = 1000000000\n";
+  const std::string e = error_of(kBase + random_fill);
+  CHECK_THAT(e, Contains("bad.toml"));
+  CHECK_THAT(e, Contains("fill 'fill': count = 1000000000"));
+  CHECK_THAT(e, Contains("cannot fit"));
+  CHECK_THAT(e, Contains("at the densest packing"));
+  // a pour's particles leave its region: the bound is the domain's
+  const std::string pour =
+      "[[fill]]\ntype = \"p\"\nmethod = \"pour\"\nrate = 1e5\n"
+      "region = { min = [0.01, 0.01, 0.08], max = [0.09, 0.09, 0.09] }\ncount = 30000\n";
+  const std::string p = error_of(kBase + pour);
+  CHECK_THAT(p, Contains("the domain of"));
+  CHECK_THAT(p, Contains("holds at most 22"));
+  // a count that fits passes
+  CHECK(error_of(kBase + "[[fill]]\ntype = \"p\"\nregion = { min = [0.01, 0.01, 0.01], max = "
+                         "[0.09, 0.09, 0.09] }\ncount = 1000\n") == "no error");
+}
+
+TEST_CASE("a fill whose particles cannot fit the machine's memory is refused before allocation",
+          "[scene_file]") {
+  // 1e9 particles fit a 10 m box, but need about 1 TB
+  const std::string big =
+      test::scene_text({}, "[domain]\nmin = [0, 0, 0]\nmax = [10, 10, 10]\n") +
+      "[[fill]]\ntype = \"p\"\nregion = { min = [0, 0, 0], max = [10, 10, 10] }\n"
+      "count = 1000000000\n";
+  const std::string e = error_of(big);
+  CHECK_THAT(e, Contains("bad.toml"));
+  CHECK_THAT(e, Contains("particles need about 1024 GB"));
+  CHECK_THAT(e, Contains("of memory"));
+}

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "core/error.h"
 #include "dem/diagnostics.h"
 #include "dem/forces.h"
 #include "dem/simulation.h"
@@ -337,4 +338,59 @@ TEST_CASE("measured balance moves work off a slow thread and keeps the forces", 
   INFO("largest force difference " << worst << " N of " << largest << " N");
   CHECK(worst < 1e-12 * largest);
   CHECK(again.pairs.history == one.pairs.history);
+}
+
+TEST_CASE("a bin that empties through its outlet keeps stepping and later particles fall as usual",
+          "[simulation]") {
+  // every particle falls through the open floor into the outlet: the step
+  // after the last one leaves must neither throw nor lose the ledger
+  const std::string open_box =
+      "[domain]\nmin = [-0.02, -0.02, -0.1]\nmax = [0.02, 0.02, 0.03]\n"
+      "[[fill]]\ntype = \"p\"\nregion = { min = [-0.01, -0.01, 0.0], max = [0.01, 0.01, 0.02] }\n"
+      "count = 40\n"
+      "[[outlets]]\nregion = { min = [-0.02, -0.02, -0.1], max = [0.02, 0.02, -0.05] }\n";
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = fx.cohesion = true;
+  const Scene scene = test::make_scene(fx, open_box + "[run]\nduration = 0.3\n");
+  Simulation sim(scene, 2);
+  sim.run_until(0.2);  // 0.05 m below the fill takes 0.1 s or less
+  CHECK(sim.state().particles.size() == 0);
+  CHECK(sim.state().ledger.discharged == 40);
+  sim.run_until(0.25);  // the steps after the bin emptied
+  CHECK(sim.state().ledger.inserted == 40);
+  // particles added to the empty bed are listed and fall as usual
+  sim.add_particle(0, Vec3(0, 0, 0.01), Vec3::Zero());
+  sim.add_particle(0, Vec3(0.003999, 0, 0.01), Vec3::Zero());
+  sim.refresh();
+  sim.run_until(0.3);
+  REQUIRE(sim.state().particles.size() == 2);
+  CHECK(sim.state().particles.position[0].z() < 0.01 - 0.5 * 9.81 * 0.04 * 0.04);
+}
+
+TEST_CASE("a pour into a closed box that cannot hold its count stops at max_time with the count",
+          "[simulation]") {
+  // a closed 2 cm box holds a few hundred 4 mm particles, the pour asks for
+  // 2000 (which the domain could hold): the fill must end, not pour forever
+  const std::string closed_box =
+      "[domain]\nmin = [-0.05, -0.05, -0.05]\nmax = [0.05, 0.05, 0.05]\n"
+      "[[walls]]\nname = \"box\"\nmaterial = \"glass\"\nshape = \"box\"\n"
+      "min = [-0.01, -0.01, -0.01]\nmax = [0.01, 0.01, 0.01]\n"
+      "[[fill]]\nname = \"bin\"\ntype = \"p\"\nmethod = \"pour\"\nrate = 20000\nmax_time = 0.05\n"
+      "region = { min = [-0.008, -0.008, -0.008], max = [0.008, 0.008, 0.008] }\ncount = 2000\n"
+      "[run]\nduration = 1.0\n";
+  TestEffects fx;
+  fx.gravity = fx.damping = true;
+  const Scene scene = test::make_scene(fx, closed_box);
+  Simulation sim(scene, 1);
+  std::string message;
+  try {
+    while (!sim.done() && sim.state().time < 1.0) sim.step();
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Catch::Matchers::Contains("fill 'bin': placed "));
+  CHECK_THAT(message, Catch::Matchers::Contains(" of 2000 particles by max_time = 0.05 s"));
+  CHECK(sim.state().time == Approx(0.05).margin(2 * scene.dt));
+  CHECK(sim.state().particles.size() > 20);
+  CHECK(sim.state().particles.size() < 2000);
 }

@@ -1,5 +1,7 @@
 #include "core/memory_reuse.h"
 
+#include <unistd.h>
+
 #if __has_include(<malloc.h>)
 #include <malloc.h>
 #endif
@@ -13,6 +15,11 @@ void keep_freed_memory() {
   mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
 #endif
+}
+
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
 }
 
 }  // namespace screwdem

@@ -16,4 +16,8 @@ namespace screwdem {
 /// tool's main; a program that embeds the library may call it too.
 void keep_freed_memory();
 
+/// The machine's physical memory, bytes (0 where it cannot be read): sizes a
+/// scene implies are checked against it before anything is allocated.
+double physical_memory_bytes();
+
 }  // namespace screwdem

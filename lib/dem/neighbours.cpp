@@ -137,6 +137,16 @@ void track_removed_particles(State& state, const std::vector<char>& removed) {
   for (std::size_t k = 0; k < slot.size(); ++k)
     if (!removed[k]) slot[kept++] = slot[k];
   slot.resize(kept);
+  // an empty slot list means "the lists index the particles directly", so
+  // when the last particle goes (an emptied bin) the lists must say so too:
+  // empty lists of zero particles, which a later fill appends to as usual
+  if (kept == 0) {
+    state.pairs = PairList{};
+    state.pairs.offset.assign(1, 0);
+    state.walls = WallList{};
+    state.walls.offset.assign(1, 0);
+    state.rebuild_needed = true;
+  }
 }
 
 void track_appended_particle(State& state) {

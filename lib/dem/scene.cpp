@@ -5,9 +5,46 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/memory_reuse.h"
 #include "dem/time_step.h"
 
 namespace screwdem {
+
+namespace {
+
+// a count that no packing of the region (random fill) or of the whole domain
+// (a pour, whose particles leave its region) can hold is refused before the
+// particles are allocated, with the figures
+void check_fill_capacity(const Scene& s, const FillSpec& f) {
+  const double r = s.particle_types[f.type].radius;
+  const double particle_volume = 4.0 / 3.0 * M_PI * r * r * r;
+  const bool random = f.method == FillSpec::Method::random;
+  // a random fill's centres lie in the region, so its particles lie in the region grown by r
+  const Aabb room = random ? f.region.grown(r) : s.domain;
+  const double capacity = kDensestPacking * room.volume() / particle_volume;
+  std::ostringstream m;
+  if (static_cast<double>(f.count) > capacity) {
+    m << "fill '" << f.name << "': count = " << f.count << " particles of diameter " << 2 * r
+      << " m cannot fit: the " << (random ? "fill region (grown by a radius)" : "domain")
+      << " of " << room.volume() << " m^3 holds at most " << static_cast<std::uint64_t>(capacity)
+      << " at the densest packing (" << kDensestPacking << "); lower count or enlarge the "
+      << (random ? "region" : "domain");
+    throw Error(m.str());
+  }
+  // a particle with its lists and the step's buffers takes under 1 kB
+  // (docs/performance.md); a count whose state cannot fit the machine's
+  // memory is refused before the run allocates it
+  constexpr double kBytesPerParticle = 1024;
+  const double memory = physical_memory_bytes();
+  if (memory > 0 && static_cast<double>(f.count) * kBytesPerParticle > memory) {
+    m << "fill '" << f.name << "': count = " << f.count << " particles need about "
+      << static_cast<double>(f.count) * kBytesPerParticle / 1e9 << " GB (" << kBytesPerParticle
+      << " bytes each), more than this machine's " << memory / 1e9 << " GB of memory";
+    throw Error(m.str());
+  }
+}
+
+}  // namespace
 
 void finalize_scene(Scene& s) {
   if (s.materials.empty()) throw Error("scene: no materials");
@@ -99,12 +136,17 @@ void finalize_scene(Scene& s) {
       throw Error("domain: cannot be derived from the walls and fills; give [domain] min and max");
     s.domain = d.grown(4.0 * s.max_radius);
   }
-  for (const FillSpec& f : s.fills) {
+  for (FillSpec& f : s.fills) {
     if (f.type < 0 || static_cast<std::size_t>(f.type) >= nt)
       throw Error("fill '" + f.name + "': unknown particle type");
     if (f.region.empty()) throw Error("fill '" + f.name + "': empty region");
     if (f.method == FillSpec::Method::pour && !(f.rate > 0))
       throw Error("fill '" + f.name + "': a pour needs rate > 0 (particles/s)");
+    check_fill_capacity(s, f);
+    if (f.max_time == 0)
+      f.max_time = f.method == FillSpec::Method::pour
+                       ? 5.0 * static_cast<double>(f.count) / f.rate + 2.0
+                       : 0.0;
   }
   if (!(s.skin > 0)) throw Error("neighbours.skin must be > 0");
 }

@@ -41,7 +41,16 @@ struct FillSpec {
   /// Keep the count: once filled, every particle discharged is poured in
   /// again (a bin kept at a constant level).
   bool replenish = false;
+  /// s after start_time by which the count must be in, or the run stops and
+  /// says how many it placed; 0: a default, 5 count / rate + 2 s for a pour
+  /// (a pour that cannot place its count would otherwise fill forever)
+  double max_time = 0;
 };
+
+/// The densest packing of equal spheres (Kepler, pi / sqrt(18)): no region
+/// holds more than this fraction of its volume in particles, so a count
+/// above it is refused before anything is allocated.
+inline constexpr double kDensestPacking = 0.7405;
 
 /// A region whose particles are removed and recorded as discharged.
 struct Outlet {

@@ -224,6 +224,7 @@ void Simulation::advance_phase() {
   // each test may move on to the next phase, so one step can pass several
   if (state_.phase == Phase::fill && fills_complete(scene_, state_))
     start_phase(scene_.settle_enabled ? Phase::settle : Phase::run);
+  if (state_.phase == Phase::fill) stop_overdue_fills(scene_, state_);
 
   if (state_.phase == Phase::settle && state_.step % settle_check_every_ == 0) {
     const double elapsed = state_.time - state_.phase_start;

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/stop_signals.h"
 #include "dem/neighbours.h"
 
 namespace screwdem {
@@ -75,6 +77,9 @@ std::size_t place_batch(const Scene& scene, State& state, std::size_t fill_index
   constexpr int kAttempts = 500;  // per particle before the region counts as full
   std::size_t placed = 0;
   for (; placed < wanted; ++placed) {
+    // a fill of millions takes seconds: a stop request (SIGINT, SIGTERM) is
+    // answered here, and the fill goes on from its count after a resume
+    if (placed % 4096 == 4095 && StopSignals::requested()) break;
     bool ok = false;
     for (int attempt = 0; attempt < kAttempts && !ok; ++attempt) {
       const Vec3 x = state.rng.uniform(fill.region.lo, fill.region.hi);
@@ -139,7 +144,7 @@ std::size_t insert_particles(const Scene& scene, State& state) {
     const std::size_t placed = place_batch(scene, state, f, wanted);
     done += placed;
     added += placed;
-    if (fill.method == FillSpec::Method::random && done < fill.count) {
+    if (fill.method == FillSpec::Method::random && done < fill.count && !StopSignals::requested()) {
       throw Error("fill '" + fill.name + "': placed " + std::to_string(done) + " of " +
                   std::to_string(fill.count) +
                   " particles without overlap; the region is too small for them (random "
@@ -156,6 +161,22 @@ bool fills_complete(const Scene& scene, const State& state) {
     if (done < scene.fills[f].count) return false;
   }
   return true;
+}
+
+void stop_overdue_fills(const Scene& scene, const State& state) {
+  for (std::size_t f = 0; f < scene.fills.size(); ++f) {
+    const FillSpec& fill = scene.fills[f];
+    const std::uint64_t done = f < state.fill_inserted.size() ? state.fill_inserted[f] : 0;
+    if (done >= fill.count || fill.max_time <= 0 ||
+        state.time < fill.start_time + fill.max_time)
+      continue;
+    std::ostringstream m;
+    m << "fill '" << fill.name << "': placed " << done << " of " << fill.count
+      << " particles by max_time = " << fill.max_time << " s after its start; its region stays "
+      << "full (the particles below do not leave it: the container holds fewer than the count, "
+      << "or is closed under the region): lower count, enlarge the container, or raise max_time";
+    throw Error(m.str());
+  }
 }
 
 }  // namespace screwdem

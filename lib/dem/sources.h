@@ -24,4 +24,9 @@ std::size_t insert_particles(const Scene& scene, State& state);
 /// True when every fill has created its first `count` particles.
 bool fills_complete(const Scene& scene, const State& state);
 
+/// Throws Error naming the fill, the count placed and why, when a fill has
+/// not placed its count by its max_time (a region that stays full: the
+/// container is closed or holds fewer than the count).
+void stop_overdue_fills(const Scene& scene, const State& state);
+
 }  // namespace screwdem

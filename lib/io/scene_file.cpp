@@ -209,6 +209,7 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     }
     f.velocity = t.vec3("velocity", Vec3::Zero());
     f.start_time = t.number("start_time", 0.0, Range::non_negative());
+    f.max_time = t.number("max_time", 0.0, Range::non_negative());
     t.finish();
     s.fills.push_back(f);
   }
