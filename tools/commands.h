@@ -11,6 +11,8 @@ void add_screw_command(CLI::App& app);
 void add_sdf_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_range_command(CLI::App& app);
+void add_judge_command(CLI::App& app);
 void add_bench_core_command(CLI::App& bench);
 void add_bench_threads_command(CLI::App& bench);
 void add_bench_feeder_command(CLI::App& bench);

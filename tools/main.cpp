@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   screwdem::cli::add_export_command(app);
   screwdem::cli::add_study_command(app);
   screwdem::cli::add_sweep_command(app);
+  screwdem::cli::add_range_command(app);
+  screwdem::cli::add_judge_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

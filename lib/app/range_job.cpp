@@ -1,0 +1,185 @@
+#include "app/range_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "app/feeder_verdict.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/stop_signals.h"
+#include "sweep/sweep_file.h"
+#include "sweep/sweep_plan.h"
+#include "sweep/sweep_runner.h"
+
+namespace screwdem {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+// a design name stays a name; a file becomes absolute (the sweep file lives in `out`)
+std::string screw_value(const std::string& screw) {
+  if (screw.find('.') == std::string::npos && screw.find('/') == std::string::npos) return screw;
+  return fs::absolute(screw).string();
+}
+
+// one round's probes as a sweep file over contact.cohesion
+std::string round_sweep_text(const RangeJobSpec& spec, const std::vector<double>& cohesions) {
+  std::ostringstream s;
+  s << "[sweep]\nname = \"range\"\nbase = "
+    << quoted(spec.base == "builtin" ? spec.base : fs::absolute(spec.base).string()) << "\n"
+    << "share_beds = false\ncheckpoint_interval = 0.5\n[set]\n";
+  for (const auto& [key, value] : range_protocol_settings(spec))
+    s << quoted(key) << " = " << value << "\n";
+  s << "[parameters]\n\"contact.cohesion\" = [";
+  for (std::size_t i = 0; i < cohesions.size(); ++i) s << (i ? ", " : "") << cohesion_label(cohesions[i]);
+  s << "]\n[labels]\n\"contact.cohesion\" = \"cohesion\"\n";
+  return s.str();
+}
+
+fs::path probe_dir(const RangeJobSpec& spec, double k) {
+  return fs::path(spec.out) / "cases" / ("cohesion=" + cohesion_label(k));
+}
+
+// the finished probe in `dir` judged by the protocol; false when not finished
+bool judge_probe(const fs::path& dir, double k, RangeProbe& probe) {
+  const auto j = judge_run_folder(dir.string(), "", "k = " + cohesion_label(k) + " |mg|");
+  if (!j) return false;
+  probe.cohesion = k;
+  probe.arched = ends_working_range(j->regime.regime);
+  probe.regime = regime_name(j->regime.regime);
+  probe.reason = j->regime.reason;
+  return true;
+}
+
+// every finished probe in the output folder (those of earlier rounds and sessions)
+std::vector<RangeProbe> finished_probes(const RangeJobSpec& spec) {
+  std::vector<RangeProbe> probes;
+  const fs::path cases = fs::path(spec.out) / "cases";
+  if (!fs::is_directory(cases)) return probes;
+  for (const auto& entry : fs::directory_iterator(cases)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("cohesion=", 0) != 0) continue;
+    const double k = std::stod(name.substr(9));
+    RangeProbe p;
+    if (judge_probe(entry.path(), k, p)) probes.push_back(p);
+  }
+  return probes;
+}
+
+std::string range_json(const RangeJobSpec& spec, const RangeJobResult& r) {
+  std::ostringstream s;
+  s << "{\n  \"screw\": " << quoted(spec.screw) << ",\n  \"rpm\": " << spec.rpm
+    << ",\n  \"base\": " << quoted(spec.base) << ",\n  \"duration_s\": " << spec.duration
+    << ",\n  \"cohesion_bounds\": [" << spec.search.low << ", " << spec.search.high
+    << "],\n  \"resolution\": " << spec.search.resolution << ",\n  \"done\": "
+    << (r.answer.done ? "true" : "false") << ",\n  \"answer\": " << quoted(r.answer.summary)
+    << ",\n  \"flows_up_to\": " << r.answer.flows_up_to << ",\n  \"arch_from\": "
+    << r.answer.arch_from << ",\n  \"monotone\": " << (r.answer.monotone ? "true" : "false")
+    << ",\n  \"probes\": [";
+  for (std::size_t i = 0; i < r.probes.size(); ++i) {
+    const RangeProbe& p = r.probes[i];
+    s << (i ? ",\n" : "\n") << "    {\"cohesion\": " << p.cohesion << ", \"regime\": "
+      << quoted(p.regime) << ", \"reason\": " << quoted(p.reason) << "}";
+  }
+  s << "\n  ]\n}\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> range_protocol_settings(const RangeJobSpec& spec) {
+  std::vector<std::pair<std::string, std::string>> s = {
+      {"feeder.screw", quoted(screw_value(spec.screw))},
+      {"feeder.rpm", cohesion_label(spec.rpm)},
+      {"feeder.refill", "false"},
+      {"run.duration", cohesion_label(spec.duration)},
+      {"output.snapshot_interval", "0.1"},
+      {"measure.arch_time", "0.5"},
+  };
+  // the user's settings replace the protocol's of the same key
+  for (const auto& [key, value] : spec.settings) {
+    auto same = std::find_if(s.begin(), s.end(), [&](const auto& kv) { return kv.first == key; });
+    if (same != s.end())
+      same->second = value;
+    else
+      s.emplace_back(key, value);
+  }
+  return s;
+}
+
+RangeJobResult run_range_job(const RangeJobSpec& spec) {
+  RangeJobResult r;
+  fs::create_directories(spec.out);
+  r.json = (fs::path(spec.out) / "range.json").string();
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  r.probes = finished_probes(spec);
+  double round_seconds = 0;
+  int rounds = 0;
+  for (;;) {
+    r.answer = range_answer(spec.search, r.probes);
+    write_file_atomically(r.json, range_json(spec, r));
+    const std::vector<double> next = next_probes(spec.search, r.probes);
+    if (next.empty() || r.stopped || r.failed > 0) break;
+
+    std::string list;
+    for (double k : next) list += (list.empty() ? "" : ", ") + cohesion_label(k);
+    std::printf("range: %zu probes done; %s; next k = %s |mg|", r.probes.size(),
+                r.answer.summary.c_str(), list.c_str());
+    if (rounds > 0) std::printf(" (a round takes about %.0f min)", round_seconds / rounds / 60);
+    std::printf("\n");
+    std::fflush(stdout);
+
+    // the round: a sweep of its probes in the range's folder
+    const std::string file = (fs::path(spec.out) / "range-round.toml").string();
+    const std::string text = round_sweep_text(spec, next);
+    write_file_atomically(file, text);
+    const SweepPlan plan = make_plan(read_sweep_text(text, file), cores);
+    SweepRunOptions o;
+    o.out = spec.out;
+    o.screwdem = spec.screwdem;
+    o.jobs = spec.jobs > 0 ? spec.jobs : std::max(1, spec.search.parallel);
+    o.threads = spec.threads;
+    o.progress = spec.progress;
+    const auto t0 = std::chrono::steady_clock::now();
+    const SweepOutcome outcome = run_sweep_here(plan, o);
+    round_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++rounds;
+    r.stopped = outcome.stopped || StopSignals::requested() != 0;
+    r.failed = outcome.failed;
+    for (const std::string& f : outcome.failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
+
+    std::size_t judged = 0;
+    for (double k : next) {
+      RangeProbe p;
+      if (!judge_probe(probe_dir(spec, k), k, p)) continue;
+      ++judged;
+      std::printf("probe k = %s |mg|: %s: %s\n", cohesion_label(k).c_str(), p.regime.c_str(),
+                  p.reason.c_str());
+      r.probes.push_back(p);
+    }
+    if (judged == 0 && !r.stopped && r.failed == 0)
+      throw Error(spec.out + ": the round's probes ran but none left a completed summary.json");
+  }
+  return r;
+}
+
+}  // namespace screwdem

@@ -1,0 +1,48 @@
+// `screwdem range` end to end on the tiny feeder: probes run as a sweep,
+// each judged by the protocol, the answer printed with its evidence, and a
+// second call continues from the finished probes.
+#include <catch2/catch.hpp>
+
+#include "sweep_support.h"
+
+using namespace screwdem;
+using namespace screwdem::test;
+using Catch::Matchers::Contains;
+
+TEST_CASE("screwdem range prints a working range with its evidence and resumes", "[range]") {
+  const fs::path dir = tiny_sweep_dir("range");
+  const fs::path out = dir / "out";
+  // two probes a round at the ends, then the middle: a coarse search
+  const std::vector<std::string> range = {
+      SCREWDEM_CLI, "range",      "A",          "--base",       (dir / "tiny-feeder.toml").string(),
+      "--low",      "0",          "--high",     "40",           "--resolution",
+      "20",         "--duration", "0.3",        "--jobs",       "2",
+      "--threads",  "1",          "--quiet",    "--out",        out.string(),
+      "--set",      "measure.arch_time=0.1",    "--set",        "measure.steady_after=0.05"};
+  REQUIRE(wait_command(start_command(range, dir / "first.log"), 300) == 0);
+  const std::string log = slurp(dir / "first.log");
+  INFO(log);
+  CHECK_THAT(log, Contains("screw A at 600 rpm: "));
+  CHECK_THAT(log, Contains("evidence ("));
+  // both ends were probed and judged by name
+  CHECK_THAT(log, Contains("k =     0 |mg|"));
+  CHECK_THAT(log, Contains("k =    40 |mg|"));
+  for (const char* k : {"0", "40"}) {
+    const fs::path probe = out / "cases" / (std::string("cohesion=") + k);
+    CHECK(fs::exists(probe / "judgement.json"));
+    CHECK(fs::exists(probe / "arch.png"));
+    CHECK(fs::exists(probe / "spectrum.png"));
+    // the protocol's settings reached the probe's scene
+    const std::string scene = slurp(probe / "scene.toml");
+    CHECK_THAT(scene, Contains("refill = false"));
+  }
+  const std::string json = slurp(out / "range.json");
+  CHECK_THAT(json, Contains("\"done\": true"));
+  CHECK_THAT(json, Contains("\"probes\": ["));
+
+  // a second call runs nothing new and gives the same answer
+  REQUIRE(wait_command(start_command(range, dir / "second.log"), 120) == 0);
+  const std::string again = slurp(dir / "second.log");
+  CHECK(count_of(again, "start ") == 0);
+  CHECK(slurp(out / "range.json") == json);
+}
