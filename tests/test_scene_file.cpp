@@ -28,7 +28,9 @@ TEST_CASE("the built-in scene reads and records every default", "[scene_file]") 
   CHECK(s.particle_types.size() == 1);
   CHECK(s.particle_types[0].radius == Approx(0.002));
   CHECK(s.dt == Approx(0.2 * s.rayleigh_time));
-  CHECK(s.rayleigh_time == Approx(5.47e-5).epsilon(0.01));  // paper-model.md: about 5.5e-5 s
+  // Rayleigh time pi R sqrt(rho / G) / (0.1631 nu + 0.8766) of the study's particles
+  // (Li, Hou, Dong, Zou and Yu 2019: R = 2 mm, 2500 kg/m^3, E = 1e8 Pa; nu = 0.3)
+  CHECK(s.rayleigh_time == Approx(5.47e-5).epsilon(0.01));
   // the resolved text holds defaults that the file did not give
   CHECK_THAT(s.resolved_text, Contains("value = 0.0"));
   CHECK_THAT(s.resolved_text, Contains("cohesion_range"));

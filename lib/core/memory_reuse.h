@@ -7,9 +7,10 @@ namespace screwdem {
 /// the kernel (glibc's malloc; elsewhere a no-op). Each neighbour rebuild
 /// frees the old contact lists and allocates new ones of a few megabytes;
 /// with glibc's defaults the freed top of the heap goes back to the kernel
-/// and every page of the new lists costs a page fault: at 16 000 particles
-/// about a fifth of each rebuild (docs/performance.md). Allocations up to
-/// 32 MB then come from the heap (larger ones, a history array of more
+/// and every page of the new lists costs a page fault, a large part of a
+/// rebuild on a large bed
+/// (docs/log/2026-12-19-rebuild-by-owner-no-page-faults.md). Allocations up
+/// to 32 MB then come from the heap (larger ones, a history array of more
 /// than 1.4 million pairs, are still mapped afresh each time). The peak
 /// memory changes little, as the old and new lists are alive together
 /// anyway, but freed memory stays resident. Called once by the command line

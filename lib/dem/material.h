@@ -25,7 +25,8 @@ struct ContactParameters {
 };
 
 /// E* = 1 / ((1 - nu_a^2)/E_a + (1 - nu_b^2)/E_b), Pa. For one material this
-/// is E / (2 (1 - nu^2)) as in paper-model.md.
+/// is E / (2 (1 - nu^2)), the effective modulus of the study's Hertz law
+/// (Li, Hou, Dong, Zou and Yu 2019; Hou, Dong and Yu 2014).
 double effective_modulus(const Material& a, const Material& b);
 
 /// The Mindlin factor (2 - nu) / (2 (1 - nu)) with nu the mean of the pair;

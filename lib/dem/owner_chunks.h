@@ -18,8 +18,8 @@ namespace screwdem {
 /// takes its own range's chunks from the front and then, when they are
 /// done, the other ranges' chunks from the back. A core so writes the lists
 /// and particles that it reads in the steps after the rebuild (a cache line
-/// moved between the cores of the project's VM costs 250 to 500 ns:
-/// docs/design.md), and a thread held up by the host is helped by the
+/// moved between cores costs far more than one read from the core's own
+/// cache: docs/design.md), and a thread held up by the host is helped by the
 /// others at the end instead of being waited for. Chunks never straddle two
 /// ranges; which thread took a chunk does not change what the chunk holds.
 class OwnerChunks {

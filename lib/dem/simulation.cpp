@@ -43,8 +43,8 @@ const char* stage_name(Stage s) {
 
 namespace {
 
-// adds the time since the last lap to a stage (a clock read is ~20 ns: the
-// breakdown costs nothing next to a step)
+// adds the time since the last lap to a stage (a few clock reads a step:
+// the breakdown costs nothing next to a step)
 class StageClock {
  public:
   explicit StageClock(StageTimes& times) : times_(times), last_(Clock::now()) {}

@@ -11,8 +11,8 @@ namespace screwdem {
 /// begin[t] .. begin[t+1]. The force stage sets them from the contact lists
 /// (ranges of equal work) and the integrator uses the same ones, so that a
 /// particle's data stays with the core that last wrote it (a cache line
-/// moved between the cores of the project's VM costs about 250 ns:
-/// docs/design.md). The neighbour build uses even ranges as chunks.
+/// moved between cores costs far more than one read from the core's own
+/// cache: docs/design.md). The neighbour build uses even ranges as chunks.
 struct ThreadRanges {
   std::vector<std::size_t> begin;  ///< size threads + 1; begin.back() = particles
   int threads() const { return begin.empty() ? 0 : static_cast<int>(begin.size()) - 1; }

@@ -21,7 +21,8 @@ struct FeederInfo {
   double rpm = 0;               ///< signed, about +x (the sense that conveys toward the outlet)
   double blade_area_per_pitch = 0;  ///< m^2, the study's normalisation
   /// particles/s the screw sweeps at its speed: blade area per pitch x pitch
-  /// x turns per second x solid fraction 0.55 / particle volume (paper-model.md)
+  /// x turns per second x solid fraction 0.55 / particle volume (the swept-volume
+  /// throughput of a screw, a sanity reference next to the study's flowrates)
   double swept_throughput = 0;
   double bin_length = 0, bin_width = 0, bin_height = 0, floor_height = 0;
   double casing_radius = 0, casing_length = 0;

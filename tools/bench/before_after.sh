@@ -2,7 +2,7 @@
 # A before/after speed comparison in one run: build REV in a worktree
 # (build/before-REV), then time `bench core --all-only` with that binary and
 # with this checkout's, alternating ROUNDS times, so both see the same
-# machine load. docs/performance.md ("Profile and fix") came from
+# machine load. docs/log/2026-12-14-simd-contact-kernel.md came from
 #   tools/bench/before_after.sh 9579ce3 2
 set -euo pipefail
 rev=${1:?usage: tools/bench/before_after.sh REV [ROUNDS]}

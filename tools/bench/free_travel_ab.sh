@@ -5,8 +5,9 @@
 #   tools/bench/free_travel_ab.sh BED_FOLDER [ROUNDS]
 #
 # BED_FOLDER holds a bed's scene.toml and settled.h5, e.g. a shared bed of
-# a sweep (OUT/beds/screw=A_cohesion=10). docs/performance.md's table came
-# from the study's reduced sweep's bed screw=A_cohesion=10.
+# a sweep (OUT/beds/screw=A_cohesion=10). The table of
+# docs/log/2026-12-15-blade-free-travel.md came from the study's reduced
+# sweep's bed screw=A_cohesion=10.
 set -euo pipefail
 bed=${1:?usage: tools/bench/free_travel_ab.sh BED_FOLDER [ROUNDS]}
 rounds=${2:-3}

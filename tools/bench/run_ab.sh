@@ -6,12 +6,12 @@
 # it). Copy the binaries first: a rebuild during the rounds would replace them.
 # Threads wait as OMP_WAIT_POLICY says (passive when it is unset: on a shared
 # machine a spinning thread takes the core its partner needs; on cores given
-# to the run alone, active starts a parallel region in 3 us instead of 17 to
-# 27: `screwdem bench threads`).
+# to the run alone, active starts a parallel region several times faster:
+# `screwdem bench threads`).
 #
 #   tools/bench/run_ab.sh SCENE BED ROUNDS BINARY:THREADS...
 #
-# docs/performance.md ("rebuilds and two threads") compared the session's
+# docs/log/2026-12-15-rebuilds-and-two-threads.md compared the session's
 # first and last binaries on the LIGGGHTS comparison's bed
 # (tools/peer/compare_liggghts.sh leaves time.toml and bed/ in its --work
 # folder; the scene there had its duration set to 5000 steps).
