@@ -1,11 +1,19 @@
 // Mesh validation against closed forms: a unit cube (exact volume and area),
 // an icosphere (between its inscribed ball and its circumsphere), and cubes
-// broken on purpose, one problem at a time.
+// broken on purpose, one problem at a time; overlapping shells, also through
+// `screwdem screw info`.
+#include <sys/wait.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include "geometry/mesh_check.h"
+#include "io/mesh_io.h"
 #include "mesh_shapes.h"
 
 using namespace screwdem;
@@ -210,4 +218,82 @@ TEST_CASE("a closed shaft surrounds its axis, a cube beside the axis does not", 
   CHECK_THAT(gap_why, Contains("first at (0.0153659"));
 
   CHECK_THAT(check_encloses_axis(shaft, Vec3::Zero(), Vec3::Zero()), Contains("not a valid axis"));
+}
+
+namespace {
+
+TriangleMesh two_cubes(const Vec3& shift) {
+  TriangleMesh m = test::box_mesh(Vec3::Zero(), Vec3::Constant(0.01));
+  const TriangleMesh b = test::box_mesh(shift, shift + Vec3::Constant(0.01));
+  for (auto t : b.triangles) m.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("overlapping shells are reported with their first intersecting pair", "[mesh_check]") {
+  // two closed, outward 10 mm cubes, the second 5 mm along each axis: every
+  // edge is fine, and the integral counts 2000 mm^3 for a union of 1875
+  const MeshReport r = check_mesh(two_cubes(Vec3::Constant(0.005)));
+  CHECK(r.boundary_edges == 0);
+  CHECK(r.inconsistent_edges == 0);
+  CHECK(r.volume == Approx(2e-6));
+  CHECK_FALSE(r.ok());
+  CHECK(r.intersecting_pairs > 0);
+  const std::string line = problem_with(r, "intersecting");
+  INFO(line);
+  CHECK_THAT(line, Contains("pairs of intersecting triangles (the surface passes through itself, "
+                            "so it bounds no solid and the volume is not one), first triangle "));
+  // the first pair is a triangle of the first cube and one of the second,
+  // each with its corners
+  CHECK_THAT(line, Contains(" and triangle 1"));
+  CHECK_THAT(line, Contains(" m, ("));
+  // apart, the two shells are a clean mesh (of two solids)
+  CHECK(check_mesh(two_cubes(Vec3(0.02, 0, 0))).ok());
+}
+
+namespace {
+
+struct Cli {
+  int status;
+  std::string output;
+};
+
+// `screwdem screw info` on a mesh written to the test folder
+Cli screw_info(const TriangleMesh& mesh, const std::string& name, const std::string& options = "") {
+  const std::filesystem::path dir =
+      std::filesystem::path(SCREWDEM_BINARY_DIR) / "test-output" / "mesh_check";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / name).string(), log = (dir / (name + ".log")).string();
+  write_mesh(mesh, file, mesh_format_for(file));
+  std::string command = SCREWDEM_CLI;
+  command += " screw info '" + file + "' " + options + " > '" + log + "' 2>&1";
+  const int rc = std::system(command.c_str());
+  std::ifstream in(log);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1,
+          std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())};
+}
+
+}  // namespace
+
+TEST_CASE("screw info says PROBLEMS for overlapping shells and exits 1 with no volume",
+          "[mesh_check]") {
+  for (const char* options : {"", "--check"}) {
+    INFO("options '" << options << "'");
+    const Cli bad = screw_info(two_cubes(Vec3::Constant(0.005)), "two-cubes.stl", options);
+    INFO(bad.output);
+    CHECK(bad.status == 1);
+    CHECK_THAT(bad.output, Contains("self-intersection: YES"));
+    CHECK_THAT(bad.output, Contains("problem: "));
+    CHECK_THAT(bad.output, Contains("pairs of intersecting triangles"));
+    CHECK_THAT(bad.output, Contains("volume: NONE, the surface bounds no solid"));
+    CHECK_THAT(bad.output, Contains("status: PROBLEMS"));
+  }
+  const Cli good = screw_info(kCube, "cube.stl");
+  INFO(good.output);
+  CHECK(good.status == 0);
+  CHECK_THAT(good.output, Contains("self-intersection: none"));
+  CHECK_THAT(good.output, Contains("volume 1 m^3"));
+  CHECK_THAT(good.output, Contains("status: ok"));
 }

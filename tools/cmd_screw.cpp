@@ -81,7 +81,9 @@ void add_info(CLI::App& screw) {
                   "surrounds its axis");
   cmd->add_option("--scale", options->scale, "Metres per file unit (1e-3 for a file in mm)")
       ->capture_default_str();
-  cmd->add_flag("--check", *strict, "Exit with status 1 when the mesh has problems");
+  // status PROBLEMS is bad input: exit 1 with or without --check (kept so
+  // that scripts written for it still run)
+  cmd->add_flag("--check", *strict, "Exit with status 1 when the mesh has problems (always so)");
   cmd->callback([=]() {
     const TriangleMesh mesh = read_mesh(*path, *options);
     MeshReport r = check_mesh(mesh);
@@ -96,7 +98,19 @@ void add_info(CLI::App& screw) {
         r.inconsistent_edges);
     std::printf("  degenerate triangles %zu, duplicate triangles %zu\n", r.degenerate_triangles,
                 r.duplicate_triangles);
-    std::printf("  volume %.6g m^3, area %.6g m^2\n", r.volume, r.area);
+    std::printf("  self-intersection: %s (%zu intersecting pairs of triangles)\n",
+                r.intersecting_pairs ? "YES" : "none", r.intersecting_pairs);
+    // the integral is a solid's volume only for a closed, consistent surface
+    // that does not pass through itself
+    const bool solid = closed && r.inconsistent_edges == 0 && r.intersecting_pairs == 0 &&
+                       r.invalid_triangles == 0;
+    if (solid)
+      std::printf("  volume %.6g m^3, area %.6g m^2\n", r.volume, r.area);
+    else
+      std::printf(
+          "  volume: NONE, the surface bounds no solid (the integral over its triangles is "
+          "%.6g m^3), area %.6g m^2\n",
+          r.volume, r.area);
     std::printf("  bounds [%.6g, %.6g, %.6g] to [%.6g, %.6g, %.6g] m\n", r.bounds.lo.x(),
                 r.bounds.lo.y(), r.bounds.lo.z(), r.bounds.hi.x(), r.bounds.hi.y(),
                 r.bounds.hi.z());
@@ -112,8 +126,7 @@ void add_info(CLI::App& screw) {
     }
     for (const std::string& p : r.problems) std::printf("  problem: %s\n", p.c_str());
     std::printf("  status: %s\n", r.problems.empty() ? "ok" : "PROBLEMS");
-    if (*strict && !r.problems.empty())
-      throw Error("mesh '" + *path + "' has problems (listed above)");
+    if (!r.problems.empty()) throw Error("mesh '" + *path + "' has problems (listed above)");
   });
 }
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "geometry/mesh_weld.h"
+#include "geometry/self_intersection.h"
 
 namespace screwdem {
 namespace {
@@ -207,6 +208,10 @@ MeshReport check_mesh(const TriangleMesh& mesh) {
   r.non_manifold_edges = non_manifold.count;
   r.inconsistent_edges = inconsistent.count;
 
+  // triangles that pass through (or touch, or overlap) one another
+  const SelfIntersections crossing = find_self_intersections(mesh);
+  r.intersecting_pairs = crossing.pairs;
+
   // a closed, consistent surface with negative volume is inside out
   const bool closed =
       r.boundary_edges == 0 && r.non_manifold_edges == 0 && r.invalid_triangles == 0;
@@ -229,6 +234,17 @@ MeshReport check_mesh(const TriangleMesh& mesh) {
        "degenerate triangles (zero area or a repeated vertex)");
   line(duplicate, "duplicate triangle (the same three vertices as another)",
        "duplicate triangles (the same three vertices as another)");
+  if (crossing.pairs > 0) {
+    auto triangle_text = [&](std::uint32_t t) {
+      return std::to_string(t) + " at " + point_text(corner(t, 0)) + ", " +
+             point_text(corner(t, 1)) + ", " + point_text(corner(t, 2));
+    };
+    r.problems.push_back(
+        count_text(crossing.pairs, "pair of intersecting triangles", "pairs of intersecting triangles") +
+        " (the surface passes through itself, so it bounds no solid and the volume is not one), "
+        "first triangle " + triangle_text(crossing.first) + " and triangle " +
+        triangle_text(crossing.second));
+  }
   if (r.inward)
     r.problems.push_back("oriented inside out: the signed volume is " + number_text(r.volume) +
                          " m^3 < 0 (triangles must be counter-clockwise seen from outside; "

@@ -21,8 +21,12 @@ struct MeshReport {
   std::size_t degenerate_triangles = 0;  ///< zero area or repeated vertex
   std::size_t duplicate_triangles = 0;   ///< same three vertices as another
   std::size_t inconsistent_edges = 0;    ///< neighbours that disagree on orientation
+  std::size_t intersecting_pairs = 0;    ///< pairs of triangles that meet beyond what they share
   bool inward = false;                   ///< closed but oriented inside out (volume < 0)
-  double volume = 0;                     ///< m^3 (signed by orientation; positive when outward)
+  /// m^3: the divergence-theorem integral over the triangles, signed by
+  /// orientation (positive when outward). A solid's volume only when the
+  /// mesh is ok(): overlapping shells count their common part twice.
+  double volume = 0;
   double area = 0;                       ///< m^2
   Aabb bounds;                           ///< m
   /// One line per problem, each with a count and the location (vertex
@@ -32,7 +36,8 @@ struct MeshReport {
 };
 
 /// Check a mesh: watertightness, manifoldness, degenerate and duplicate
-/// triangles, orientation; compute volume (m^3), area (m^2) and bounds (m).
+/// triangles, orientation, self-intersection (exact: self_intersection.h);
+/// compute volume (m^3), area (m^2) and bounds (m).
 /// Vertices at exactly the same position count as one, so an unwelded
 /// triangle soup is judged by its geometry. Invalid triangles (a missing or
 /// non-finite vertex) are reported and left out of everything else.
