@@ -24,3 +24,4 @@ add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600 LABELS install)
+add_subdirectory(fuzz)  # the fuzz corpus replay; libFuzzer binaries with SCREWDEM_FUZZ=ON

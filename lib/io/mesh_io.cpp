@@ -145,16 +145,30 @@ MeshFormat mesh_format_for(const std::string& path) {
               "': screwdem writes .stl, .obj and .ply meshes");
 }
 
-TriangleMesh read_mesh(const std::string& path, const MeshImportOptions& options) {
-  // the options first: they are the caller's mistake, not the file's
+namespace {
+// the options and the name, checked before any byte: they are the caller's
+// mistake, not the file's; the axis map they give
+Mat3 checked_options(const std::string& path, const MeshImportOptions& options) {
   const Mat3 axes = axis_map(path, options.axis);
   if (!std::isfinite(options.scale) || !(options.scale > 0))
     throw Error("mesh import of '" + path + "': scale " + std::to_string(options.scale) +
                 " is not a positive number of metres per file unit");
+  kind_for(path);
+  return axes;
+}
+}  // namespace
+
+TriangleMesh read_mesh(const std::string& path, const MeshImportOptions& options) {
+  checked_options(path, options);
+  return read_mesh_bytes(read_bytes(path), path, options);
+}
+
+TriangleMesh read_mesh_bytes(std::string bytes, const std::string& path,
+                             const MeshImportOptions& options) {
+  const Mat3 axes = checked_options(path, options);
   const MeshFileKind kind = kind_for(path);
 
   // the bytes, checked before assimp sees them
-  std::string bytes = read_bytes(path);
   const MeshFileFacts facts = check_mesh_file(path, bytes, kind);
   for (std::size_t at : facts.material_libraries) bytes[at] = '#';  // no .mtl is opened
 

@@ -23,6 +23,11 @@ struct MeshImportOptions {
 /// missing, empty, truncated or garbage file; never crashes or hangs.
 TriangleMesh read_mesh(const std::string& path, const MeshImportOptions& options = {});
 
+/// The same for a file already in memory: `path` names it in messages and
+/// its extension gives the format (what the fuzz harnesses call).
+TriangleMesh read_mesh_bytes(std::string bytes, const std::string& path,
+                             const MeshImportOptions& options = {});
+
 enum class MeshFormat { stl_binary, stl_ascii, obj, ply };
 
 /// Write a mesh; the format follows `format`. Coordinates are written as
