@@ -1,5 +1,7 @@
 #include "io/checkpoint.h"
 
+#include <charconv>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -272,7 +274,13 @@ Checkpoint read_all(const std::string& path) {
   c.scene_name = h5::read_attribute(root, "scene_name");
   c.scene_hash = h5::read_attribute(root, "scene_hash");
   c.bed_hash = h5::read_attribute(root, "bed_hash");
-  c.threads = std::stoi(h5::read_attribute(root, "threads"));
+  {
+    // std::stoi would throw its own exception on text that is not a number
+    const std::string text = h5::read_attribute(root, "threads");
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), c.threads);
+    if (ec != std::errc() || end != text.data() + text.size() || c.threads < 0)
+      throw Error("attribute threads is '" + text + "', not a thread count");
+  }
   c.resolved_text = h5::read_string(root, "/scene/resolved");
 
   State& s = c.state;

@@ -248,6 +248,21 @@ bool exists(std::int64_t file, const std::string& path) {
   return H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0;
 }
 
+// A shape says nothing about the bytes behind it: a chunked dataset of
+// 2^40 rows with no chunk written costs nothing on disk, and reading it
+// would allocate terabytes. screwdem writes its datasets uncompressed, so
+// a dataset must store at least as many bytes as its shape needs.
+static void check_stored(std::int64_t set, const std::string& path, std::size_t elements) {
+  if (elements == 0) return;
+  Handle type(H5Dget_type(set));
+  const std::size_t size = H5Tget_size(type.id());
+  const auto stored = static_cast<std::size_t>(H5Dget_storage_size(set));
+  if (size == 0 || elements > stored / size)
+    throw Error("HDF5: dataset " + path + " has " + std::to_string(elements) + " elements of " +
+                std::to_string(size) + " bytes but stores only " + std::to_string(stored) +
+                " bytes (a damaged or foreign file)");
+}
+
 template <class T>
 static std::vector<T> read_all(std::int64_t file, const std::string& path, hid_t type,
                                std::vector<std::size_t>* shape) {
@@ -264,6 +279,7 @@ static std::vector<T> read_all(std::int64_t file, const std::string& path, hid_t
     n *= dims[k];
     if (shape) shape->push_back(dims[k]);
   }
+  check_stored(set.id(), path, n);
   std::vector<T> out(n);
   if (n) check(H5Dread(set.id(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "reading " + path);
   return out;
@@ -291,6 +307,10 @@ std::string read_string(std::int64_t file, const std::string& path) {
   if (!set.valid()) throw Error("HDF5: no dataset " + path);
   Handle type(H5Dget_type(set.id()));
   const std::size_t size = H5Tget_size(type.id());
+  Handle space(H5Dget_space(set.id()));
+  if (H5Tget_class(type.id()) != H5T_STRING || H5Sget_simple_extent_npoints(space.id()) != 1)
+    throw Error("HDF5: dataset " + path + " is not one string");
+  check_stored(set.id(), path, 1);
   std::string out(size, '\0');
   check(H5Dread(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "reading " + path);
   while (!out.empty() && out.back() == '\0') out.pop_back();
@@ -304,6 +324,8 @@ std::vector<std::string> read_strings(std::int64_t file, const std::string& path
   Handle space(H5Dget_space(set.id()));
   const std::size_t width = H5Tget_size(type.id());
   const auto rows = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id()));
+  if (H5Tget_class(type.id()) != H5T_STRING) throw Error("HDF5: dataset " + path + " is not text");
+  check_stored(set.id(), path, rows);
   std::string packed(width * rows, '\0');
   if (rows > 0)
     check(H5Dread(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()),
