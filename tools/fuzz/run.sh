@@ -41,7 +41,7 @@ run_one() {
   if [ "$merge" = 1 ]; then
     local merged
     merged=$(mktemp -d)
-    "$bin" -merge=1 "${limits[@]}" "$merged" "tests/fuzz/corpus/$t" "$work" >"$build/fuzz-merge-$t.log" 2>&1
+    "$bin" -merge=1 "${limits[@]}" -max_len=1024 "$merged" "tests/fuzz/corpus/$t" "$work" >"$build/fuzz-merge-$t.log" 2>&1
     rm -f "tests/fuzz/corpus/$t"/*
     cp "$merged"/* "tests/fuzz/corpus/$t/"
     rm -rf "$merged"
@@ -56,7 +56,8 @@ run_one() {
     "$bin" "${limits[@]}" "${keep_going[@]}" -max_total_time="$seconds" -print_final_stats=1 \
     -artifact_prefix="$findings/" "$work" "tests/fuzz/corpus/$t" >"$build/fuzz-$t.log" 2>&1 || true
   local stats
-  stats=$(grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/fuzz-$t.log" | tr -s ' ' | tr '\n' ' ')
+  # the last status line (fork mode prints no final stats)
+  stats=$(grep -E "^#[0-9]+" "$build/fuzz-$t.log" | tail -n 1 || true)
   local found
   found=$(ls "$findings" | wc -l)
   echo "run.sh: $t: ${seconds}s, $stats findings $found (log $build/fuzz-$t.log)"
