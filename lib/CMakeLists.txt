@@ -7,9 +7,9 @@ file(GLOB SCREWDEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/dem/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp
-  ${PROJECT_SOURCE_DIR}/screws/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/feeder/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/screws/*.cpp)
 
 # the default scene is compiled in, so `screwdem run` works from any folder
 set(SCREWDEM_DEFAULT_SCENE_FILE ${PROJECT_SOURCE_DIR}/data/scenes/feeder-reduced.toml)
@@ -52,9 +52,9 @@ endif()
 # mpi.h, linked into the screwdem command only (without MPI, a stub that
 # says how to get it); `screwdem sweep` calls MPI_Init only under mpirun
 if(MPI_CXX_FOUND)
-  add_library(screwdem_mpi STATIC sweep/mpi/mpi_channel.cpp)
+  add_library(screwdem_mpi STATIC app/mpi/mpi_channel.cpp)
   target_link_libraries(screwdem_mpi PRIVATE screwdem screwdem_flags MPI::MPI_CXX)
 else()
-  add_library(screwdem_mpi STATIC sweep/mpi/no_mpi_channel.cpp)
+  add_library(screwdem_mpi STATIC app/mpi/no_mpi_channel.cpp)
   target_link_libraries(screwdem_mpi PRIVATE screwdem screwdem_flags)
 endif()

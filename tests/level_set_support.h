@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "core/vec3.h"
-#include "geometry/triangle_mesh.h"
+#include "core/triangle_mesh.h"
 
 namespace screwdem::test {
 

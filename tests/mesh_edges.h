@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/vec3.h"
-#include "geometry/triangle_mesh.h"
+#include "core/triangle_mesh.h"
 
 namespace screwdem::test {
 

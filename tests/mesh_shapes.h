@@ -7,7 +7,7 @@
 #include <numbers>
 #include <utility>
 
-#include "geometry/triangle_mesh.h"
+#include "core/triangle_mesh.h"
 
 namespace screwdem::test {
 

@@ -17,7 +17,7 @@
 #include "dem/simulation.h"
 #include "io/checkpoint.h"
 #include "io/hdf5_file.h"
-#include "io/run_job.h"
+#include "app/run_job.h"
 #include "support.h"
 
 using namespace screwdem;

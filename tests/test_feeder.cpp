@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "analysis/flowrate.h"
+#include "feeder/flowrate.h"
 #include "core/random.h"
 #include "dem/neighbours.h"
 #include "dem/simulation.h"

@@ -18,7 +18,7 @@
 #include "dem/simulation.h"
 #include "io/checkpoint.h"
 #include "io/hdf5_file.h"
-#include "io/run_job.h"
+#include "app/run_job.h"
 #include "screws/blade_profile.h"
 #include "screws/design.h"
 #include "support.h"

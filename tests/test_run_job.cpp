@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "io/hdf5_file.h"
-#include "io/run_job.h"
+#include "app/run_job.h"
 #include "support.h"
 
 using namespace screwdem;

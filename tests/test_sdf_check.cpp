@@ -14,7 +14,7 @@
 #include "geometry/level_set.h"
 #include "geometry/level_set_shape.h"
 #include "geometry/mesh_distance.h"
-#include "geometry/sdf_check.h"
+#include "app/sdf_check.h"
 #include "io/builtin_designs.h"
 #include "level_set_support.h"
 #include "screws/blade_mesh.h"

@@ -7,10 +7,10 @@
 
 #include "core/error.h"
 #include "io/toml_reader.h"
-#include "sweep/key_path.h"
-#include "sweep/run_summary_file.h"
-#include "sweep/sweep_file.h"
-#include "sweep/sweep_plan.h"
+#include "app/key_path.h"
+#include "app/run_summary_file.h"
+#include "app/sweep_file.h"
+#include "app/sweep_plan.h"
 #include "sweep_support.h"
 
 using namespace screwdem;

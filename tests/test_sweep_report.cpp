@@ -6,9 +6,9 @@
 #include <fstream>
 
 #include "io/hdf5_file.h"
-#include "sweep/results_table.h"
-#include "sweep/sweep_plots.h"
-#include "sweep/sweep_report.h"
+#include "app/results_table.h"
+#include "app/sweep_plots.h"
+#include "app/sweep_report.h"
 #include "sweep_support.h"
 
 using namespace screwdem;

@@ -15,12 +15,12 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/measurements.h"
+#include "feeder/measurements.h"
 #include "core/error.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
 #include "io/checkpoint.h"
-#include "io/run_job.h"
+#include "app/run_job.h"
 #include "io/scene_file.h"
 #include "tools/bench_stats.h"
 #include "tools/commands.h"

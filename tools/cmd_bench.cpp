@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "geometry/level_set_bench.h"
+#include "app/level_set_bench.h"
 #include "io/builtin_designs.h"
 #include "io/wall_shapes.h"
 #include "screws/blade_mesh.h"

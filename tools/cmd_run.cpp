@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "io/run_job.h"
+#include "app/run_job.h"
 #include "io/scene_file.h"
 #include "tools/commands.h"
 

@@ -13,7 +13,7 @@
 #include "geometry/level_set_shape.h"
 #include "geometry/mesh_check.h"
 #include "geometry/mesh_distance.h"
-#include "geometry/sdf_check.h"
+#include "app/sdf_check.h"
 #include "io/builtin_designs.h"
 #include "io/mesh_io.h"
 #include "io/wall_shapes.h"

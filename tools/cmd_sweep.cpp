@@ -8,12 +8,12 @@
 #include <thread>
 
 #include "core/error.h"
-#include "sweep/child_process.h"
-#include "sweep/rank_channel.h"
-#include "sweep/sweep_file.h"
-#include "sweep/sweep_plan.h"
-#include "sweep/sweep_report.h"
-#include "sweep/sweep_runner.h"
+#include "app/child_process.h"
+#include "app/rank_channel.h"
+#include "app/sweep_file.h"
+#include "app/sweep_plan.h"
+#include "app/sweep_report.h"
+#include "app/sweep_runner.h"
 #include "tools/commands.h"
 
 namespace screwdem::cli {

@@ -8,7 +8,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-# optional: `mpirun screwdem sweep` hands cases to ranks (lib/sweep/mpi)
+# optional: `mpirun screwdem sweep` hands cases to ranks (lib/app/mpi)
 find_package(MPI QUIET COMPONENTS CXX)
 
 # FindHDF5 gives variables; wrap them in one imported target

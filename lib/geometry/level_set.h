@@ -11,7 +11,7 @@
 
 #include "core/aabb.h"
 #include "core/vec3.h"
-#include "geometry/triangle_mesh.h"
+#include "core/triangle_mesh.h"
 
 namespace screwdem {
 

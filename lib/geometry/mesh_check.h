@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/aabb.h"
-#include "geometry/triangle_mesh.h"
+#include "core/triangle_mesh.h"
 
 namespace screwdem {
 

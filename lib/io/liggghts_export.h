@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "io/liggghts_walls.h"
+#include "feeder/feeder_walls.h"
 #include "io/scene_file.h"
 
 namespace screwdem {

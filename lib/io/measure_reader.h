@@ -1,7 +1,7 @@
 // The [measure] table of a scene file.
 #pragma once
 
-#include "analysis/measure_spec.h"
+#include "feeder/measure_spec.h"
 #include "io/toml_reader.h"
 
 namespace screwdem {

@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "dem/contact_law.h"
 #include "geometry/mesh_check.h"
-#include "io/feeder_scene.h"
+#include "feeder/feeder.h"
 #include "io/measure_reader.h"
 #include "io/toml_reader.h"
 #include "io/wall_shapes.h"

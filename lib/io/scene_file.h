@@ -5,9 +5,9 @@
 #include <string>
 #include <string_view>
 
-#include "analysis/measure_spec.h"
+#include "feeder/measure_spec.h"
 #include "dem/scene.h"
-#include "io/feeder_scene.h"
+#include "feeder/feeder.h"
 
 namespace screwdem {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "geometry/shape.h"
-#include "geometry/triangle_mesh.h"
+#include "core/triangle_mesh.h"
 #include "io/toml_reader.h"
 
 namespace screwdem {

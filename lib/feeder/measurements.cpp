@@ -1,0 +1,165 @@
+#include "feeder/measurements.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "feeder/contact_survey.h"
+#include "core/error.h"
+
+namespace screwdem {
+
+// mean velocity on a grid of cells over the domain, summed over samples
+struct Measurements::VelocityGrid {
+  Vec3 origin;
+  double cell = 0;
+  Int3 dims;
+  std::vector<Vec3> sum;
+  std::vector<double> count;
+  std::size_t samples = 0;
+};
+
+namespace {
+
+void write_network_vtk(const std::string& path, const Scene& scene, const State& s,
+                       const ForceNetworkSpec& spec, double weight) {
+  std::vector<Vec3> a, b;
+  std::vector<double> f;
+  for_each_pair_contact(scene, s, [&](const PairContact& c) {
+    const double x = c.point[spec.axis];
+    if (x < spec.lo || x > spec.hi) return;
+    a.push_back(s.particles.position[c.i]);
+    b.push_back(s.particles.position[c.j]);
+    f.push_back(c.normal_force / weight);
+  });
+  std::ofstream o(path);
+  if (!o) throw Error(path + ": cannot write the force network");
+  o << "# vtk DataFile Version 3.0\nscrewdem normal contact forces at t = " << s.time
+    << " s (units of |mg|)\nASCII\nDATASET POLYDATA\nPOINTS " << 2 * a.size() << " double\n";
+  for (std::size_t k = 0; k < a.size(); ++k)
+    o << a[k].x() << " " << a[k].y() << " " << a[k].z() << "\n" << b[k].x() << " " << b[k].y() << " " << b[k].z() << "\n";
+  o << "LINES " << a.size() << " " << 3 * a.size() << "\n";
+  for (std::size_t k = 0; k < a.size(); ++k) o << "2 " << 2 * k << " " << 2 * k + 1 << "\n";
+  o << "CELL_DATA " << a.size() << "\nSCALARS normal_force_mg double 1\nLOOKUP_TABLE default\n";
+  for (double v : f) o << v << "\n";
+}
+
+}  // namespace
+
+Measurements::Measurements(const Scene& scene, const MeasureSpec& spec, ScrewContext screw,
+                           const std::string& out_dir)
+    : scene_(scene), spec_(spec), screw_(std::move(screw)), out_dir_(out_dir) {
+  // the |mg| unit: the lightest particle's weight
+  double m = 1e300;
+  for (const ParticleType& t : scene.particle_types) m = std::min(m, t.mass);
+  weight_ = m * (scene.gravity.norm() > 0 ? scene.gravity.norm() : 9.81);
+
+  for (const MeasureBox& b : spec_.boxes)
+    columns_.push_back({"force_" + b.name, "|mg|", "sum of normal contact forces with the contact point in " + b.name});
+  if ((spec_.drive_torque || !spec_.blade_tips.empty()) && screw_.screw_body < 0)
+    throw Error("[measure]: drive_torque and blade_tips need a screw ([feeder])");
+  if (spec_.drive_torque) {
+    columns_.push_back({"screw_angle", "rad", "angle the screw has turned"});
+    columns_.push_back({"drive_torque", "N m", "torque the drive applies about +x (minus the particles' torque)"});
+    columns_.push_back({"drive_power", "W", "drive torque times angular speed"});
+  }
+  for (std::size_t k = 0; k < spec_.blade_tips.size(); ++k) {
+    const std::string at = std::to_string(k);
+    columns_.push_back({"tip_above_" + at, "m", "blade tip height above the axis at x = " + std::to_string(spec_.blade_tips[k]) + " m"});
+    columns_.push_back({"tip_below_" + at, "m", "blade tip depth below the axis at x = " + std::to_string(spec_.blade_tips[k]) + " m"});
+  }
+  if (spec_.force_network.enabled) {
+    std::filesystem::create_directories(std::filesystem::path(out_dir_) / "force_network");
+  }
+  if (spec_.velocity_field.enabled) {
+    velocity_ = std::make_unique<VelocityGrid>();
+    velocity_->origin = scene.domain.lo;
+    velocity_->cell = spec_.velocity_field.cell;
+    for (int k = 0; k < 3; ++k)
+      velocity_->dims[k] = std::max(1, static_cast<int>(std::ceil(scene.domain.size()[k] / velocity_->cell)));
+    const std::size_t cells = static_cast<std::size_t>(velocity_->dims.prod());
+    if (cells > 50'000'000) throw Error("[measure.velocity_field]: more than 5e7 cells; enlarge cell");
+    velocity_->sum.assign(cells, Vec3::Zero());
+    velocity_->count.assign(cells, 0.0);
+  }
+}
+
+Measurements::~Measurements() = default;
+
+void Measurements::sample(const State& s, std::vector<double>& values) {
+  if (!spec_.boxes.empty()) {
+    std::vector<double> sums(spec_.boxes.size(), 0.0);
+    for_each_pair_contact(scene_, s, [&](const PairContact& c) {
+      for (std::size_t b = 0; b < spec_.boxes.size(); ++b)
+        if (spec_.boxes[b].box.contains(c.point)) sums[b] += c.normal_force;
+    });
+    for (double v : sums) values.push_back(v / weight_);
+  }
+  if (spec_.drive_torque) {
+    const BodyPose& pose = s.poses[screw_.screw_body];
+    const Vec3& axis = scene_.bodies[screw_.screw_body].motion.axis_direction;
+    const double torque = -s.body_torque[screw_.screw_body].dot(axis);
+    values.push_back(pose.angle);
+    values.push_back(torque);
+    values.push_back(torque * pose.angular_velocity.dot(axis));
+  }
+  if (!spec_.blade_tips.empty()) {
+    // the body angle under the world's +z (90 degrees) and -z (270) after turning by alpha
+    const double alpha = s.poses[screw_.screw_body].angle;
+    for (double x : spec_.blade_tips) {
+      for (double psi : {0.5 * M_PI, 1.5 * M_PI}) {
+        const BladeCrossing c = nearest_blade_crossing(screw_.blades, psi - alpha, x);
+        values.push_back(c.flight < 0 ? 0.0 : c.radius);
+      }
+    }
+  }
+}
+
+void Measurements::after_sample(const State& s) {
+  if (s.phase != Phase::run) return;
+  if (spec_.force_network.enabled && s.time >= next_network_) {
+    char name[64];
+    std::snprintf(name, sizeof name, "network_%05d.vtk", network_files_++);
+    const std::string rel = std::string("force_network/") + name;
+    write_network_vtk((std::filesystem::path(out_dir_) / rel).string(), scene_, s, spec_.force_network, weight_);
+    network_index_.push_back({s.time, rel});
+    // a ParaView collection, so the files play as one time series
+    std::ofstream pvd(std::filesystem::path(out_dir_) / "force_network.pvd");
+    pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n <Collection>\n";
+    for (const auto& [t, f] : network_index_) pvd << "  <DataSet timestep=\"" << t << "\" file=\"" << f << "\"/>\n";
+    pvd << " </Collection>\n</VTKFile>\n";
+    next_network_ = s.time + spec_.force_network.interval - 0.5 * scene_.dt;
+  }
+  if (velocity_) {
+    VelocityGrid& g = *velocity_;
+    const Particles& p = s.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      Int3 c;
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) {
+        c[k] = static_cast<int>(std::floor((p.position[i][k] - g.origin[k]) / g.cell));
+        inside = inside && c[k] >= 0 && c[k] < g.dims[k];
+      }
+      if (!inside) continue;
+      const std::size_t idx = static_cast<std::size_t>(c.x() + g.dims.x() * (c.y() + g.dims.y() * c.z()));
+      g.sum[idx] += p.velocity[i];
+      g.count[idx] += 1;
+    }
+    ++g.samples;
+  }
+}
+
+void Measurements::finish(RunOutput& out) const {
+  if (!velocity_) return;
+  const VelocityGrid& g = *velocity_;
+  std::vector<double> mean(3 * g.sum.size(), 0.0), occupancy(g.count.size(), 0.0);
+  for (std::size_t k = 0; k < g.sum.size(); ++k) {
+    if (g.count[k] > 0)
+      for (int d = 0; d < 3; ++d) mean[3 * k + d] = g.sum[k][d] / g.count[k];
+    occupancy[k] = g.samples ? g.count[k] / static_cast<double>(g.samples) : 0.0;
+  }
+  out.write_field("velocity_field", g.origin, g.cell, g.dims, mean, occupancy);
+}
+
+}  // namespace screwdem
