@@ -24,3 +24,8 @@ add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600 LABELS install)
+
+# each layer includes only its own third-party headers (the build enforces
+# the includes between layers; system headers it cannot hide)
+add_test(NAME layer_libraries COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check/layer_libraries.sh)
+set_tests_properties(layer_libraries PROPERTIES LABELS layers)

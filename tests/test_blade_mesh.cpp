@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "io/design_file.h"
 #include "core/error.h"
 #include "mesh_edges.h"
 #include "screws/blade_mesh.h"

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "io/design_file.h"
 #include "screws/blade_profile.h"
 #include "screws/design.h"
 

@@ -207,7 +207,7 @@ void wait_for_snapshots(const fs::path& xmf, int snapshots) {
 fs::path reference_run(const std::string& name, const BedScene& b = {}) {
   const fs::path dir = fresh_dir(name);
   const RunSummary r = run_job(bed_setup(b), options(dir));
-  REQUIRE(r.status == "completed");
+  REQUIRE(r.status == RunStatus::completed);
   REQUIRE(r.run_start > 0);
   REQUIRE(r.discharged > 0);
   return dir;
@@ -229,7 +229,7 @@ TEST_CASE("a run stopped twice and resumed in-process is bitwise the uninterrupt
   for (double stop : {0.0153, run_start + 0.0205}) {
     o.stop_at_time = stop;
     const RunSummary r = run_job(setup, o);
-    REQUIRE(r.status == "interrupted");
+    REQUIRE(r.status == RunStatus::interrupted);
     const Checkpoint c = read_checkpoint((dir / "checkpoint.h5").string());
     CHECK(c.kind == "final");
     CHECK(c.state.time == Approx(stop).margin(setup.scene.dt));
@@ -246,7 +246,7 @@ TEST_CASE("a run stopped twice and resumed in-process is bitwise the uninterrupt
   }
   o.stop_at_time = -1;
   const RunSummary r = run_job(setup, o);
-  CHECK(r.status == "completed");
+  CHECK(r.status == RunStatus::completed);
   CHECK(r.resumed_at > run_start);
   CHECK(r.run_start == run_start);
   CHECK(r.notes.empty());
@@ -311,7 +311,7 @@ TEST_CASE("resuming refuses another scene and a missing checkpoint, a lost HDF5 
   const fs::path dir = fresh_dir("refuse");
   RunOptions o = options(dir);
   o.stop_at_time = 0.005;
-  REQUIRE(run_job(bed_setup({}), o).status == "interrupted");
+  REQUIRE(run_job(bed_setup({}), o).status == RunStatus::interrupted);
   o.stop_at_time = -1;
   o.resume = true;
 
@@ -332,7 +332,7 @@ TEST_CASE("resuming refuses another scene and a missing checkpoint, a lost HDF5 
   o.stop_at_time = 0.01;
   o.threads = 2;
   const RunSummary r = run_job(bed_setup(other_checkpoints), o);
-  CHECK(r.status == "interrupted");
+  CHECK(r.status == RunStatus::interrupted);
   REQUIRE(r.notes.size() == 2);
   CHECK_THAT(r.notes[0], Contains("written with 1 threads and this run uses 2"));
   CHECK_THAT(r.notes[1], Contains("a new file starts at the checkpoint"));
@@ -350,7 +350,7 @@ TEST_CASE("run --from a settled bed runs another speed from the same bed", "[che
   slow.checkpoint = 0;
   slow.at_settle = true;
   const fs::path bed = fresh_dir("bed");
-  REQUIRE(run_job(bed_setup(slow), options(bed)).status == "completed");
+  REQUIRE(run_job(bed_setup(slow), options(bed)).status == RunStatus::completed);
   const Checkpoint settled = read_checkpoint((bed / "settled.h5").string());
   CHECK(settled.kind == "settled");
   CHECK(settled.state.phase == Phase::run);
@@ -390,7 +390,7 @@ TEST_CASE("run --from a settled bed runs another speed from the same bed", "[che
 
   // and it ends where a whole run at 900 rpm ends
   const fs::path whole = fresh_dir("from-reference");
-  REQUIRE(run_job(bed_setup(fast), options(whole)).status == "completed");
+  REQUIRE(run_job(bed_setup(fast), options(whole)).status == RunStatus::completed);
   check_same_state(read_checkpoint((dir / "out" / "checkpoint.h5").string()).state,
                    read_checkpoint((whole / "checkpoint.h5").string()).state);
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "io/design_file.h"
 #include "core/error.h"
 #include "screws/design.h"
 

@@ -70,7 +70,8 @@ FlowAnalysis run_from(const SceneSetup& setup, const State& bed) {
 }
 
 // is p inside the feeder's hollow: bin, trough, casing, or past the outlet
-bool inside_feeder(const FeederInfo& f, const Vec3& p, double r) {
+bool inside_feeder(const Feeder& feeder, const Vec3& p, double r) {
+  const FeederDimensions& f = feeder.dimensions;
   const double slack = 0.1 * r;
   const bool in_bin = p.x() > -f.bin_length - slack && p.x() < slack &&
                       std::abs(p.y()) < f.bin_width / 2 + slack && p.z() > f.floor_height - slack &&

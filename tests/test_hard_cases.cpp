@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "io/design_file.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
 #include "io/checkpoint.h"

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "io/design_file.h"
 #include "core/error.h"
 #include "screws/design.h"
 #include "screws/preview.h"

@@ -13,6 +13,7 @@
 
 #include "io/hdf5_file.h"
 #include "app/run_job.h"
+#include "app/run_summary_file.h"
 #include "support.h"
 
 using namespace screwdem;
@@ -50,7 +51,7 @@ TEST_CASE("a run writes series, snapshots, scene, XDMF and summary", "[run_job]"
   o.out_dir = fresh_dir("run_job").string();
   o.progress = false;
   const RunSummary r = run_job(scene, o);
-  CHECK(r.status == "completed");
+  CHECK(r.status == RunStatus::completed);
   CHECK(r.particles == 200);
   CHECK(r.simulated_time == Approx(0.02).margin(2 * scene.dt));
 
@@ -100,7 +101,19 @@ TEST_CASE("a run writes series, snapshots, scene, XDMF and summary", "[run_job]"
     CHECK(r.stage_times[k].first == stages[k]);
     CHECK_THAT(summary, Contains("\"" + stages[k] + "\": "));
   }
-  CHECK_THAT(summary, Contains("\"stage_wall_time_s\": {\"integrate\": "));
+  // the stages in order, as an object of numbers read back by the JSON reader
+  const std::optional<RunSummaryFile> read = RunSummaryFile::read(r.summary_path);
+  REQUIRE(read);
+  const std::string stage_json = read->text("stage_wall_time_s");
+  CHECK(stage_json.rfind("{\"integrate\":", 0) == 0);
+  std::size_t at = 0;
+  for (const std::string& stage : stages) {
+    const std::size_t found = stage_json.find("\"" + stage + "\":", at);
+    CHECK(found != std::string::npos);
+    if (found != std::string::npos) at = found;
+  }
+  CHECK(read->number("steps") == static_cast<double>(r.steps));
+  CHECK(read->text("status") == "completed");
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "io/design_file.h"
 #include "dem/simulation.h"
 #include "geometry/mesh_distance.h"
 #include "io/builtin_designs.h"

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <string>
 
+#include "io/design_file.h"
 #include "screws/blade_profile.h"
 #include "screws/design.h"
 #include "screws/screw_metrics.h"

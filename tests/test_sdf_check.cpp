@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "io/design_file.h"
 #include "core/error.h"
 #include "geometry/level_set.h"
 #include "geometry/level_set_shape.h"

@@ -127,6 +127,6 @@ TEST_CASE("summary.json is read back with its strings, numbers and nulls", "[swe
   CHECK(s.text("message") == "a \"quoted\" word");
   CHECK(std::isnan(s.number("mean_drive_torque_N_m")));
   CHECK(s.number("wall_time_s") == 12.5);
-  CHECK(s.text("steady_period_s") == "[0.1, 0.2]");
+  CHECK(s.text("steady_period_s") == "[0.1,0.2]");
   CHECK(std::isnan(s.number("absent")));
 }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -20,6 +21,7 @@
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
 #include "io/checkpoint.h"
+#include "io/force_network_files.h"
 #include "app/run_job.h"
 #include "io/scene_file.h"
 #include "tools/bench_stats.h"
@@ -102,7 +104,9 @@ double rate(const SceneSetup& setup, const State& bed, int threads, const Feeder
     start.walls.history.clear();
   }
   Simulation sim(setup.scene, std::move(start), threads);
-  Measurements measure(setup.scene, setup.measure, screw_context(setup), o.out_dir);
+  Measurements measure(setup.scene, setup.measure, screw_context(setup.feeder));
+  std::unique_ptr<ForceNetworkFiles> network;
+  if (setup.measure.force_network.enabled) network = std::make_unique<ForceNetworkFiles>(o.out_dir);
   const double interval = setup.scene.output.series_interval;
   const auto every =
       static_cast<std::uint64_t>(std::max(1.0, std::round(interval / setup.scene.dt)));
@@ -117,7 +121,7 @@ double rate(const SceneSetup& setup, const State& bed, int threads, const Feeder
       const ContactCensus c = contact_census(setup.scene, sim.state());  // the run's base series
       row.assign(1, c.energies.translational);
       measure.sample(sim.state(), row);
-      measure.after_sample(sim.state());
+      if (const std::optional<ForceNetwork> n = measure.after_sample(sim.state())) network->write(*n);
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

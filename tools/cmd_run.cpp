@@ -42,7 +42,8 @@ void add_run_command(CLI::App& app) {
                 scene.source_file.c_str(), scene.dt, options->out_dir.c_str());
     if (setup.feeder.present)
       std::printf("  screw %s turns at %+.0f rpm about +x: conveys toward the outlet at x = %.3f m\n",
-                  setup.feeder.design.name.c_str(), setup.feeder.rpm, setup.feeder.casing_length);
+                  setup.feeder.design.name.c_str(), setup.feeder.rpm,
+                  setup.feeder.dimensions.casing_length);
     if (options->resume)
       std::printf("  resuming from %s/checkpoint.h5\n", options->out_dir.c_str());
     if (!options->start_from.empty())
@@ -53,7 +54,7 @@ void add_run_command(CLI::App& app) {
     if (r.started_at >= 0)
       std::printf("screwdem run: started from the bed at t = %.6g s\n", r.started_at);
     std::printf("screwdem run: %s after %.4f s simulated in %.1f s wall (%.3g particle-steps/s, %d threads)\n",
-                r.status.c_str(), r.simulated_time, r.wall_time, r.particle_steps_per_second, r.threads);
+                status_name(r.status), r.simulated_time, r.wall_time, r.particle_steps_per_second, r.threads);
     if (r.stepping_time > 0) {
       std::printf("  stepping loop %.1f s:", r.stepping_time);
       for (const auto& [stage, t] : r.stage_times)
@@ -71,7 +72,7 @@ void add_run_command(CLI::App& app) {
     for (const std::string& p : r.plots) std::printf("  %s\n", p.c_str());
     if (!r.checkpoint_path.empty())
       std::printf("  %s   (checkpoint: the last state)\n", r.checkpoint_path.c_str());
-    if (r.status == "interrupted" && !r.checkpoint_path.empty())
+    if (r.status == RunStatus::interrupted && !r.checkpoint_path.empty())
       std::printf("continue with: screwdem run %s--out %s --resume\n",
                   scene_path->empty() ? "" : (*scene_path + " ").c_str(), options->out_dir.c_str());
   });

@@ -3,26 +3,30 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
-#include <fstream>
-#include <functional>
-#include <iomanip>
+#include <limits>
 #include <memory>
-#include <sstream>
+#include <optional>
 
-#include "feeder/flowrate.h"
-#include "feeder/measurements.h"
-#include "feeder/plots.h"
+#include "app/progress.h"
+#include "app/run_summary_file.h"
 #include "core/error.h"
 #include "core/stop_signals.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
+#include "feeder/flowrate.h"
+#include "feeder/measurements.h"
+#include "feeder/plots.h"
 #include "io/checkpoint.h"
-#include "app/progress.h"
+#include "io/force_network_files.h"
 #include "io/run_output.h"
 
 namespace screwdem {
 namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
 
 std::vector<SeriesColumn> base_columns() {
   return {
@@ -73,29 +77,6 @@ double expected_end(const Scene& scene, const State& s) {
   return settle_end + scene.run_duration;
 }
 
-std::string json_escape(const std::string& in) {
-  std::ostringstream o;
-  for (char c : in) {
-    if (c == '"' || c == '\\')
-      o << '\\' << c;
-    else if (c == '\n')
-      o << "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20)
-      o << ' ';
-    else
-      o << c;
-  }
-  return o.str();
-}
-
-// JSON has no NaN: a value not measured is null
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream o;
-  o << std::setprecision(10) << v;
-  return o.str();
-}
-
 // the mean of `values` over the rows whose time is in [from, to]
 double mean_between(const std::vector<double>& time, const std::vector<double>& values, double from,
                     double to) {
@@ -106,69 +87,348 @@ double mean_between(const std::vector<double>& time, const std::vector<double>& 
   return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
-void write_summary(const RunSummary& r, const Scene& scene) {
-  std::ofstream f(r.summary_path + ".tmp");
-  f << std::setprecision(10) << "{\n"
-    << "  \"scene\": \"" << json_escape(scene.name) << "\",\n"
-    << "  \"status\": \"" << r.status << "\",\n"
-    << "  \"message\": \"" << json_escape(r.message) << "\",\n"
-    << "  \"regime\": \"" << r.regime << "\",\n"
-    << "  \"regime_reason\": \"" << json_escape(r.regime_reason) << "\",\n"
-    << "  \"mean_flowrate_particles_per_s\": " << r.mean_flowrate << ",\n"
-    << "  \"mean_flowrate_kg_per_s\": " << r.mean_flowrate_kg << ",\n"
-    << "  \"mean_flowrate_per_blade_area_per_s_m2\": " << r.mean_flowrate_per_blade_area << ",\n"
-    << "  \"mean_drive_torque_N_m\": " << json_number(r.mean_drive_torque) << ",\n"
-    << "  \"steady_period_s\": [" << r.steady_from << ", " << r.steady_to << "],\n"
-    << "  \"settle_time_s\": " << r.settle_time << ",\n"
-    << "  \"run_start_s\": " << r.run_start << ",\n"
-    << "  \"simulated_time_s\": " << r.simulated_time << ",\n"
-    << "  \"time_step_s\": " << scene.dt << ",\n"
-    << "  \"steps\": " << r.steps << ",\n"
-    << "  \"particles\": " << r.particles << ",\n"
-    << "  \"inserted\": " << r.inserted << ",\n"
-    << "  \"discharged\": " << r.discharged << ",\n"
-    << "  \"lost\": " << r.lost << ",\n"
-    << "  \"wall_time_s\": " << r.wall_time << ",\n"
-    << "  \"threads\": " << r.threads << ",\n"
-    << "  \"particle_steps_per_second\": " << r.particle_steps_per_second << ",\n"
-    << "  \"stepping_wall_time_s\": " << r.stepping_time << ",\n"
-    << "  \"stepping_particle_steps_per_second\": " << r.stepping_particle_steps_per_second << ",\n"
-    << "  \"neighbour_rebuilds\": " << r.rebuilds << ",\n"
-    << "  \"stage_wall_time_s\": {";
-  for (std::size_t k = 0; k < r.stage_times.size(); ++k)
-    f << (k ? ", " : "") << "\"" << r.stage_times[k].first << "\": " << r.stage_times[k].second;
-  f << "},\n"
-    << "  \"hdf5\": \"" << json_escape(r.h5_path) << "\",\n"
-    << "  \"xdmf\": \"" << json_escape(r.xdmf_path) << "\",\n"
-    << "  \"plots\": [";
-  for (std::size_t k = 0; k < r.plots.size(); ++k)
-    f << (k ? ", " : "") << "\"" << json_escape(r.plots[k]) << "\"";
-  f << "]\n}\n";
-  f.close();
-  std::filesystem::rename(r.summary_path + ".tmp", r.summary_path);
+// steps between two events `interval` s apart (0: never)
+std::uint64_t steps_every(double interval, double dt) {
+  return interval > 0
+             ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)))
+             : 0;
 }
 
-}  // namespace
+// Everything the stages of a run share: the scene, the output folder's
+// files, the simulation, its output and measurements, and the summary.
+struct Run {
+  Run(const SceneSetup& setup_, const RunOptions& options_)
+      : setup(setup_), scene(setup_.scene), options(options_) {}
 
-ScrewContext screw_context(const SceneSetup& setup) {
-  ScrewContext c;
-  if (!setup.feeder.present) return c;
-  c.screw_body = setup.feeder.screw_body;
-  c.blades = blade_profiles(setup.feeder.design);
-  c.blade_area_per_pitch = setup.feeder.blade_area_per_pitch;
-  return c;
-}
+  const SceneSetup& setup;
+  const Scene& scene;
+  const RunOptions& options;
+  RunSummary r;
+  fs::path dir;
+  std::string checkpoint_path, settled_path;
+  Clock::time_point t0 = Clock::now();
 
-namespace {
+  JobCounters job;
+  std::unique_ptr<Simulation> sim;
+  bool fresh = true;         // not resumed, not from a bed
+  bool entered_run = false;  // the bodies started moving at the last step
+  std::uint64_t particle_steps = 0;
+  std::uint64_t series_every = 1, snapshot_every = 0, checkpoint_every = 0;
 
-// a plot that fails (no gnuplot, say) is a warning, not a failed run
-void try_plot(RunSummary& r, const std::string& png, const std::function<void()>& draw) {
-  try {
-    draw();
-    r.plots.push_back(png);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "warning: %s\n", e.what());
+  std::unique_ptr<Measurements> measure;
+  std::unique_ptr<ForceNetworkFiles> network_files;
+  std::vector<SeriesColumn> columns;
+  std::size_t base_count = 0;  // columns before the measurements'
+  std::unique_ptr<RunOutput> out;
+  bool new_file = true;
+  std::vector<std::vector<double>> series;  // kept in memory too, for the plots
+  std::vector<double> row;
+  std::exception_ptr failure;  // what failed the run, rethrown at its end
+
+  void note(const std::string& what) {
+    std::fprintf(stderr, "note: %s\n", what.c_str());
+    r.notes.push_back(what);
   }
+  // one row of the series, and the measurements that follow a sample
+  void sample(const State& s) {
+    base_sample(scene, s, row);
+    measure->sample(s, row);
+    out->append_series(row);
+    for (std::size_t k = 0; k < row.size(); ++k) series[k].push_back(row[k]);
+    if (const std::optional<ForceNetwork> network = measure->after_sample(s))
+      network_files->write(*network);
+  }
+  // the output file first, so that it holds every row up to the checkpoint
+  void checkpoint(const std::string& path, const char* kind) {
+    out->flush();
+    JobCounters j = job;
+    j.particle_steps = particle_steps;
+    j.wall_time = job.wall_time + std::chrono::duration<double>(Clock::now() - t0).count();
+    write_checkpoint(path, scene, sim->state(), j, sim->threads(), kind);
+    if (path == checkpoint_path) r.checkpoint_path = path;
+  }
+};
+
+// options => the output folder (created) and the paths of its files
+void open_folder(Run& run) {
+  const RunOptions& o = run.options;
+  if (o.resume && !o.start_from.empty())
+    throw Error(
+        "--resume continues the run in the output folder, --from starts a new one: give one of "
+        "them");
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) throw Error(o.out_dir + ": cannot create the output folder: " + ec.message());
+  run.dir = fs::path(o.out_dir);
+  const std::string stem = (run.dir / run.scene.name).string();
+  run.r.h5_path = stem + ".h5";
+  run.r.xdmf_path = stem + ".xmf";
+  run.r.summary_path = (run.dir / "summary.json").string();
+  run.checkpoint_path = (run.dir / "checkpoint.h5").string();
+  run.settled_path = (run.dir / "settled.h5").string();
+}
+
+// the folder's checkpoint (--resume), a settled bed (--from) or the scene =>
+// the simulation and the job's counters
+void open_state(Run& run) {
+  const Scene& scene = run.scene;
+  const RunOptions& o = run.options;
+  if (o.resume) {
+    Checkpoint c = read_checkpoint(run.checkpoint_path);
+    check_same_scene(c, scene, run.checkpoint_path);
+    run.job = c.job;
+    run.r.resumed_at = c.state.time;
+    run.sim = std::make_unique<Simulation>(scene, std::move(c.state), o.threads);
+    if (c.threads != run.sim->threads())
+      run.note("the checkpoint was written with " + std::to_string(c.threads) +
+               " threads and this run uses " + std::to_string(run.sim->threads()) +
+               ": the result differs from an uninterrupted run in the last bits");
+  } else if (!o.start_from.empty()) {
+    Checkpoint c = read_checkpoint(o.start_from);
+    adopt_bed(c, scene, o.start_from);
+    run.job.settle_time = c.job.settle_time;  // the same timeline; the work is this run's
+    run.job.run_start = c.job.run_start;
+    run.r.started_at = c.state.time;
+    run.sim = std::make_unique<Simulation>(scene, std::move(c.state), o.threads);
+  } else {
+    run.sim = std::make_unique<Simulation>(scene, o.threads);
+  }
+  run.r.threads = run.sim->threads();
+  run.fresh = !o.resume && o.start_from.empty();
+  // the bodies may start at once (no settling, a fill placed at t = 0)
+  run.entered_run = run.fresh && run.sim->state().phase == Phase::run;
+  if (run.entered_run) run.job.run_start = run.sim->state().phase_start;
+  run.particle_steps = run.job.particle_steps;
+  run.series_every = steps_every(scene.output.series_interval, scene.dt);
+  run.snapshot_every = steps_every(scene.output.snapshot_interval, scene.dt);
+  run.checkpoint_every = steps_every(scene.output.checkpoint_interval, scene.dt);
+}
+
+// the scene's [measure] and the state => measurements, the series' columns,
+// and the HDF5 file: continued at the checkpoint, or new with its first row
+void open_output(Run& run) {
+  const MeasureSpec& spec = run.setup.measure;
+  const State& state = run.sim->state();
+  run.measure = std::make_unique<Measurements>(run.scene, spec, screw_context(run.setup.feeder));
+  if (spec.force_network.enabled)
+    run.network_files = std::make_unique<ForceNetworkFiles>(run.options.out_dir);
+  if (!run.fresh && (spec.force_network.enabled || spec.velocity_field.enabled))
+    run.note(
+        "the force-network files and the velocity field are not in checkpoints: they start again "
+        "at t = " +
+        std::to_string(state.time) + " s (earlier network files are overwritten)");
+  run.columns = base_columns();
+  run.base_count = run.columns.size();
+  run.columns.insert(run.columns.end(), run.measure->columns().begin(),
+                     run.measure->columns().end());
+  run.series.assign(run.columns.size(), {});
+  const std::string& h5 = run.r.h5_path;
+  if (run.options.resume) {
+    try {
+      const ContinueAt at{state.step, run.series_every, run.snapshot_every,
+                          state.discharges.size()};
+      run.out = std::make_unique<RunOutput>(h5, run.r.xdmf_path, run.columns, at);
+      run.series = run.out->read_series();
+    } catch (const Error& e) {
+      std::string kept;
+      std::error_code ec;
+      if (fs::exists(h5)) {
+        fs::rename(h5, h5 + ".unreadable", ec);
+        kept = ec ? "" : " (the old file is kept as " + h5 + ".unreadable)";
+      }
+      run.note("cannot continue " + h5 + ": " + e.what() +
+               "; a new file starts at the checkpoint, t = " + std::to_string(state.time) + " s" +
+               kept);
+    }
+  }
+  run.new_file = !run.out;
+  if (!run.new_file) return;
+  run.out = std::make_unique<RunOutput>(h5, run.r.xdmf_path, run.scene, run.columns);
+  run.sample(state);
+  if (run.snapshot_every) run.out->write_snapshot(state);
+}
+
+// why the loop must stop before the next step ("": it goes on)
+std::string stop_reason(const Run& run) {
+  const State& s = run.sim->state();
+  if (StopSignals::requested())
+    return std::string("stopped by signal ") + std::to_string(StopSignals::requested());
+  if (run.options.stop_at_time >= 0 && s.time >= run.options.stop_at_time - 0.5 * run.scene.dt)
+    return "stopped at t = " + std::to_string(s.time) + " s as asked";
+  return {};
+}
+
+// the simulation => stepped until done, stopped, or failed (status and
+// message); series, snapshots and checkpoints on their intervals
+void step_to_end(Run& run, Progress& progress) {
+  const Scene& scene = run.scene;
+  Simulation& sim = *run.sim;
+  Phase last_phase = sim.state().phase;
+  run.r.status = RunStatus::completed;
+  try {
+    if (run.entered_run && scene.output.checkpoint_at_settle)
+      run.checkpoint(run.settled_path, "settled");
+    while (!sim.done()) {
+      if (const std::string why = stop_reason(run); !why.empty()) {
+        run.r.status = RunStatus::interrupted;
+        run.r.message = why;
+        break;
+      }
+      run.particle_steps += sim.state().particles.size();
+      sim.step();
+      const State& s = sim.state();
+      run.entered_run = false;
+      if (s.phase != last_phase) {
+        if (last_phase == Phase::settle) run.job.settle_time = s.time;
+        if (s.phase == Phase::run) {
+          run.job.run_start = s.time;
+          run.entered_run = true;
+        }
+        last_phase = s.phase;
+      }
+      if (s.step % run.series_every == 0) run.sample(s);
+      if (run.snapshot_every && s.step % run.snapshot_every == 0) run.out->write_snapshot(s);
+      if (run.entered_run && scene.output.checkpoint_at_settle)
+        run.checkpoint(run.settled_path, "settled");
+      if (run.checkpoint_every && s.step % run.checkpoint_every == 0)
+        run.checkpoint(run.checkpoint_path, "periodic");
+      progress.update(std::min(1.0, s.time / std::max(expected_end(scene, s), 1e-30)),
+                      phase_name(s.phase), s.time, run.particle_steps, s.particles.size());
+    }
+  } catch (const Error& e) {
+    run.r.status = RunStatus::failed;
+    run.r.message = e.what();
+    run.failure = std::current_exception();
+  }
+}
+
+// step_to_end timed => the loop's wall time, its stages' shares and rate
+void time_stepping(Run& run, Progress& progress) {
+  const std::uint64_t particle_steps_before = run.particle_steps;
+  const StageTimes stages_before = run.sim->stage_times();
+  const auto start = Clock::now();
+  step_to_end(run, progress);
+  RunSummary& r = run.r;
+  r.stepping_time = std::chrono::duration<double>(Clock::now() - start).count();
+  double in_stages = 0;
+  for (int k = 0; k < kStages; ++k) {
+    const auto at = static_cast<std::size_t>(k);
+    const double t = run.sim->stage_times()[at] - stages_before[at];
+    r.stage_times.emplace_back(stage_name(static_cast<Stage>(k)), t);
+    in_stages += t;
+  }
+  r.stage_times.emplace_back("output", std::max(0.0, r.stepping_time - in_stages));
+  if (r.stepping_time > 0)
+    r.stepping_particle_steps_per_second =
+        static_cast<double>(run.particle_steps - particle_steps_before) / r.stepping_time;
+  progress.finish();
+}
+
+// the last state => the checkpoint a stopped run resumes from (and a finished
+// run's, so that no older one is left behind the file), its series row and
+// snapshot, the discharges and the velocity field; written whatever ended the run
+void write_final_state(Run& run) {
+  RunSummary& r = run.r;
+  const bool keep_checkpoint =
+      r.status == RunStatus::interrupted ||
+      (r.status == RunStatus::completed && (run.checkpoint_every || run.options.resume));
+  if (keep_checkpoint) {
+    try {
+      run.checkpoint(run.checkpoint_path, "final");
+    } catch (const Error& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      r.message += std::string(r.message.empty() ? "" : "; ") + e.what();
+    }
+  }
+  r.settle_time = run.job.settle_time;
+  r.run_start = run.job.run_start;
+  const State& s = run.sim->state();
+  if (s.step % run.series_every != 0) run.sample(s);
+  if (run.snapshot_every && s.step % run.snapshot_every != 0) run.out->write_snapshot(s);
+  run.out->append_discharges(s);
+  if (const std::optional<VelocityField> v = run.measure->velocity_field())
+    run.out->write_field("velocity_field", v->origin, v->cell, v->dims, v->mean, v->occupancy);
+}
+
+// the discharges and the series => the flow over the run phase (regime,
+// flowrates, the /flowrate table) and the mean drive torque
+std::optional<FlowAnalysis> analyse(Run& run) {
+  RunSummary& r = run.r;
+  const State& s = run.sim->state();
+  std::optional<FlowAnalysis> flow;
+  if (!run.scene.outlets.empty() && r.run_start >= 0) {
+    flow = analyse_flow(s.discharges, r.run_start, s.time,
+                        flow_criteria(run.setup.measure, run.setup.feeder));
+    r.regime = flow->regime;
+    r.regime_reason = flow->reason;
+    r.steady_from = flow->steady_from;
+    r.steady_to = flow->steady_to;
+    r.mean_flowrate = flow->mean_particles_per_s;
+    r.mean_flowrate_kg = flow->mean_kg_per_s;
+    r.mean_flowrate_per_blade_area = flow->mean_per_blade_area;
+    run.out->write_table("flowrate",
+                         {{"window_start", "s", flow->window_start},
+                          {"particles_per_s", "1/s", flow->particles_per_s},
+                          {"kg_per_s", "kg/s", flow->kg_per_s},
+                          {"per_blade_area", "1/(s m^2)", flow->per_blade_area}},
+                         {{"regime", flow->regime},
+                          {"reason", flow->reason},
+                          {"window_s", std::to_string(run.setup.measure.flowrate_window)},
+                          {"steady_from_s", std::to_string(flow->steady_from)},
+                          {"mean_particles_per_s", std::to_string(flow->mean_particles_per_s)}});
+  }
+  // over the steady period where the flow has one
+  if (const auto torque = run.measure->where().drive_torque; torque && r.run_start >= 0) {
+    const bool steady = r.steady_to > r.steady_from;
+    r.mean_drive_torque =
+        mean_between(run.series[0], run.series[run.base_count + *torque],
+                     steady ? r.steady_from : r.run_start, steady ? r.steady_to : s.time);
+  }
+  return flow;
+}
+
+// the flow and the series => PNG plots; one that fails (no gnuplot, say) is
+// a warning, not a failed run
+void plot(Run& run, const std::optional<FlowAnalysis>& flow) {
+  std::vector<PlotJob> jobs;
+  if (flow && !flow->window_start.empty()) {
+    const std::string png = (run.dir / "flowrate.png").string();
+    jobs.push_back({png, [&, png] { plot_flowrate(png, *flow, run.scene.name); }});
+  }
+  if (run.series[0].size() > 1) {
+    const auto measured = [&run](std::size_t k) -> const std::vector<double>& {
+      return run.series[run.base_count + k];
+    };
+    for (PlotJob& job : measurement_plots(run.options.out_dir, run.scene.name, *run.measure,
+                                          run.series[0], measured))
+      jobs.push_back(std::move(job));
+  }
+  for (const PlotJob& job : jobs) {
+    try {
+      job.draw();
+      run.r.plots.push_back(job.png);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "warning: %s\n", e.what());
+    }
+  }
+}
+
+// the last state and the job's counters => the summary, and summary.json
+void summarise(Run& run) {
+  RunSummary& r = run.r;
+  const State& s = run.sim->state();
+  r.wall_time = run.job.wall_time + std::chrono::duration<double>(Clock::now() - run.t0).count();
+  r.simulated_time = s.time;
+  r.time_step = run.scene.dt;
+  r.steps = s.step;
+  r.particles = s.particles.size();
+  r.inserted = s.ledger.inserted;
+  r.discharged = s.ledger.discharged;
+  r.lost = s.ledger.lost;
+  r.rebuilds = s.rebuilds;
+  r.particle_steps_per_second =
+      r.wall_time > 0 ? static_cast<double>(run.particle_steps) / r.wall_time : 0;
+  write_run_summary(r, run.scene.name);
 }
 
 }  // namespace
@@ -179,305 +439,24 @@ RunSummary run_job(const Scene& scene, const RunOptions& options) {
   return run_job(setup, options);
 }
 
+// The job as a list of stages, each a function above.
 RunSummary run_job(const SceneSetup& setup, const RunOptions& options) {
-  namespace fs = std::filesystem;
-  const Scene& scene = setup.scene;
-  if (options.resume && !options.start_from.empty())
-    throw Error(
-        "--resume continues the run in the output folder, --from starts a new one: give one of "
-        "them");
-  std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  if (ec) throw Error(options.out_dir + ": cannot create the output folder: " + ec.message());
-
-  RunSummary r;
-  const fs::path dir(options.out_dir);
-  const std::string stem = (dir / scene.name).string();
-  r.h5_path = stem + ".h5";
-  r.xdmf_path = stem + ".xmf";
-  r.summary_path = (dir / "summary.json").string();
-  const std::string checkpoint_path = (dir / "checkpoint.h5").string();
-  const std::string settled_path = (dir / "settled.h5").string();
-  auto note = [&](const std::string& what) {
-    std::fprintf(stderr, "note: %s\n", what.c_str());
-    r.notes.push_back(what);
-  };
-
-  // the state: new, resumed, or a settled bed
+  Run run(setup, options);
   StopSignals signals;
-  const auto t0 = std::chrono::steady_clock::now();
-  JobCounters job;
-  std::unique_ptr<Simulation> sim_ptr;
-  if (options.resume) {
-    Checkpoint c = read_checkpoint(checkpoint_path);
-    check_same_scene(c, scene, checkpoint_path);
-    job = c.job;
-    r.resumed_at = c.state.time;
-    sim_ptr = std::make_unique<Simulation>(scene, std::move(c.state), options.threads);
-    if (c.threads != sim_ptr->threads())
-      note("the checkpoint was written with " + std::to_string(c.threads) +
-           " threads and this run uses " + std::to_string(sim_ptr->threads()) +
-           ": the result differs from an uninterrupted run in the last bits");
-  } else if (!options.start_from.empty()) {
-    Checkpoint c = read_checkpoint(options.start_from);
-    adopt_bed(c, scene, options.start_from);
-    job.settle_time = c.job.settle_time;  // the same timeline; the work is this run's
-    job.run_start = c.job.run_start;
-    r.started_at = c.state.time;
-    sim_ptr = std::make_unique<Simulation>(scene, std::move(c.state), options.threads);
-  } else {
-    sim_ptr = std::make_unique<Simulation>(scene, options.threads);
+  open_folder(run);
+  open_state(run);
+  open_output(run);
+  {
+    Progress progress(options.progress, options.progress_file);
+    time_stepping(run, progress);
   }
-  Simulation& sim = *sim_ptr;
-  r.threads = sim.threads();
-  const bool fresh = !options.resume && options.start_from.empty();
-  // the bodies may start at once (no settling, a fill placed at t = 0)
-  bool entered_run = fresh && sim.state().phase == Phase::run;
-  if (entered_run) job.run_start = sim.state().phase_start;
-
-  Measurements measure(scene, setup.measure, screw_context(setup), options.out_dir);
-  if (!fresh && (setup.measure.force_network.enabled || setup.measure.velocity_field.enabled)) {
-    const std::string at = std::to_string(sim.state().time);
-    note(
-        "the force-network files and the velocity field are not in checkpoints: they start again "
-        "at t = " +
-        at + " s (earlier network files are overwritten)");
-  }
-  std::vector<SeriesColumn> columns = base_columns();
-  const std::size_t n_base = columns.size();
-  columns.insert(columns.end(), measure.columns().begin(), measure.columns().end());
-  Progress progress(options.progress, options.progress_file);
-
-  const double dt = scene.dt;
-  const auto every = [dt](double interval) {
-    return interval > 0
-               ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)))
-               : 0;
-  };
-  const std::uint64_t series_every = every(scene.output.series_interval);
-  const std::uint64_t snapshot_every = every(scene.output.snapshot_interval);
-  const std::uint64_t checkpoint_every = every(scene.output.checkpoint_interval);
-  std::uint64_t particle_steps = job.particle_steps;
-  Phase last_phase = sim.state().phase;
-
-  // the output file: continued at the checkpoint, or new
-  std::unique_ptr<RunOutput> out;
-  std::vector<std::vector<double>> series(columns.size());  // kept in memory too, for the plots
-  if (options.resume) {
-    try {
-      const ContinueAt at{sim.state().step, series_every, snapshot_every,
-                          sim.state().discharges.size()};
-      out = std::make_unique<RunOutput>(r.h5_path, r.xdmf_path, columns, at);
-      series = out->read_series();
-    } catch (const Error& e) {
-      std::string kept;
-      if (fs::exists(r.h5_path)) {
-        fs::rename(r.h5_path, r.h5_path + ".unreadable", ec);
-        kept = ec ? "" : " (the old file is kept as " + r.h5_path + ".unreadable)";
-      }
-      note("cannot continue " + r.h5_path + ": " + e.what() +
-           "; a new file starts at the checkpoint, t = " + std::to_string(sim.state().time) + " s" +
-           kept);
-    }
-  }
-  const bool new_file = !out;
-  if (new_file) out = std::make_unique<RunOutput>(r.h5_path, r.xdmf_path, scene, columns);
-
-  std::vector<double> row;
-  auto sample = [&](const State& s) {
-    base_sample(scene, s, row);
-    measure.sample(s, row);
-    out->append_series(row);
-    for (std::size_t k = 0; k < row.size(); ++k) series[k].push_back(row[k]);
-    measure.after_sample(s);
-  };
-  // the output file first, so that it holds every row up to the checkpoint
-  auto checkpoint = [&](const std::string& path, const char* kind) {
-    out->flush();
-    JobCounters j = job;
-    j.particle_steps = particle_steps;
-    j.wall_time = job.wall_time +
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_checkpoint(path, scene, sim.state(), j, sim.threads(), kind);
-    if (path == checkpoint_path) r.checkpoint_path = path;
-  };
-
-  if (new_file) {
-    sample(sim.state());
-    if (snapshot_every) out->write_snapshot(sim.state());
-  }
-  r.status = "completed";
-  // the stepping loop's own time and work, to compare with another code's
-  // loop time (LIGGGHTS's "Loop time"): without reading the scene or the
-  // bed, and without the final output and plots
-  const std::uint64_t particle_steps_before_loop = particle_steps;
-  const StageTimes stage_times_before_loop = sim.stage_times();
-  const auto loop_start = std::chrono::steady_clock::now();
-  try {
-    if (entered_run && scene.output.checkpoint_at_settle) checkpoint(settled_path, "settled");
-    while (!sim.done()) {
-      if (StopSignals::requested()) {
-        r.status = "interrupted";
-        r.message = std::string("stopped by signal ") + std::to_string(StopSignals::requested());
-        break;
-      }
-      if (options.stop_at_time >= 0 && sim.state().time >= options.stop_at_time - 0.5 * dt) {
-        r.status = "interrupted";
-        r.message = "stopped at t = " + std::to_string(sim.state().time) + " s as asked";
-        break;
-      }
-      particle_steps += sim.state().particles.size();
-      sim.step();
-      const State& s = sim.state();
-      entered_run = false;
-      if (s.phase != last_phase) {
-        if (last_phase == Phase::settle) job.settle_time = s.time;
-        if (s.phase == Phase::run) {
-          job.run_start = s.time;
-          entered_run = true;
-        }
-        last_phase = s.phase;
-      }
-      if (s.step % series_every == 0) sample(s);
-      if (snapshot_every && s.step % snapshot_every == 0) out->write_snapshot(s);
-      if (entered_run && scene.output.checkpoint_at_settle) checkpoint(settled_path, "settled");
-      if (checkpoint_every && s.step % checkpoint_every == 0)
-        checkpoint(checkpoint_path, "periodic");
-      progress.update(std::min(1.0, s.time / std::max(expected_end(scene, s), 1e-30)),
-                      phase_name(s.phase), s.time, particle_steps, s.particles.size());
-    }
-  } catch (const Error& e) {
-    r.status = "failed";
-    r.message = e.what();
-  }
-  r.stepping_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-  double in_stages = 0;
-  for (int k = 0; k < kStages; ++k) {
-    const auto at = static_cast<std::size_t>(k);
-    const double t = sim.stage_times()[at] - stage_times_before_loop[at];
-    r.stage_times.emplace_back(stage_name(static_cast<Stage>(k)), t);
-    in_stages += t;
-  }
-  r.stage_times.emplace_back("output", std::max(0.0, r.stepping_time - in_stages));
-  if (r.stepping_time > 0)
-    r.stepping_particle_steps_per_second =
-        static_cast<double>(particle_steps - particle_steps_before_loop) / r.stepping_time;
-  progress.finish();
-
-  // where a stopped run resumes, and a finished run's end state (also when
-  // resumed, so that no older checkpoint is left behind the file)
-  if (r.status == "interrupted" ||
-      (r.status == "completed" && (checkpoint_every || options.resume))) {
-    try {
-      checkpoint(checkpoint_path, "final");
-    } catch (const Error& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      r.message += std::string(r.message.empty() ? "" : "; ") + e.what();
-    }
-  }
-  r.settle_time = job.settle_time;
-  r.run_start = job.run_start;
-
-  // the last state is always written, whatever ended the run
-  const State& s = sim.state();
-  if (s.step % series_every != 0) sample(s);
-  if (snapshot_every && s.step % snapshot_every != 0) out->write_snapshot(s);
-  out->append_discharges(s);
-  measure.finish(*out);
-
-  // the flow at the outlet over the run phase
-  if (!scene.outlets.empty() && r.run_start >= 0) {
-    FlowCriteria criteria;
-    criteria.window = setup.measure.flowrate_window;
-    criteria.steady_after = setup.measure.steady_after;
-    criteria.arch_time = setup.measure.arch_time;
-    criteria.arch_fraction = setup.measure.arch_fraction;
-    if (setup.feeder.present) {
-      criteria.blade_area = setup.feeder.blade_area_per_pitch;
-      criteria.swept_throughput = setup.feeder.swept_throughput;
-    }
-    const FlowAnalysis flow = analyse_flow(s.discharges, r.run_start, s.time, criteria);
-    r.regime = flow.regime;
-    r.regime_reason = flow.reason;
-    r.steady_from = flow.steady_from;
-    r.steady_to = flow.steady_to;
-    r.mean_flowrate = flow.mean_particles_per_s;
-    r.mean_flowrate_kg = flow.mean_kg_per_s;
-    r.mean_flowrate_per_blade_area = flow.mean_per_blade_area;
-    out->write_table("flowrate",
-                     {{"window_start", "s", flow.window_start},
-                      {"particles_per_s", "1/s", flow.particles_per_s},
-                      {"kg_per_s", "kg/s", flow.kg_per_s},
-                      {"per_blade_area", "1/(s m^2)", flow.per_blade_area}},
-                     {{"regime", flow.regime},
-                      {"reason", flow.reason},
-                      {"window_s", std::to_string(setup.measure.flowrate_window)},
-                      {"steady_from_s", std::to_string(flow.steady_from)},
-                      {"mean_particles_per_s", std::to_string(flow.mean_particles_per_s)}});
-    if (options.plots && !flow.window_start.empty()) {
-      const std::string png = (dir / "flowrate.png").string();
-      try_plot(r, png, [&] { plot_flowrate(png, flow, scene.name); });
-    }
-  }
-  // the mean drive torque, over the steady period where the flow has one
-  for (std::size_t k = n_base; k < columns.size(); ++k)
-    if (columns[k].name == "drive_torque" && r.run_start >= 0) {
-      const bool steady = r.steady_to > r.steady_from;
-      r.mean_drive_torque = mean_between(series[0], series[k], steady ? r.steady_from : r.run_start,
-                                         steady ? r.steady_to : s.time);
-    }
-  // box forces, drive torque and blade tips over time
-  if (options.plots && series[0].size() > 1) {
-    auto lines_of = [&](const std::string& prefix, double scale) {
-      std::vector<PlotLine> l;
-      for (std::size_t k = n_base; k < columns.size(); ++k)
-        if (columns[k].name.rfind(prefix, 0) == 0) {
-          std::vector<double> v = series[k];
-          for (double& x : v) x *= scale;
-          l.push_back({columns[k].name, v});
-        }
-      return l;
-    };
-    const std::vector<PlotLine> boxes = lines_of("force_", 1.0);
-    if (!boxes.empty()) {
-      const std::string png = (dir / "box_forces.png").string();
-      try_plot(r, png, [&] {
-        plot_time_series(png, scene.name + ": total normal contact force in boxes", "force (|mg|)",
-                         series[0], boxes);
-      });
-    }
-    const std::vector<PlotLine> torque = lines_of("drive_torque", 1.0);
-    if (!torque.empty()) {
-      const std::string png = (dir / "drive_torque.png").string();
-      try_plot(r, png, [&] {
-        plot_time_series(png, scene.name + ": drive torque", "torque (N m)", series[0], torque);
-      });
-    }
-    std::vector<PlotLine> tips = lines_of("tip_", 1e3);
-    if (!tips.empty()) {
-      const std::string png = (dir / "blade_tips.png").string();
-      try_plot(r, png, [&] {
-        plot_time_series(png, scene.name + ": blade tip height above and below the axis",
-                         "tip (mm)", series[0], tips);
-      });
-    }
-  }
-  out->close();
-
-  r.wall_time =
-      job.wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.simulated_time = s.time;
-  r.steps = s.step;
-  r.particles = s.particles.size();
-  r.inserted = s.ledger.inserted;
-  r.discharged = s.ledger.discharged;
-  r.lost = s.ledger.lost;
-  r.rebuilds = s.rebuilds;
-  r.particle_steps_per_second =
-      r.wall_time > 0 ? static_cast<double>(particle_steps) / r.wall_time : 0;
-  write_summary(r, scene);
-  if (r.status == "failed") throw Error(r.message);
-  return r;
+  write_final_state(run);
+  const std::optional<FlowAnalysis> flow = analyse(run);
+  if (options.plots) plot(run, flow);
+  run.out->close();
+  summarise(run);
+  if (run.failure) std::rethrow_exception(run.failure);
+  return run.r;
 }
 
 }  // namespace screwdem

@@ -1,89 +1,97 @@
 #include "app/run_summary_file.h"
 
-#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace screwdem {
+
+const char* status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::completed: return "completed";
+    case RunStatus::interrupted: return "interrupted";
+    case RunStatus::failed: return "failed";
+  }
+  return "failed";
+}
+
 namespace {
 
-struct Reader {
-  const std::string& s;
-  std::size_t at = 0;
-  [[noreturn]] void fail(const std::string& what) const {
-    throw Error("summary.json: " + what + " at character " + std::to_string(at + 1));
-  }
-  void skip_space() {
-    while (at < s.size() && std::isspace(static_cast<unsigned char>(s[at]))) ++at;
-  }
-  bool take(char c) {
-    skip_space();
-    if (at < s.size() && s[at] == c) return ++at, true;
-    return false;
-  }
-  std::string string() {
-    if (!take('"')) fail("expected a string");
-    std::string out;
-    while (at < s.size() && s[at] != '"') {
-      if (s[at] == '\\' && at + 1 < s.size()) {
-        const char e = s[++at];
-        out += e == 'n' ? '\n' : e == 't' ? '\t' : e;
-      } else {
-        out += s[at];
-      }
-      ++at;
-    }
-    if (!take('"')) fail("an unterminated string");
-    return out;
-  }
-  // a number, null, true, false or a flat array, as written
-  std::string other() {
-    skip_space();
-    const std::size_t from = at;
-    int depth = 0;
-    bool quoted = false;
-    while (at < s.size()) {
-      const char c = s[at];
-      if (quoted) {
-        if (c == '\\')
-          ++at;
-        else if (c == '"')
-          quoted = false;
-      } else if (c == '"') {
-        quoted = true;
-      } else if (c == '[') {
-        ++depth;
-      } else if (c == ']') {
-        --depth;
-      } else if (depth == 0 && (c == ',' || c == '}')) {
-        break;
-      }
-      ++at;
-    }
-    std::string v = s.substr(from, at - from);
-    while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.pop_back();
-    return v;
-  }
-};
+// 10 significant digits, as summary.json has always had them (the HDF5
+// file keeps every bit)
+double ten_digits(double v) {
+  if (!std::isfinite(v)) return v;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", v);
+  return std::strtod(text, nullptr);
+}
+
+// JSON has no NaN: a value not measured is null
+nlohmann::ordered_json number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(ten_digits(v)) : nlohmann::ordered_json(nullptr);
+}
 
 }  // namespace
 
+void write_run_summary(const RunSummary& r, const std::string& scene_name) {
+  nlohmann::ordered_json j;
+  j["scene"] = scene_name;
+  j["status"] = status_name(r.status);
+  j["message"] = r.message;
+  j["regime"] = r.regime;
+  j["regime_reason"] = r.regime_reason;
+  j["mean_flowrate_particles_per_s"] = number(r.mean_flowrate);
+  j["mean_flowrate_kg_per_s"] = number(r.mean_flowrate_kg);
+  j["mean_flowrate_per_blade_area_per_s_m2"] = number(r.mean_flowrate_per_blade_area);
+  j["mean_drive_torque_N_m"] = number(r.mean_drive_torque);
+  j["steady_period_s"] = {number(r.steady_from), number(r.steady_to)};
+  j["settle_time_s"] = number(r.settle_time);
+  j["run_start_s"] = number(r.run_start);
+  j["simulated_time_s"] = number(r.simulated_time);
+  j["time_step_s"] = number(r.time_step);
+  j["steps"] = r.steps;
+  j["particles"] = r.particles;
+  j["inserted"] = r.inserted;
+  j["discharged"] = r.discharged;
+  j["lost"] = r.lost;
+  j["wall_time_s"] = number(r.wall_time);
+  j["threads"] = r.threads;
+  j["particle_steps_per_second"] = number(r.particle_steps_per_second);
+  j["stepping_wall_time_s"] = number(r.stepping_time);
+  j["stepping_particle_steps_per_second"] = number(r.stepping_particle_steps_per_second);
+  j["neighbour_rebuilds"] = r.rebuilds;
+  nlohmann::ordered_json stages = nlohmann::ordered_json::object();
+  for (const auto& [stage, seconds] : r.stage_times) stages[stage] = number(seconds);
+  j["stage_wall_time_s"] = stages;
+  j["hdf5"] = r.h5_path;
+  j["xdmf"] = r.xdmf_path;
+  j["plots"] = r.plots;
+  // invalid UTF-8 (a message quoting a binary file, say) is replaced, not refused
+  write_file_atomically(r.summary_path,
+                        j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+}
+
 RunSummaryFile RunSummaryFile::parse(const std::string& text) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("summary.json: ") + e.what());
+  }
+  if (!j.is_object()) throw Error("summary.json: expected an object");
   RunSummaryFile out;
-  Reader r{text};
-  if (!r.take('{')) r.fail("expected an object");
-  if (r.take('}')) return out;
-  do {
-    const std::string key = r.string();
-    if (!r.take(':')) r.fail("expected ':'");
-    r.skip_space();
-    out.values_[key] = r.at < text.size() && text[r.at] == '"' ? r.string() : r.other();
-  } while (r.take(','));
-  if (!r.take('}')) r.fail("expected '}'");
+  for (const auto& [key, value] : j.items()) {
+    if (value.is_number()) out.numbers_[key] = value.get<double>();
+    if (!value.is_null()) out.texts_[key] = value.is_string() ? value.get<std::string>() : value.dump();
+  }
   return out;
 }
 
@@ -100,18 +108,13 @@ std::optional<RunSummaryFile> RunSummaryFile::read(const std::string& path) {
 }
 
 std::string RunSummaryFile::text(const std::string& key) const {
-  const auto it = values_.find(key);
-  return it == values_.end() ? std::string() : it->second;
+  const auto it = texts_.find(key);
+  return it == texts_.end() ? std::string() : it->second;
 }
 
 double RunSummaryFile::number(const std::string& key) const {
-  const auto it = values_.find(key);
-  if (it == values_.end() || it->second == "null") return std::numeric_limits<double>::quiet_NaN();
-  try {
-    return std::stod(it->second);
-  } catch (const std::exception&) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
+  const auto it = numbers_.find(key);
+  return it == numbers_.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
 }
 
 }  // namespace screwdem

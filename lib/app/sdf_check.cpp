@@ -402,24 +402,14 @@ BladeMeshDeviation blade_mesh_deviation(const ScrewDesign& d, const TriangleMesh
 
 // ---- the check ----
 
-SdfCheckReport check_sdf(const LevelSetShape& shape, const MeshDistance& exact,
-                         const SdfRegions& regions, const SdfCheckOptions& o) {
-  const LevelSet& ls = shape.level_set();
-  const LevelSetSettings& settings = ls.settings();
-  const double h = settings.voxel_size;
-  SdfCheckReport rep;
-  rep.voxel_size = h;
-  rep.exterior_band = settings.exterior_band;
-  rep.interior_band = settings.interior_band;
-  rep.triangles = exact.mesh().size();
-  rep.active_voxels = ls.stats().active_voxels;
-  rep.grid_bytes = ls.stats().memory_bytes;
-  rep.table_bytes = shape.table_bytes();
-  rep.build_seconds = ls.stats().build_seconds;
-  rep.read_seconds = ls.stats().read_seconds;
-  rep.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-  rep.sign_tolerance = o.sign_tolerance * h;
+namespace {
 
+// the options and the level set => the sampled range (reach, inner limit)
+// and the shells' edges; refuses what cannot be checked
+std::vector<double> sampled_range(const LevelSetShape& shape, const SdfRegions& regions,
+                                  const SdfCheckOptions& o, SdfCheckReport& rep) {
+  const LevelSetSettings& settings = shape.level_set().settings();
+  const double h = settings.voxel_size;
   // the sampled range: out to the reach, in to where the interior band holds distances
   if (!(o.reach > 0))
     throw Error("sdf check: the reach must be positive, got " + std::to_string(o.reach) + " m");
@@ -443,8 +433,13 @@ SdfCheckReport check_sdf(const LevelSetShape& shape, const MeshDistance& exact,
   }
   for (std::size_t k = 1; k < edges.size(); ++k)
     if (!(edges[k] > edges[k - 1])) throw Error("sdf check: shell edges must increase");
+  return edges;
+}
 
-  // draw batches in parallel, keep them in batch order until every region is full
+// random points near the mesh => at least o.points per region, drawn in
+// parallel batches and kept in batch order (the same points for any threads)
+std::vector<Sample> draw_samples(const MeshDistance& exact, const SdfRegions& regions,
+                                 const SdfCheckOptions& o, SdfCheckReport& rep) {
   const double size = std::max(rep.reach, -rep.inner);
   const auto cells = band_cells(exact.mesh(), size, size);
   const std::size_t nr = regions.names.size();
@@ -472,9 +467,18 @@ SdfCheckReport check_sdf(const LevelSetShape& shape, const MeshDistance& exact,
     batch += block;
   }
 
-  // the level set at every point
   std::vector<Sample> all;
   for (const auto& k : kept) all.insert(all.end(), k.begin(), k.end());
+  return all;
+}
+
+// the level set at every point against the exact distance => errors by
+// region, by shell and by both
+void measure_errors(const LevelSetShape& shape, const SdfRegions& regions,
+                    const std::vector<double>& edges, const std::vector<Sample>& all,
+                    SdfCheckReport& rep) {
+  const LevelSetSettings& settings = shape.level_set().settings();
+  const std::size_t nr = regions.names.size();
   const std::size_t ns = edges.size() - 1;
   std::vector<Accumulator> by_region(nr + 1), by_shell(ns), region_shell_acc((nr + 1) * ns);
   const double tol = rep.sign_tolerance, inf = std::numeric_limits<double>::infinity();
@@ -521,8 +525,12 @@ SdfCheckReport check_sdf(const LevelSetShape& shape, const MeshDistance& exact,
     for (std::size_t k = 0; k < ns; ++k)
       rep.region_shells[r].push_back(
           finish(rep.regions[r].name + " " + shell_names[k], region_shell_acc[r * ns + k]));
+}
 
-  // cost of a query: the points in 2 mm cell order, as a DEM bed holds them
+// the points in 2 mm cell order, as a DEM bed holds them => ns per query of
+// the level set (one thread and all) and of the exact distance
+void time_costs(const LevelSetShape& shape, const MeshDistance& exact, const SdfCheckOptions& o,
+                const std::vector<Sample>& all, SdfCheckReport& rep) {
   std::vector<std::pair<std::uint64_t, Vec3>> keyed;
   for (const Sample& s : all) {
     const auto c = cell_of(s.p, 2e-3);
@@ -550,6 +558,33 @@ SdfCheckReport check_sdf(const LevelSetShape& shape, const MeshDistance& exact,
                                 return exact.closest(p).distance;
                               }).wall_ns;
   }
+}
+
+}  // namespace
+
+// The check in stages: the range, the points, their errors, the cost.
+SdfCheckReport check_sdf(const LevelSetShape& shape, const MeshDistance& exact,
+                         const SdfRegions& regions, const SdfCheckOptions& o) {
+  const LevelSet& ls = shape.level_set();
+  const LevelSetSettings& settings = ls.settings();
+  const double h = settings.voxel_size;
+  SdfCheckReport rep;
+  rep.voxel_size = h;
+  rep.exterior_band = settings.exterior_band;
+  rep.interior_band = settings.interior_band;
+  rep.triangles = exact.mesh().size();
+  rep.active_voxels = ls.stats().active_voxels;
+  rep.grid_bytes = ls.stats().memory_bytes;
+  rep.table_bytes = shape.table_bytes();
+  rep.build_seconds = ls.stats().build_seconds;
+  rep.read_seconds = ls.stats().read_seconds;
+  rep.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  rep.sign_tolerance = o.sign_tolerance * h;
+
+  const std::vector<double> edges = sampled_range(shape, regions, o, rep);
+  const std::vector<Sample> all = draw_samples(exact, regions, o, rep);
+  measure_errors(shape, regions, edges, all, rep);
+  time_costs(shape, exact, o, all, rep);
   return rep;
 }
 

@@ -108,16 +108,10 @@ std::string value_label(const toml::node& value) {
   return out;
 }
 
-SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
-  SweepSpec spec;
-  spec.file = file;
-  spec.text = std::string(text);
-  std::error_code ec;
-  const fs::path abs = fs::absolute(fs::path(file), ec);
-  spec.folder = abs.parent_path().string();
-  toml::table table = parse_toml(text, file);
-  TomlTable root(table, file, "");
+namespace {
 
+// [sweep] => name, base scene, output, checkpoints, bed sharing
+void read_sweep_table(TomlTable& root, const std::string& file, SweepSpec& spec) {
   TomlTable sweep = root.table("sweep");
   spec.name = sweep.text("name", fs::path(file).stem().string());
   if (spec.name.empty() || sanitise_name(spec.name) != spec.name)
@@ -143,125 +137,147 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
       sweep.fail("base", e.what());
     }
   }
+}
 
-  // [set] and [parameters]: key paths to values
-  auto read_values = [&](const char* section, bool varied) {
-    std::vector<SweepParameter> out;
-    root.allow(section);
-    const toml::table* t = table[section].as_table();
-    if (!t) {
-      if (table.contains(section)) root.fail(section, "expected a table of key paths");
-      return out;
-    }
-    for (const Entry& e : entries(*t)) {
-      SweepParameter p;
-      p.line = line_of(*e.value);
-      const std::string at = spec.where(p.line) + ": " + section + ".\"" + e.key + "\": ";
-      try {
-        p.path = parse_key_path(e.key);
-      } catch (const Error& err) {
-        throw Error(at + err.what());
-      }
-      if (!varied) {
-        p.values.push_back(*e.value);
-        p.value_lines.push_back(p.line);
-      } else {
-        const toml::array* a = e.value->as_array();
-        if (!a || a->empty())
-          throw Error(at + "expected a non-empty array of the values to run, e.g. [0, 5, 10]");
-        p.values = *a;
-        for (const toml::node& v : *a)
-          p.value_lines.push_back(line_of(v) > 0 ? line_of(v) : p.line);
-        for (std::size_t i = 0; i < a->size(); ++i)
-          for (std::size_t j = 0; j < i; ++j)
-            if (value_label((*a)[i]) == value_label((*a)[j]))
-              throw Error(at + "values " + std::to_string(j + 1) + " and " + std::to_string(i + 1) +
-                          " are the same in a case name (\"" + value_label((*a)[i]) + "\")");
-      }
-      for (const SweepParameter& q : out)
-        if (q.path.text == p.path.text) throw Error(at + "given twice");
-      out.push_back(std::move(p));
-    }
+// [set] (one value each) or [parameters] (`varied`: arrays of values) =>
+// key paths with their values and lines
+std::vector<SweepParameter> read_values(TomlTable& root, const toml::table& table,
+                                        const SweepSpec& spec, const char* section, bool varied) {
+  std::vector<SweepParameter> out;
+  root.allow(section);
+  const toml::table* t = table[section].as_table();
+  if (!t) {
+    if (table.contains(section)) root.fail(section, "expected a table of key paths");
     return out;
+  }
+  for (const Entry& e : entries(*t)) {
+    SweepParameter p;
+    p.line = line_of(*e.value);
+    const std::string at = spec.where(p.line) + ": " + section + ".\"" + e.key + "\": ";
+    try {
+      p.path = parse_key_path(e.key);
+    } catch (const Error& err) {
+      throw Error(at + err.what());
+    }
+    if (!varied) {
+      p.values.push_back(*e.value);
+      p.value_lines.push_back(p.line);
+    } else {
+      const toml::array* a = e.value->as_array();
+      if (!a || a->empty())
+        throw Error(at + "expected a non-empty array of the values to run, e.g. [0, 5, 10]");
+      p.values = *a;
+      for (const toml::node& v : *a)
+        p.value_lines.push_back(line_of(v) > 0 ? line_of(v) : p.line);
+      for (std::size_t i = 0; i < a->size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          if (value_label((*a)[i]) == value_label((*a)[j]))
+            throw Error(at + "values " + std::to_string(j + 1) + " and " + std::to_string(i + 1) +
+                        " are the same in a case name (\"" + value_label((*a)[i]) + "\")");
+    }
+    for (const SweepParameter& q : out)
+      if (q.path.text == p.path.text) throw Error(at + "given twice");
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// [labels] => each parameter's label: the last key, the whole path where
+// two would clash, or the one given
+void read_labels(TomlTable& root, const toml::table& table, SweepSpec& spec) {
+  root.allow("labels");
+  const toml::table* labels = table["labels"].as_table();
+  std::vector<Entry> given;
+  if (labels) given = entries(*labels);
+  for (const Entry& e : given) {
+    SweepParameter* p = nullptr;
+    for (SweepParameter& q : spec.parameters)
+      if (q.path.text == e.key) p = &q;
+    const std::string at = spec.where(line_of(*e.value)) + ": labels.\"" + e.key + "\": ";
+    if (!p) throw Error(at + "not a key path of [parameters]");
+    const std::optional<std::string> v = e.value->value<std::string>();
+    if (!v || v->empty() || sanitise_name(*v) != *v)
+      throw Error(at + "expected a short name of letters, digits and . _ + - only");
+    p->label = *v;
+  }
+  for (SweepParameter& p : spec.parameters) {
+    if (!p.label.empty()) continue;
+    p.label = p.path.leaf();
+    for (const SweepParameter& q : spec.parameters)
+      if (&q != &p && q.path.leaf() == p.path.leaf()) p.label = sanitise_name(p.path.text);
+  }
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.parameters[i].label == spec.parameters[j].label)
+        throw Error(spec.where(spec.parameters[i].line) + ": parameters.\"" +
+                    spec.parameters[i].path.text + "\": its label \"" + spec.parameters[i].label +
+                    "\" is also that of \"" + spec.parameters[j].path.text +
+                    "\"; give one in [labels]");
+}
+
+// [report] => the parameters the plots use (design, cohesion, speed) and the
+// speed at which designs are compared
+void read_report(TomlTable& root, SweepSpec& spec) {
+  TomlTable rep = root.table("report");
+  auto role = [&](const char* key, const char* fallback) {
+    const bool given = rep.has(key);
+    const std::string k = rep.text(key, spec.parameter(fallback) ? fallback : "");
+    if (given && !k.empty() && !spec.parameter(k))
+      rep.fail(key, "\"" + k + "\" is not a key path of [parameters]");
+    return k;
   };
-  spec.settings = read_values("set", false);
-  spec.parameters = read_values("parameters", true);
+  spec.report.design = role("design", "feeder.screw");
+  spec.report.cohesion = role("cohesion", "contact.cohesion");
+  spec.report.speed = role("speed", "feeder.rpm");
+  spec.report.compare_speed = rep.number("compare_speed", -1.0);
+  if (const SweepParameter* sp = spec.parameter(spec.report.speed)) {
+    std::vector<double> speeds;
+    for (const toml::node& v : sp->values)
+      if (v.is_number()) speeds.push_back(v.value<double>().value());
+    if (speeds.size() != sp->values.size())
+      rep.fail("speed", "the speed parameter's values must be numbers");
+    const bool given = spec.report.compare_speed >= 0;
+    if (given &&
+        std::find(speeds.begin(), speeds.end(), spec.report.compare_speed) == speeds.end())
+      rep.fail("compare_speed", "expected one of the values of " + spec.report.speed);
+    if (!given) {
+      // the study compares its designs at 600 rpm; else the middle speed
+      const auto at600 = std::find(speeds.begin(), speeds.end(), 600.0);
+      spec.report.compare_speed = at600 != speeds.end() ? 600.0 : speeds[speeds.size() / 2];
+    }
+  }
+  if (const SweepParameter* cp = spec.parameter(spec.report.cohesion))
+    for (const toml::node& v : cp->values)
+      if (!v.is_number()) rep.fail("cohesion", "the cohesion parameter's values must be numbers");
+  rep.finish();
+}
+
+}  // namespace
+
+// The sweep file's tables in order, each by its stage.
+SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
+  SweepSpec spec;
+  spec.file = file;
+  spec.text = std::string(text);
+  std::error_code ec;
+  const fs::path abs = fs::absolute(fs::path(file), ec);
+  spec.folder = abs.parent_path().string();
+  toml::table table = parse_toml(text, file);
+  TomlTable root(table, file, "");
+
+  read_sweep_table(root, file, spec);
+  spec.settings = read_values(root, table, spec, "set", false);
+  spec.parameters = read_values(root, table, spec, "parameters", true);
   if (spec.parameters.empty())
     root.fail("parameters",
               "a sweep needs a [parameters] table with at least one key path to vary");
   for (const SweepParameter& p : spec.parameters)
     for (const SweepParameter& s : spec.settings)
       if (p.path.text == s.path.text)
-        throw Error(spec.where(s.line) + ": set.\"" + s.path.text + "\": also a parameter (line " +
+        throw Error(spec.where(s.line) + ": set."" + s.path.text + "": also a parameter (line " +
                     std::to_string(p.line) + "); give it in one of them");
-
-  // labels: the last key, the whole path where two would clash, or [labels]
-  {
-    root.allow("labels");
-    const toml::table* labels = table["labels"].as_table();
-    std::vector<Entry> given;
-    if (labels) given = entries(*labels);
-    for (const Entry& e : given) {
-      SweepParameter* p = nullptr;
-      for (SweepParameter& q : spec.parameters)
-        if (q.path.text == e.key) p = &q;
-      const std::string at = spec.where(line_of(*e.value)) + ": labels.\"" + e.key + "\": ";
-      if (!p) throw Error(at + "not a key path of [parameters]");
-      const std::optional<std::string> v = e.value->value<std::string>();
-      if (!v || v->empty() || sanitise_name(*v) != *v)
-        throw Error(at + "expected a short name of letters, digits and . _ + - only");
-      p->label = *v;
-    }
-    for (SweepParameter& p : spec.parameters) {
-      if (!p.label.empty()) continue;
-      p.label = p.path.leaf();
-      for (const SweepParameter& q : spec.parameters)
-        if (&q != &p && q.path.leaf() == p.path.leaf()) p.label = sanitise_name(p.path.text);
-    }
-    for (std::size_t i = 0; i < spec.parameters.size(); ++i)
-      for (std::size_t j = 0; j < i; ++j)
-        if (spec.parameters[i].label == spec.parameters[j].label)
-          throw Error(spec.where(spec.parameters[i].line) + ": parameters.\"" +
-                      spec.parameters[i].path.text + "\": its label \"" + spec.parameters[i].label +
-                      "\" is also that of \"" + spec.parameters[j].path.text +
-                      "\"; give one in [labels]");
-  }
-
-  // what the plots use
-  {
-    TomlTable rep = root.table("report");
-    auto role = [&](const char* key, const char* fallback) {
-      const bool given = rep.has(key);
-      const std::string k = rep.text(key, spec.parameter(fallback) ? fallback : "");
-      if (given && !k.empty() && !spec.parameter(k))
-        rep.fail(key, "\"" + k + "\" is not a key path of [parameters]");
-      return k;
-    };
-    spec.report.design = role("design", "feeder.screw");
-    spec.report.cohesion = role("cohesion", "contact.cohesion");
-    spec.report.speed = role("speed", "feeder.rpm");
-    spec.report.compare_speed = rep.number("compare_speed", -1.0);
-    if (const SweepParameter* sp = spec.parameter(spec.report.speed)) {
-      std::vector<double> speeds;
-      for (const toml::node& v : sp->values)
-        if (v.is_number()) speeds.push_back(v.value<double>().value());
-      if (speeds.size() != sp->values.size())
-        rep.fail("speed", "the speed parameter's values must be numbers");
-      const bool given = spec.report.compare_speed >= 0;
-      if (given &&
-          std::find(speeds.begin(), speeds.end(), spec.report.compare_speed) == speeds.end())
-        rep.fail("compare_speed", "expected one of the values of " + spec.report.speed);
-      if (!given) {
-        // the study compares its designs at 600 rpm; else the middle speed
-        const auto at600 = std::find(speeds.begin(), speeds.end(), 600.0);
-        spec.report.compare_speed = at600 != speeds.end() ? 600.0 : speeds[speeds.size() / 2];
-      }
-    }
-    if (const SweepParameter* cp = spec.parameter(spec.report.cohesion))
-      for (const toml::node& v : cp->values)
-        if (!v.is_number()) rep.fail("cohesion", "the cohesion parameter's values must be numbers");
-    rep.finish();
-  }
+  read_labels(root, table, spec);
+  read_report(root, spec);
   root.finish();
   return spec;
 }

@@ -226,156 +226,161 @@ void append(TriangleMesh& to, const TriangleMesh& from) {
     to.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
-int body_named(const Scene& s, const std::string& name) {
-  for (std::size_t b = 0; b < s.bodies.size(); ++b)
-    if (s.bodies[b].name == name) return static_cast<int>(b);
-  throw Error("the feeder scene has no body named '" + name + "' to export");
-}
+// the lengths every wall of the export is made of
+struct WallFrame {
+  double L = 0, W = 0, H = 0, hf = 0;  // bin length, width, height; floor height
+  double rc = 0, xe = 0;               // casing radius, casing length (the outlet's x)
+  double t = 0;                        // slab thickness
+  double zb = 0, yw = 0;               // the trough's bottom; the bin's outer half width
+  int half = 0;                        // facets per half turn
+};
 
-}  // namespace
-
-std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thickness,
-                                        int facets_per_turn, double screw_angle) {
-  const FeederInfo& f = setup.feeder;
-  const Scene& s = setup.scene;
-  if (!f.present)
-    throw Error("scene '" + s.name +
-                "' has no [feeder] table: only feeder scenes can be exported to LIGGGHTS");
-  const int bin = body_named(s, "bin"), casing = body_named(s, "casing");
-  for (std::size_t b = 0; b < s.bodies.size(); ++b)
-    if (static_cast<int>(b) != bin && static_cast<int>(b) != casing &&
-        static_cast<int>(b) != f.screw_body)
-      throw Error(
-          "wall '" + s.bodies[b].name +
-          "' is not part of the feeder: only the feeder's bin, casing and screw can be exported to "
-          "LIGGGHTS; remove the [[walls]] table to export");
-  const double L = f.bin_length, W = f.bin_width, H = f.bin_height, hf = f.floor_height;
-  const double rc = f.casing_radius, xe = f.casing_length, t = thickness;
-  const double zb = std::min(hf, 0.0) - rc, yw = W / 2 + t;
-  if (!(t > 0) || t >= 0.5 * rc || t >= xe || t >= W / 2 - rc)
-    throw Error("wall thickness " + number(t) +
+WallFrame wall_frame(const FeederDimensions& d, double thickness, int facets_per_turn) {
+  WallFrame w;
+  w.L = d.bin_length, w.W = d.bin_width, w.H = d.bin_height, w.hf = d.floor_height;
+  w.rc = d.casing_radius, w.xe = d.casing_length, w.t = thickness;
+  w.zb = d.trough_bottom, w.yw = d.bin_width / 2 + thickness;
+  if (!(w.t > 0) || w.t >= 0.5 * w.rc || w.t >= w.xe || w.t >= w.W / 2 - w.rc)
+    throw Error("wall thickness " + number(w.t) +
                 " m: it must be positive and smaller than half the casing radius, " +
                 "the casing length and the bin's margin beside the casing");
   if (facets_per_turn < 8 || facets_per_turn % 2 != 0)
     throw Error("facets per turn " + std::to_string(facets_per_turn) +
                 ": give an even number, 8 or more");
-  const int half = facets_per_turn / 2;
+  w.half = facets_per_turn / 2;
+  return w;
+}
 
-  std::vector<ExportedMesh> out;
-  const auto x_prism = [](double x, double y, double z) { return Vec3(x, y, z); };
-  const auto y_prism = [](double y, double x, double z) { return Vec3(x, y, z); };
+Vec3 x_prism(double x, double y, double z) { return Vec3(x, y, z); }
+Vec3 y_prism(double y, double x, double z) { return Vec3(x, y, z); }
 
-  // the floor either side of the slot, chamfered down and out at the slot's edge
-  ExportedMesh floor{"bin_floor", bin, {}};
-  append(floor.mesh,
-         prism(x_prism, -L - t, 0, {{rc + t, hf - t}, {yw, hf - t}}, {{rc, hf}, {yw, hf}}));
-  append(floor.mesh,
-         prism(x_prism, -L - t, 0, {{-yw, hf - t}, {-rc - t, hf - t}}, {{-yw, hf}, {-rc, hf}}));
-  out.push_back(floor);
-  // the back wall, down past the trough's bottom, behind every wall it meets
-  out.push_back({"bin_back", bin,
-                 prism(x_prism, -L - t, -L, {{-yw, zb - t}, {yw, zb - t}}, {{-yw, H}, {yw, H}})});
+// the floor either side of the slot, chamfered down and out at the slot's edge
+TriangleMesh floor_mesh(const WallFrame& w) {
+  TriangleMesh m;
+  append(m, prism(x_prism, -w.L - w.t, 0, {{w.rc + w.t, w.hf - w.t}, {w.yw, w.hf - w.t}},
+                  {{w.rc, w.hf}, {w.yw, w.hf}}));
+  append(m, prism(x_prism, -w.L - w.t, 0, {{-w.yw, w.hf - w.t}, {-w.rc - w.t, w.hf - w.t}},
+                  {{-w.yw, w.hf}, {-w.rc, w.hf}}));
+  return m;
+}
 
-  // the front wall with the casing's opening, widening at 45 degrees through the slab
-  if (hf >= rc) {  // the opening is under the floor: a plain wall
-    const UvChain bottom{{-yw, hf}, {yw, hf}}, top{{-yw, H}, {yw, H}};
-    out.push_back({"bin_front", bin, prism(x_prism, 0, t, bottom, top)});
-  } else {
-    // the circle from its left to its right crossing of the floor, joined to
-    // the wall's outline by rays from the axis: strips from the circle
-    // straight up would be too thin near the floor for LIGGGHTS (it aborts
-    // on slivers); the two rays nearest the top corners are moved onto them,
-    // the same two in both caps
-    const auto angles = [&](double r) {
-      const double phi0 = std::asin(hf / r);
-      std::vector<double> phi(half + 1);
-      for (int k = 0; k <= half; ++k) phi[k] = (M_PI - phi0) - (M_PI - 2 * phi0) * k / half;
-      return phi;
-    };
-    const double corner_l = std::atan2(H, -yw), corner_r = std::atan2(H, yw);
-    const std::vector<double> front_phi = angles(rc);
-    // the corners must lie inside the fan, a ray or more from its ends
-    if (!(corner_r > front_phi[half - 1] && corner_l < front_phi[1]))
-      throw Error("floor height " + number(hf) + " m: the casing's opening above the floor is " +
-                  "too thin for the LIGGGHTS export's front wall; give a floor at most " +
-                  number(0.9 * rc * std::sin(corner_r)) +
-                  " m above the axis, or at the casing's top (" + number(rc) + " m) or above");
-    const auto nearest = [&front_phi](double a, int lo, int hi) {
-      int best = lo;
-      for (int k = lo; k <= hi; ++k)
-        if (std::abs(front_phi[k] - a) < std::abs(front_phi[best] - a)) best = k;
-      return best;
-    };
-    const int kl = nearest(corner_l, 1, half - 2);
-    const int kr = nearest(corner_r, kl + 1, half - 1);
-    auto rays = [&](double x, double r, Chain& bottom, Chain& top) {
-      std::vector<double> phi = angles(r);
-      phi[kl] = corner_l;
-      phi[kr] = corner_r;
-      for (int k = 0; k <= half; ++k) {
-        const double c = std::cos(phi[k]), sn = std::sin(phi[k]);
-        bottom.emplace_back(x, r * c, r * sn);
-        if (k == 0 || k == half)
-          top.emplace_back(x, k == 0 ? -yw : yw, hf);
-        else if (k == kl || k == kr)
-          top.emplace_back(x, k == kl ? -yw : yw, H);
-        else if (k < kl || k > kr)
-          top.emplace_back(x, std::copysign(yw, c), yw * sn / std::abs(c));  // on a side
-        else
-          top.emplace_back(x, H * c / sn, H);  // on the top edge
-      }
-      return (M_PI - 2 * std::asin(hf / r)) / half;  // the rays' spacing, rad
-    };
-    Chain fb, ft, bb, bt;
-    const double spacing = std::min(rays(0.0, rc, fb, ft), rays(t, rc + t, bb, bt));
-    // where rays meet the sides at a grazing angle, the outline between two
-    // of them is long against the slab's thickness: points between them
-    // there, on every ring (on the circle they fall on its chords)
-    std::vector<int> between_rays(fb.size() - 1);
-    int most_between = 1;
-    for (std::size_t k = 0; k + 1 < fb.size(); ++k) {
-      const double d = std::max((ft[k + 1] - ft[k]).norm(), (bt[k + 1] - bt[k]).norm());
-      between_rays[k] = pieces(d, kMaxAspect * t);
-      most_between = std::max(most_between, between_rays[k]);
+// the front wall with the casing's opening above the floor, widening at 45
+// degrees through the slab: the circle from its left to its right crossing
+// of the floor, joined to the wall's outline by rays from the axis (strips
+// from the circle straight up would be too thin near the floor for LIGGGHTS,
+// which aborts on slivers); the two rays nearest the top corners are moved
+// onto them, the same two in both caps
+TriangleMesh front_wall_with_opening(const WallFrame& w) {
+  const double H = w.H, hf = w.hf, rc = w.rc, t = w.t, yw = w.yw;
+  const int half = w.half;
+  const auto angles = [&](double r) {
+    const double phi0 = std::asin(hf / r);
+    std::vector<double> phi(half + 1);
+    for (int k = 0; k <= half; ++k) phi[k] = (M_PI - phi0) - (M_PI - 2 * phi0) * k / half;
+    return phi;
+  };
+  const double corner_l = std::atan2(H, -yw), corner_r = std::atan2(H, yw);
+  const std::vector<double> front_phi = angles(rc);
+  // the corners must lie inside the fan, a ray or more from its ends
+  if (!(corner_r > front_phi[half - 1] && corner_l < front_phi[1]))
+    throw Error("floor height " + number(hf) + " m: the casing's opening above the floor is " +
+                "too thin for the LIGGGHTS export's front wall; give a floor at most " +
+                number(0.9 * rc * std::sin(corner_r)) +
+                " m above the axis, or at the casing's top (" + number(rc) + " m) or above");
+  const auto nearest = [&front_phi](double a, int lo, int hi) {
+    int best = lo;
+    for (int k = lo; k <= hi; ++k)
+      if (std::abs(front_phi[k] - a) < std::abs(front_phi[best] - a)) best = k;
+    return best;
+  };
+  const int kl = nearest(corner_l, 1, half - 2);
+  const int kr = nearest(corner_r, kl + 1, half - 1);
+  auto rays = [&](double x, double r, Chain& bottom, Chain& top) {
+    std::vector<double> phi = angles(r);
+    phi[kl] = corner_l;
+    phi[kr] = corner_r;
+    for (int k = 0; k <= half; ++k) {
+      const double c = std::cos(phi[k]), sn = std::sin(phi[k]);
+      bottom.emplace_back(x, r * c, r * sn);
+      if (k == 0 || k == half)
+        top.emplace_back(x, k == 0 ? -yw : yw, hf);
+      else if (k == kl || k == kr)
+        top.emplace_back(x, k == kl ? -yw : yw, H);
+      else if (k < kl || k > kr)
+        top.emplace_back(x, std::copysign(yw, c), yw * sn / std::abs(c));  // on a side
+      else
+        top.emplace_back(x, H * c / sn, H);  // on the top edge
     }
-    // rings between circle and outline, spaced geometrically along each ray
-    // so that a strip is at most kMaxAspect times as long as it is wide (a
-    // moved ray may sit half a spacing from its neighbour)
-    const auto ratio = [](const Vec3& inner, const Vec3& outer) {
-      return std::hypot(outer.y(), outer.z()) / std::hypot(inner.y(), inner.z());
-    };
-    double widest = 1;
-    for (std::size_t k = 0; k < fb.size(); ++k)
-      widest = std::max({widest, ratio(fb[k], ft[k]), ratio(bb[k], bt[k])});
-    const int rings =
-        std::max(1, static_cast<int>(std::ceil(
-                        std::log(widest) / std::log1p(kMaxAspect * spacing / (2 * most_between)))));
-    if (rings > kMostPieces) throw Error("bin_front: " + std::to_string(rings) + " rings");
-    auto cap = [&](const Chain& inner, const Chain& outer) {
-      std::vector<Chain> layers(static_cast<std::size_t>(rings) + 1);
-      for (std::size_t k = 0; k < inner.size(); ++k) {
-        const double q = ratio(inner[k], outer[k]);
-        for (int j = 0; j <= rings; ++j) {
-          const double along = static_cast<double>(j) / rings;
-          const double frac = j == rings      ? 1.0
-                              : q - 1 < 1e-12 ? along
-                                              : (std::pow(q, along) - 1) / (q - 1);
-          layers[static_cast<std::size_t>(j)].push_back(inner[k] + (outer[k] - inner[k]) * frac);
-        }
-      }
-      for (Chain& layer : layers) {
-        Chain fine{layer.front()};
-        for (std::size_t k = 0; k + 1 < layer.size(); ++k)
-          for (int p = 1; p <= between_rays[k]; ++p)
-            fine.push_back(layer[k] +
-                           (layer[k + 1] - layer[k]) * (static_cast<double>(p) / between_rays[k]));
-        layer = fine;
-      }
-      return layers;
-    };
-    out.push_back({"bin_front", bin, layered_solid(cap(fb, ft), cap(bb, bt), 1)});
+    return (M_PI - 2 * std::asin(hf / r)) / half;  // the rays' spacing, rad
+  };
+  Chain fb, ft, bb, bt;
+  const double spacing = std::min(rays(0.0, rc, fb, ft), rays(t, rc + t, bb, bt));
+  // where rays meet the sides at a grazing angle, the outline between two
+  // of them is long against the slab's thickness: points between them
+  // there, on every ring (on the circle they fall on its chords)
+  std::vector<int> between_rays(fb.size() - 1);
+  int most_between = 1;
+  for (std::size_t k = 0; k + 1 < fb.size(); ++k) {
+    const double d = std::max((ft[k + 1] - ft[k]).norm(), (bt[k + 1] - bt[k]).norm());
+    between_rays[k] = pieces(d, kMaxAspect * t);
+    most_between = std::max(most_between, between_rays[k]);
   }
-  // the sides, past the back and front walls and below the floor
+  // rings between circle and outline, spaced geometrically along each ray
+  // so that a strip is at most kMaxAspect times as long as it is wide (a
+  // moved ray may sit half a spacing from its neighbour)
+  const auto ratio = [](const Vec3& inner, const Vec3& outer) {
+    return std::hypot(outer.y(), outer.z()) / std::hypot(inner.y(), inner.z());
+  };
+  double widest = 1;
+  for (std::size_t k = 0; k < fb.size(); ++k)
+    widest = std::max({widest, ratio(fb[k], ft[k]), ratio(bb[k], bt[k])});
+  const int rings =
+      std::max(1, static_cast<int>(std::ceil(
+                      std::log(widest) / std::log1p(kMaxAspect * spacing / (2 * most_between)))));
+  if (rings > kMostPieces) throw Error("bin_front: " + std::to_string(rings) + " rings");
+  auto cap = [&](const Chain& inner, const Chain& outer) {
+    std::vector<Chain> layers(static_cast<std::size_t>(rings) + 1);
+    for (std::size_t k = 0; k < inner.size(); ++k) {
+      const double q = ratio(inner[k], outer[k]);
+      for (int j = 0; j <= rings; ++j) {
+        const double along = static_cast<double>(j) / rings;
+        const double frac = j == rings      ? 1.0
+                            : q - 1 < 1e-12 ? along
+                                            : (std::pow(q, along) - 1) / (q - 1);
+        layers[static_cast<std::size_t>(j)].push_back(inner[k] + (outer[k] - inner[k]) * frac);
+      }
+    }
+    for (Chain& layer : layers) {
+      Chain fine{layer.front()};
+      for (std::size_t k = 0; k + 1 < layer.size(); ++k)
+        for (int p = 1; p <= between_rays[k]; ++p)
+          fine.push_back(layer[k] +
+                         (layer[k + 1] - layer[k]) * (static_cast<double>(p) / between_rays[k]));
+      layer = fine;
+    }
+    return layers;
+  };
+  return layered_solid(cap(fb, ft), cap(bb, bt), 1);
+}
+
+// the front wall: plain when the opening is under the floor
+TriangleMesh front_wall_mesh(const WallFrame& w) {
+  if (w.hf >= w.rc) {
+    const UvChain bottom{{-w.yw, w.hf}, {w.yw, w.hf}}, top{{-w.yw, w.H}, {w.yw, w.H}};
+    return prism(x_prism, 0, w.t, bottom, top);
+  }
+  return front_wall_with_opening(w);
+}
+
+// the bin: floor, back wall (down past the trough's bottom, behind every wall
+// it meets), front wall, the sides past back and front and below the floor,
+// and the trough's straight sides up to the floor, chamfered under its slot edge
+void add_bin(const WallFrame& w, int bin, std::vector<ExportedMesh>& out) {
+  const double L = w.L, W = w.W, H = w.H, hf = w.hf, rc = w.rc, t = w.t, yw = w.yw;
+  out.push_back({"bin_floor", bin, floor_mesh(w)});
+  out.push_back({"bin_back", bin,
+                 prism(x_prism, -L - t, -L, {{-yw, w.zb - t}, {yw, w.zb - t}}, {{-yw, H}, {yw, H}})});
+  out.push_back({"bin_front", bin, front_wall_mesh(w)});
   out.push_back(
       {"bin_side_y_min", bin,
        prism(y_prism, -yw, -W / 2, {{-L - t, hf - t}, {t, hf - t}}, {{-L - t, H}, {t, H}})});
@@ -383,7 +388,6 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
       {"bin_side_y_max", bin,
        prism(y_prism, W / 2, yw, {{-L - t, hf - t}, {t, hf - t}}, {{-L - t, H}, {t, H}})});
   if (hf > 0) {
-    // the trough's straight sides up to the floor, chamfered under its slot edge
     const double c = std::min(t, 0.5 * hf);
     out.push_back(
         {"bin_trough_side_y_min", bin,
@@ -392,37 +396,50 @@ std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thicknes
         {"bin_trough_side_y_max", bin,
          prism(x_prism, -L - t, 0, {{rc, 0}, {rc + t, 0}}, {{rc, hf}, {rc + t, hf - c}})});
   }
+}
 
-  // the trough: the lower half of the casing under the bin, from behind the back wall;
-  // with the floor at the axis its edges are chamfered under the floor's slot edges
-  {
-    const double alpha = hf > 0 ? 0.0 : std::asin(t / (rc + t));
-    std::vector<std::array<double, 2>> outer, inner;
-    for (int k = 0; k <= half; ++k) {
-      const double u = static_cast<double>(k) / half;
-      const double po = M_PI + alpha + (M_PI - 2 * alpha) * u, pi = M_PI + M_PI * u;
-      outer.push_back({(rc + t) * std::cos(po), (rc + t) * std::sin(po)});
-      inner.push_back({rc * std::cos(pi), rc * std::sin(pi)});
-    }
-    out.push_back({"casing_trough", casing, prism(x_prism, -L - t, 0, outer, inner)});
+// the casing: the trough (the lower half under the bin, from behind the back
+// wall; with the floor at the axis its edges are chamfered under the floor's
+// slot edges) and the tube to the outlet, its outside chamfered behind the
+// front wall
+void add_casing(const WallFrame& w, int casing, int facets_per_turn,
+                std::vector<ExportedMesh>& out) {
+  const double rc = w.rc, t = w.t;
+  const double alpha = w.hf > 0 ? 0.0 : std::asin(t / (rc + t));
+  std::vector<std::array<double, 2>> outer, inner;
+  for (int k = 0; k <= w.half; ++k) {
+    const double u = static_cast<double>(k) / w.half;
+    const double po = M_PI + alpha + (M_PI - 2 * alpha) * u, pi = M_PI + M_PI * u;
+    outer.push_back({(rc + t) * std::cos(po), (rc + t) * std::sin(po)});
+    inner.push_back({rc * std::cos(pi), rc * std::sin(pi)});
   }
-  // the tube to the outlet, its outside chamfered behind the front wall
+  out.push_back({"casing_trough", casing, prism(x_prism, -w.L - t, 0, outer, inner)});
   out.push_back({"casing_tube", casing,
-                 revolve_x({{0, rc}, {xe, rc}, {xe, rc + t}, {t, rc + t}}, facets_per_turn)});
+                 revolve_x({{0, rc}, {w.xe, rc}, {w.xe, rc + t}, {t, rc + t}}, facets_per_turn)});
+}
 
-  // the screw: shaft and blades, turned to the bed's angle
-  {
-    MeshResolution res;
-    res.facets_per_turn = facets_per_turn;
-    ExportedMesh screw{"screw", f.screw_body, generate_screw_mesh(f.design, res).mesh};
-    const Motion& m = s.bodies[f.screw_body].motion;
-    if (screw_angle != 0) {
-      const Mat3 r =
-          Eigen::AngleAxisd(screw_angle, m.axis_direction.normalized()).toRotationMatrix();
-      for (Vec3& v : screw.mesh.vertices) v = m.axis_origin + r * (v - m.axis_origin);
-    }
-    out.push_back(screw);
+// the screw: shaft and blades, turned by `angle` about its axis (+x through the origin)
+ExportedMesh screw_mesh(const Feeder& f, int facets_per_turn, double angle) {
+  MeshResolution res;
+  res.facets_per_turn = facets_per_turn;
+  ExportedMesh screw{"screw", f.screw_body, generate_screw_mesh(f.design, res).mesh};
+  if (angle != 0) {
+    const Vec3 origin = Vec3::Zero();
+    const Mat3 r = Eigen::AngleAxisd(angle, Vec3::UnitX()).toRotationMatrix();
+    for (Vec3& v : screw.mesh.vertices) v = origin + r * (v - origin);
   }
+  return screw;
+}
+
+}  // namespace
+
+std::vector<ExportedMesh> feeder_wall_meshes(const Feeder& f, double thickness,
+                                             int facets_per_turn, double screw_angle) {
+  const WallFrame w = wall_frame(f.dimensions, thickness, facets_per_turn);
+  std::vector<ExportedMesh> out;
+  add_bin(w, f.bin_body, out);
+  add_casing(w, f.casing_body, facets_per_turn, out);
+  out.push_back(screw_mesh(f, facets_per_turn, screw_angle));
   return out;
 }
 

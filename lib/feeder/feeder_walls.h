@@ -1,13 +1,14 @@
-// The bin, casing and screw of a feeder scene as closed STL-ready meshes for
-// the LIGGGHTS export (io/liggghts_export.h): slabs behind screwdem's wall
-// surfaces, cut so that LIGGGHTS accepts every triangle.
+// The bin, casing and screw of a feeder as closed meshes (for the LIGGGHTS
+// export, io/liggghts_export.h, and any other that needs the walls as
+// solids): slabs behind screwdem's wall surfaces, cut so that LIGGGHTS
+// accepts every triangle. The lengths are the feeder's own dimensions.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "core/triangle_mesh.h"
-#include "io/scene_file.h"
+#include "feeder/feeder.h"
 
 namespace screwdem {
 
@@ -27,9 +28,9 @@ struct ExportedMesh {
 /// the trough, the casing's entry), so that no face a particle can reach is
 /// doubled. Circles have `facets_per_turn` sides, vertices on the circle.
 /// The screw is shaft and blade(s) as generate_screw_mesh makes them, turned
-/// by `screw_angle` (rad) about its axis. Throws Error for a setup without a
-/// [feeder] table or with walls other than the feeder's.
-std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thickness,
-                                        int facets_per_turn, double screw_angle = 0.0);
+/// by `screw_angle` (rad) about its axis. Throws Error for a thickness or
+/// facet count the walls cannot have.
+std::vector<ExportedMesh> feeder_wall_meshes(const Feeder& feeder, double thickness,
+                                             int facets_per_turn, double screw_angle = 0.0);
 
 }  // namespace screwdem

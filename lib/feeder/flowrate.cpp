@@ -6,6 +6,19 @@
 
 namespace screwdem {
 
+FlowCriteria flow_criteria(const MeasureSpec& spec, const Feeder& feeder) {
+  FlowCriteria criteria;
+  criteria.window = spec.flowrate_window;
+  criteria.steady_after = spec.steady_after;
+  criteria.arch_time = spec.arch_time;
+  criteria.arch_fraction = spec.arch_fraction;
+  if (feeder.present) {
+    criteria.blade_area = feeder.blade_area_per_pitch;
+    criteria.swept_throughput = feeder.swept_throughput;
+  }
+  return criteria;
+}
+
 FlowAnalysis analyse_flow(const std::vector<DischargeRecord>& discharges, double run_start,
                           double run_end, const FlowCriteria& k) {
   const double window = k.window, steady_after = k.steady_after, arch_time = k.arch_time;

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "dem/state.h"
+#include "feeder/feeder.h"
+#include "feeder/measure_spec.h"
 
 namespace screwdem {
 
@@ -37,6 +39,10 @@ struct FlowCriteria {
   double arch_fraction = 0.02;  ///< stopped: below this fraction of swept_throughput
   double blade_area = 0;        ///< m^2 per pitch, for the normalised flowrate (0: unknown)
 };
+
+/// The criteria a scene asks for ([measure]), with the feeder's blade area
+/// and swept throughput (both unknown without a feeder).
+FlowCriteria flow_criteria(const MeasureSpec& spec, const Feeder& feeder);
 
 /// Windows from `run_start` to `run_end` (s). Regime criteria (docs/feeder.md):
 /// stable arch when the mean flowrate over the last arch_time is below

@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include "feeder/contact_survey.h"
+#include "screws/blade_profile.h"
 #include "core/error.h"
 
 namespace screwdem {
@@ -20,57 +19,42 @@ struct Measurements::VelocityGrid {
   std::size_t samples = 0;
 };
 
-namespace {
-
-void write_network_vtk(const std::string& path, const Scene& scene, const State& s,
-                       const ForceNetworkSpec& spec, double weight) {
-  std::vector<Vec3> a, b;
-  std::vector<double> f;
-  for_each_pair_contact(scene, s, [&](const PairContact& c) {
-    const double x = c.point[spec.axis];
-    if (x < spec.lo || x > spec.hi) return;
-    a.push_back(s.particles.position[c.i]);
-    b.push_back(s.particles.position[c.j]);
-    f.push_back(c.normal_force / weight);
-  });
-  std::ofstream o(path);
-  if (!o) throw Error(path + ": cannot write the force network");
-  o << "# vtk DataFile Version 3.0\nscrewdem normal contact forces at t = " << s.time
-    << " s (units of |mg|)\nASCII\nDATASET POLYDATA\nPOINTS " << 2 * a.size() << " double\n";
-  for (std::size_t k = 0; k < a.size(); ++k)
-    o << a[k].x() << " " << a[k].y() << " " << a[k].z() << "\n" << b[k].x() << " " << b[k].y() << " " << b[k].z() << "\n";
-  o << "LINES " << a.size() << " " << 3 * a.size() << "\n";
-  for (std::size_t k = 0; k < a.size(); ++k) o << "2 " << 2 * k << " " << 2 * k + 1 << "\n";
-  o << "CELL_DATA " << a.size() << "\nSCALARS normal_force_mg double 1\nLOOKUP_TABLE default\n";
-  for (double v : f) o << v << "\n";
+ScrewContext screw_context(const Feeder& feeder) {
+  ScrewContext c;
+  if (!feeder.present) return c;
+  c.screw_body = feeder.screw_body;
+  c.blades = blade_profiles(feeder.design);
+  c.blade_area_per_pitch = feeder.blade_area_per_pitch;
+  return c;
 }
 
-}  // namespace
-
-Measurements::Measurements(const Scene& scene, const MeasureSpec& spec, ScrewContext screw,
-                           const std::string& out_dir)
-    : scene_(scene), spec_(spec), screw_(std::move(screw)), out_dir_(out_dir) {
+Measurements::Measurements(const Scene& scene, const MeasureSpec& spec, ScrewContext screw)
+    : scene_(scene), spec_(spec), screw_(std::move(screw)) {
   // the |mg| unit: the lightest particle's weight
   double m = 1e300;
   for (const ParticleType& t : scene.particle_types) m = std::min(m, t.mass);
   weight_ = m * (scene.gravity.norm() > 0 ? scene.gravity.norm() : 9.81);
 
-  for (const MeasureBox& b : spec_.boxes)
+  for (const MeasureBox& b : spec_.boxes) {
+    where_.box_forces.push_back(columns_.size());
     columns_.push_back({"force_" + b.name, "|mg|", "sum of normal contact forces with the contact point in " + b.name});
+  }
   if ((spec_.drive_torque || !spec_.blade_tips.empty()) && screw_.screw_body < 0)
     throw Error("[measure]: drive_torque and blade_tips need a screw ([feeder])");
   if (spec_.drive_torque) {
+    where_.screw_angle = columns_.size();
+    where_.drive_torque = columns_.size() + 1;
+    where_.drive_power = columns_.size() + 2;
     columns_.push_back({"screw_angle", "rad", "angle the screw has turned"});
     columns_.push_back({"drive_torque", "N m", "torque the drive applies about +x (minus the particles' torque)"});
     columns_.push_back({"drive_power", "W", "drive torque times angular speed"});
   }
   for (std::size_t k = 0; k < spec_.blade_tips.size(); ++k) {
     const std::string at = std::to_string(k);
+    where_.blade_tips.push_back(columns_.size());
+    where_.blade_tips.push_back(columns_.size() + 1);
     columns_.push_back({"tip_above_" + at, "m", "blade tip height above the axis at x = " + std::to_string(spec_.blade_tips[k]) + " m"});
     columns_.push_back({"tip_below_" + at, "m", "blade tip depth below the axis at x = " + std::to_string(spec_.blade_tips[k]) + " m"});
-  }
-  if (spec_.force_network.enabled) {
-    std::filesystem::create_directories(std::filesystem::path(out_dir_) / "force_network");
   }
   if (spec_.velocity_field.enabled) {
     velocity_ = std::make_unique<VelocityGrid>();
@@ -116,19 +100,25 @@ void Measurements::sample(const State& s, std::vector<double>& values) {
   }
 }
 
-void Measurements::after_sample(const State& s) {
-  if (s.phase != Phase::run) return;
+ForceNetwork Measurements::network_at(const State& s) const {
+  const ForceNetworkSpec& spec = spec_.force_network;
+  ForceNetwork n;
+  n.time = s.time;
+  for_each_pair_contact(scene_, s, [&](const PairContact& c) {
+    const double x = c.point[spec.axis];
+    if (x < spec.lo || x > spec.hi) return;
+    n.from.push_back(s.particles.position[c.i]);
+    n.to.push_back(s.particles.position[c.j]);
+    n.normal_force_mg.push_back(c.normal_force / weight_);
+  });
+  return n;
+}
+
+std::optional<ForceNetwork> Measurements::after_sample(const State& s) {
+  if (s.phase != Phase::run) return std::nullopt;
+  std::optional<ForceNetwork> network;
   if (spec_.force_network.enabled && s.time >= next_network_) {
-    char name[64];
-    std::snprintf(name, sizeof name, "network_%05d.vtk", network_files_++);
-    const std::string rel = std::string("force_network/") + name;
-    write_network_vtk((std::filesystem::path(out_dir_) / rel).string(), scene_, s, spec_.force_network, weight_);
-    network_index_.push_back({s.time, rel});
-    // a ParaView collection, so the files play as one time series
-    std::ofstream pvd(std::filesystem::path(out_dir_) / "force_network.pvd");
-    pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n <Collection>\n";
-    for (const auto& [t, f] : network_index_) pvd << "  <DataSet timestep=\"" << t << "\" file=\"" << f << "\"/>\n";
-    pvd << " </Collection>\n</VTKFile>\n";
+    network = network_at(s);
     next_network_ = s.time + spec_.force_network.interval - 0.5 * scene_.dt;
   }
   if (velocity_) {
@@ -148,18 +138,24 @@ void Measurements::after_sample(const State& s) {
     }
     ++g.samples;
   }
+  return network;
 }
 
-void Measurements::finish(RunOutput& out) const {
-  if (!velocity_) return;
+std::optional<VelocityField> Measurements::velocity_field() const {
+  if (!velocity_) return std::nullopt;
   const VelocityGrid& g = *velocity_;
-  std::vector<double> mean(3 * g.sum.size(), 0.0), occupancy(g.count.size(), 0.0);
+  VelocityField f;
+  f.origin = g.origin;
+  f.cell = g.cell;
+  f.dims = g.dims;
+  f.mean.assign(3 * g.sum.size(), 0.0);
+  f.occupancy.assign(g.count.size(), 0.0);
   for (std::size_t k = 0; k < g.sum.size(); ++k) {
     if (g.count[k] > 0)
-      for (int d = 0; d < 3; ++d) mean[3 * k + d] = g.sum[k][d] / g.count[k];
-    occupancy[k] = g.samples ? g.count[k] / static_cast<double>(g.samples) : 0.0;
+      for (int d = 0; d < 3; ++d) f.mean[3 * k + d] = g.sum[k][d] / g.count[k];
+    f.occupancy[k] = g.samples ? g.count[k] / static_cast<double>(g.samples) : 0.0;
   }
-  out.write_field("velocity_field", g.origin, g.cell, g.dims, mean, occupancy);
+  return f;
 }
 
 }  // namespace screwdem

@@ -1,16 +1,20 @@
 // The measurements a scene asks for, sampled between steps: box forces,
 // drive torque and power, blade tip heights, the force network and the
-// velocity field. Each adds columns to the time series or files of its own.
+// velocity field. Each adds columns to the time series or a result of its
+// own; writing them is the run driver's (lib/app), through lib/io.
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "feeder/measure_spec.h"
+#include "core/series_column.h"
 #include "dem/scene.h"
 #include "dem/state.h"
-#include "io/run_output.h"
+#include "feeder/feeder.h"
+#include "feeder/measure_spec.h"
 #include "screws/blade_profile.h"
 
 namespace screwdem {
@@ -22,35 +26,63 @@ struct ScrewContext {
   double blade_area_per_pitch = 0;     ///< m^2
 };
 
+/// The screw of a built feeder (none when it is not present).
+ScrewContext screw_context(const Feeder& feeder);
+
+/// Where each measurement's columns are among Measurements::columns().
+struct MeasurementColumns {
+  std::vector<std::size_t> box_forces;   ///< one per [measure] box, in |mg|
+  std::optional<std::size_t> screw_angle, drive_torque, drive_power;
+  std::vector<std::size_t> blade_tips;   ///< above, below for each blade_tips position, m
+};
+
+/// Contacts in the force-network slab at one time: lines between the
+/// centres of the particles in contact, with their normal force.
+struct ForceNetwork {
+  double time = 0;  ///< s
+  std::vector<Vec3> from, to;             ///< m
+  std::vector<double> normal_force_mg;    ///< in units of the lightest particle's weight
+};
+
+/// The mean velocity binned on a grid of cubic cells over the run phase.
+struct VelocityField {
+  Vec3 origin;       ///< m, the corner of cell (0, 0, 0)
+  double cell = 0;   ///< m
+  Int3 dims;         ///< cells along x, y, z
+  std::vector<double> mean;       ///< m/s, 3 per cell, x fastest
+  std::vector<double> occupancy;  ///< mean particles per cell per sample
+};
+
 class Measurements {
  public:
-  /// `out_dir` receives the force-network files. Throws Error when a
-  /// measurement needs a screw the scene does not have.
-  Measurements(const Scene& scene, const MeasureSpec& spec, ScrewContext screw,
-               const std::string& out_dir);
+  /// Throws Error when a measurement needs a screw the scene does not have.
+  Measurements(const Scene& scene, const MeasureSpec& spec, ScrewContext screw);
   ~Measurements();
 
   /// The extra time-series columns, in the order sample() appends them.
   const std::vector<SeriesColumn>& columns() const { return columns_; }
+  /// Which of them is which.
+  const MeasurementColumns& where() const { return where_; }
   /// Append the values of the extra columns for the state now.
   void sample(const State& state, std::vector<double>& values);
-  /// Files due at this time (force network), and the velocity field sum.
-  void after_sample(const State& state);
-  /// Write what is kept to the end (velocity field) into the output.
-  void finish(RunOutput& out) const;
+  /// Add the state to the velocity field; the force network when one is due
+  /// (run phase only, every force_network.interval).
+  std::optional<ForceNetwork> after_sample(const State& state);
+  /// The velocity field so far (none unless the scene asks for it).
+  std::optional<VelocityField> velocity_field() const;
   /// The |mg| unit of the box forces, N.
   double weight() const { return weight_; }
 
  private:
+  ForceNetwork network_at(const State& state) const;
+
   const Scene& scene_;
   MeasureSpec spec_;
   ScrewContext screw_;
-  std::string out_dir_;
   std::vector<SeriesColumn> columns_;
+  MeasurementColumns where_;
   double weight_ = 1;
   double next_network_ = 0;
-  int network_files_ = 0;
-  std::vector<std::pair<double, std::string>> network_index_;  // time, file
   struct VelocityGrid;
   std::unique_ptr<VelocityGrid> velocity_;
 };

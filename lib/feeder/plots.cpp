@@ -1,5 +1,6 @@
 #include "feeder/plots.h"
 
+#include <filesystem>
 #include <sstream>
 
 #include "core/gnuplot.h"
@@ -49,6 +50,38 @@ void plot_time_series(const std::string& png, const std::string& title, const st
        << gnuplot_quoted(lines[k].label);
   gp << "\n";
   run_gnuplot(gp.str(), data.str(), png, "the plot '" + title + "'");
+}
+
+std::vector<PlotJob> measurement_plots(
+    const std::string& out_dir, const std::string& scene_name, const Measurements& measurements,
+    const std::vector<double>& time,
+    const std::function<const std::vector<double>&(std::size_t)>& series) {
+  const std::vector<SeriesColumn>& columns = measurements.columns();
+  const MeasurementColumns& where = measurements.where();
+  const auto lines_of = [&](const std::vector<std::size_t>& which, double scale) {
+    std::vector<PlotLine> l;
+    for (std::size_t k : which) {
+      std::vector<double> v = series(k);
+      for (double& x : v) x *= scale;
+      l.push_back({columns[k].name, v});
+    }
+    return l;
+  };
+  const auto png = [&](const char* name) { return (std::filesystem::path(out_dir) / name).string(); };
+  std::vector<PlotJob> jobs;
+  const auto add = [&](const std::string& file, const std::string& title, const std::string& y_label,
+                       std::vector<PlotLine> lines) {
+    if (lines.empty()) return;
+    jobs.push_back({file, [=, &time] { plot_time_series(file, title, y_label, time, lines); }});
+  };
+  add(png("box_forces.png"), scene_name + ": total normal contact force in boxes", "force (|mg|)",
+      lines_of(where.box_forces, 1.0));
+  std::vector<std::size_t> torque;
+  if (where.drive_torque) torque.push_back(*where.drive_torque);
+  add(png("drive_torque.png"), scene_name + ": drive torque", "torque (N m)", lines_of(torque, 1.0));
+  add(png("blade_tips.png"), scene_name + ": blade tip height above and below the axis",
+      "tip (mm)", lines_of(where.blade_tips, 1e3));
+  return jobs;
 }
 
 }  // namespace screwdem

@@ -11,8 +11,6 @@
 #include "dem/time_step.h"
 #include "io/checkpoint.h"
 #include "io/mesh_io.h"
-#include "io/toml_reader.h"
-#include "screws/blade_mesh.h"
 
 namespace screwdem {
 namespace {
@@ -79,15 +77,6 @@ std::string per_type_pair(const Scene& s, bool sjkr, double PairMap::*field) {
   return line;
 }
 
-int facets_of(const Scene& s) {
-  try {
-    const toml::table t = parse_toml(s.resolved_text, s.source_file);
-    if (auto v = t["feeder"]["facets_per_turn"].value<std::int64_t>()) return static_cast<int>(*v);
-  } catch (const Error&) {
-  }
-  return MeshResolution{}.facets_per_turn;
-}
-
 // ----------------------------------------------------------------- files
 
 void write_data(const std::string& path, const Scene& s, const Particles& p, const Aabb& box) {
@@ -138,104 +127,134 @@ double liggghts_restitution(double c_n) {
   return std::exp(-M_PI * beta / std::sqrt(1.0 - beta * beta));
 }
 
-LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOptions& o) {
+std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thickness,
+                                        int facets_per_turn, double screw_angle) {
+  const Feeder& f = setup.feeder;
   const Scene& s = setup.scene;
-  const FeederInfo& f = setup.feeder;
   if (!f.present)
     throw Error("scene '" + s.name +
                 "' has no [feeder] table: only feeder scenes can be exported to LIGGGHTS");
-  if (o.cohesion != "auto" && o.cohesion != "off" && o.cohesion != "sjkr")
-    throw Error("cohesion '" + o.cohesion + "': give auto, off or sjkr");
-  LiggghtsExport r;
-  auto note = [&](const std::string& what) { r.notes.push_back(what); };
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec) throw Error(o.out_dir + ": cannot create the export folder: " + ec.message());
-  const fs::path dir(o.out_dir);
+  for (std::size_t b = 0; b < s.bodies.size(); ++b)
+    if (static_cast<int>(b) != f.bin_body && static_cast<int>(b) != f.casing_body &&
+        static_cast<int>(b) != f.screw_body)
+      throw Error(
+          "wall '" + s.bodies[b].name +
+          "' is not part of the feeder: only the feeder's bin, casing and screw can be exported to "
+          "LIGGGHTS; remove the [[walls]] table to export");
+  return feeder_wall_meshes(f, thickness, facets_per_turn, screw_angle);
+}
 
-  // the bed, if any: its particles and the screw's angle
+namespace {
+
+// what the stages of the export share
+struct Export {
+  Export(const Scene& scene, const LiggghtsExportOptions& options, LiggghtsExport& result)
+      : s(scene), o(options), r(result), dir(options.out_dir) {}
+  const Scene& s;
+  const LiggghtsExportOptions& o;
+  LiggghtsExport& r;
+  fs::path dir;
+  bool from_bed = false;
   Checkpoint bed;
-  const bool from_bed = !o.bed.empty();
-  double angle = 0;
-  if (from_bed) {
-    bed = read_checkpoint(o.bed);
-    adopt_bed(bed, s, o.bed);
-    angle = bed.state.poses[f.screw_body].angle;
-    note(
-        "the bed's tangential contact histories are not exported: LIGGGHTS starts every contact of "
-        "the bed with "
-        "zero tangential displacement");
-  }
+  double screw_angle = 0;  // rad, the bed's
+  Aabb box;                // the simulation box: the domain, grown to hold the walls
+  std::vector<ExportedMesh> meshes;
+  double duration = 0;     // s with the screw turning
+  bool sjkr = false;       // cohesion as LIGGGHTS's sjkr
+  std::string models;      // pair_style gran's sub-models
+  void note(const std::string& what) { r.notes.push_back(what); }
+};
 
-  // meshes
+// options.bed => the bed's particles and the screw's angle
+void read_bed(Export& e, int screw_body) {
+  e.from_bed = !e.o.bed.empty();
+  if (!e.from_bed) return;
+  e.bed = read_checkpoint(e.o.bed);
+  adopt_bed(e.bed, e.s, e.o.bed);
+  e.screw_angle = e.bed.state.poses[screw_body].angle;
+  e.note(
+      "the bed's tangential contact histories are not exported: LIGGGHTS starts every contact of "
+      "the bed with "
+      "zero tangential displacement");
+}
+
+// the feeder's walls => NAME.stl files, and the box grown to hold them
+void write_wall_meshes(Export& e, const SceneSetup& setup) {
   double r_min = 1e300;
-  for (const ParticleType& t : s.particle_types) r_min = std::min(r_min, t.radius);
-  const double thickness = o.wall_thickness > 0 ? o.wall_thickness : 0.5 * r_min;
-  const int facets = o.facets_per_turn > 0 ? o.facets_per_turn : facets_of(s);
-  const std::vector<ExportedMesh> meshes = feeder_meshes(setup, thickness, facets, angle);
-  Aabb box = s.domain;
+  for (const ParticleType& t : e.s.particle_types) r_min = std::min(r_min, t.radius);
+  const double thickness = e.o.wall_thickness > 0 ? e.o.wall_thickness : 0.5 * r_min;
+  const int facets =
+      e.o.facets_per_turn > 0 ? e.o.facets_per_turn : setup.feeder.spec.facets_per_turn;
+  e.meshes = feeder_meshes(setup, thickness, facets, e.screw_angle);
+  e.box = e.s.domain;
   bool grown = false;
-  for (const ExportedMesh& m : meshes) {
-    const std::string path = (dir / (m.name + ".stl")).string();
+  for (const ExportedMesh& m : e.meshes) {
+    const std::string path = (e.dir / (m.name + ".stl")).string();
     write_mesh(m.mesh, path, MeshFormat::stl_ascii);
-    r.meshes.push_back(path);
+    e.r.meshes.push_back(path);
     for (const Vec3& v : m.mesh.vertices) {
-      if (!box.contains(v)) grown = true;
-      box.lo = box.lo.cwiseMin(v);
-      box.hi = box.hi.cwiseMax(v);
+      if (!e.box.contains(v)) grown = true;
+      e.box.lo = e.box.lo.cwiseMin(v);
+      e.box.hi = e.box.hi.cwiseMax(v);
     }
   }
   if (grown)
-    note(
+    e.note(
         "the simulation box is grown to hold the wall meshes: particles are lost a little farther "
         "out than "
         "screwdem's domain");
+}
 
-  // steps
-  r.dt = s.dt;
-  const double duration = o.duration >= 0 ? o.duration : s.run_duration;
-  r.run_steps = steps_for(duration, s.dt);
-  r.outlet_every = std::min(r.run_steps, steps_for(o.outlet_interval, s.dt));
-  const Motion& motion = s.bodies[f.screw_body].motion;
-  r.period = motion.speed != 0 ? 2 * M_PI / std::abs(motion.speed) : 0;
-  r.axis_sign = motion.speed < 0 ? -1 : 1;
+// the scene's step, duration and screw speed => steps and period of the deck
+void plan_steps(Export& e, const Motion& motion) {
+  e.r.dt = e.s.dt;
+  e.duration = e.o.duration >= 0 ? e.o.duration : e.s.run_duration;
+  e.r.run_steps = steps_for(e.duration, e.s.dt);
+  e.r.outlet_every = std::min(e.r.run_steps, steps_for(e.o.outlet_interval, e.s.dt));
+  e.r.period = motion.speed != 0 ? 2 * M_PI / std::abs(motion.speed) : 0;
+  e.r.axis_sign = motion.speed < 0 ? -1 : 1;
+}
 
-  // contact laws
-  const bool sjkr = s.effects.cohesion && o.cohesion != "off";
-  if (s.effects.cohesion && !sjkr)
-    note(
+// the scene's effects => LIGGGHTS's sub-models, and what differs in notes
+void choose_models(Export& e) {
+  const Scene& s = e.s;
+  e.sjkr = s.effects.cohesion && e.o.cohesion != "off";
+  if (s.effects.cohesion && !e.sjkr)
+    e.note(
         "cohesion is off in the deck (--cohesion off) but on in the scene: run screwdem with "
         "[effects] "
         "cohesion = false to compare like with like");
-  if (sjkr)
-    note(
+  if (e.sjkr)
+    e.note(
         "cohesion: LIGGGHTS has no constant force within a gap; cohesion sjkr pulls only in "
         "contact, in "
         "proportion to the contact area, set to give k |m g| at the overlap under one particle's "
         "weight");
-  if (!s.effects.cohesion && o.cohesion == "sjkr")
-    note("the scene has no cohesion: --cohesion sjkr has no effect");
+  if (!s.effects.cohesion && e.o.cohesion == "sjkr")
+    e.note("the scene has no cohesion: --cohesion sjkr has no effect");
   bool damping_t_off = false;
   for (const ContactParameters& p : s.contact_parameters)
     damping_t_off = damping_t_off || p.tangential_damping == 0;
   if (s.effects.damping)
-    note(
+    e.note(
         "tangential damping: LIGGGHTS uses the normal beta for both directions, so its tangential "
         "damping "
         "is sqrt(0.75) c_n (sticking, at zero slip) where screwdem's is c_t (1 - x)^(1/4)");
   if (s.effects.rolling_friction)
-    note(
+    e.note(
         "rolling friction cdt is mu_r R* |f_en| as in screwdem, without screwdem's cap that stops "
         "it reversing "
         "the spin in one step, and without its normal (torsion) part");
-
-  std::ostringstream d;
-  std::string models = "model hertz tangential history";
+  e.models = "model hertz tangential history";
   // LIGGGHTS wants the sub-models in this order
-  if (sjkr) models += " cohesion sjkr";
-  if (s.effects.rolling_friction) models += " rolling_friction cdt";
-  if (s.effects.damping && damping_t_off) models += " tangential_damping off";
+  if (e.sjkr) e.models += " cohesion sjkr";
+  if (s.effects.rolling_friction) e.models += " rolling_friction cdt";
+  if (s.effects.damping && damping_t_off) e.models += " tangential_damping off";
+}
 
+// the deck's head: what it is, the material names, its step counts
+void write_header(std::ostringstream& d, const Export& e) {
+  const Scene& s = e.s;
   d << "# LIGGGHTS-PUBLIC 3.8 input deck written by `screwdem export liggghts`\n"
     << "# scene '" << s.name << "' (" << s.source_file << "), SI units (m, s, kg, Pa, N)\n"
     << "# run it in this folder: liggghts -in in.feeder   (or mpirun -np 2 liggghts -in "
@@ -245,13 +264,13 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
   for (std::size_t k = 0; k < s.materials.size(); ++k)
     d << " " << k + 1 << " " << s.materials[k].name;
   d << "\n\n"
-    << "# steps with the screw turning (" << fmt(duration)
+    << "# steps with the screw turning (" << fmt(e.duration)
     << " s / dt), and between deletions at the outlet\n"
-    << "variable run_steps index " << r.run_steps << "\n"
-    << "variable outlet_every index " << r.outlet_every << "\n"
+    << "variable run_steps index " << e.r.run_steps << "\n"
+    << "variable outlet_every index " << e.r.outlet_every << "\n"
     << "variable thermo_every index " << steps_for(0.01, s.dt) << "\n";
   const double settle_chunk_time = 0.01;
-  if (!from_bed) {
+  if (!e.from_bed) {
     const FillSpec& fill = s.fills.front();
     const double fill_time =
         fill.start_time + static_cast<double>(fill.count) / fill.rate + fill.interval;
@@ -266,17 +285,23 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
       << "variable settle_max_chunks index "
       << std::max<std::uint64_t>(1, steps_for(s.settle.max_time, settle_chunk_time)) << "\n";
   }
+}
+
+// the box (bed.data for a bed), materials, contact laws, step, gravity,
+// walls, outlets and the thermo output
+void write_system(std::ostringstream& d, Export& e) {
+  const Scene& s = e.s;
   d << "\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
     << "communicate single vel yes\nunits si\nprocessors 1 * 1\n\n";
-  if (from_bed) {
-    const std::string data = (dir / "bed.data").string();
-    write_data(data, s, bed.state.particles, box);
-    r.data = data;
-    r.particles = bed.state.particles.size();
-    d << "# the settled bed of " << o.bed << " (t = " << fmt(bed.state.time)
+  if (e.from_bed) {
+    const std::string data = (e.dir / "bed.data").string();
+    write_data(data, s, e.bed.state.particles, e.box);
+    e.r.data = data;
+    e.r.particles = e.bed.state.particles.size();
+    d << "# the settled bed of " << e.o.bed << " (t = " << fmt(e.bed.state.time)
       << " s)\nread_data bed.data\n";
   } else {
-    d << region_block("domain", box) << "create_box " << s.materials.size() << " domain\n";
+    d << region_block("domain", e.box) << "create_box " << s.materials.size() << " domain\n";
   }
   d << "\nneighbor " << fmt(s.skin) << " bin\nneigh_modify delay 0 every 1 check yes\n\n"
     << "# materials (E Pa, nu -) and contact coefficients per pair of types\n"
@@ -286,16 +311,16 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
   for (const Material& m : s.materials) d << " " << fmt(m.poisson_ratio);
   d << "\n# restitution: the value whose beta gives screwdem's normal damping c_n exactly\n"
     << "fix m3 all property/global coefficientRestitution peratomtypepair "
-    << per_type_pair(s, sjkr, &PairMap::restitution) << "\n"
+    << per_type_pair(s, e.sjkr, &PairMap::restitution) << "\n"
     << "fix m4 all property/global coefficientFriction peratomtypepair "
-    << per_type_pair(s, sjkr, &PairMap::friction) << "\n";
+    << per_type_pair(s, e.sjkr, &PairMap::friction) << "\n";
   if (s.effects.rolling_friction)
     d << "fix m5 all property/global coefficientRollingFriction peratomtypepair "
-      << per_type_pair(s, sjkr, &PairMap::rolling) << "\n";
-  if (sjkr)
+      << per_type_pair(s, e.sjkr, &PairMap::rolling) << "\n";
+  if (e.sjkr)
     d << "fix m6 all property/global cohesionEnergyDensity peratomtypepair "
-      << per_type_pair(s, sjkr, &PairMap::cohesion_energy) << "\n";
-  d << "\npair_style gran " << models << "\npair_coeff * *\n"
+      << per_type_pair(s, e.sjkr, &PairMap::cohesion_energy) << "\n";
+  d << "\npair_style gran " << e.models << "\npair_coeff * *\n"
     << "timestep " << fmt(s.dt) << "\n";
   if (s.effects.gravity && s.gravity.norm() > 0) {
     const Vec3 u = s.gravity.normalized();
@@ -304,12 +329,12 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
   }
   d << "\n# walls: closed slabs behind screwdem's surfaces, and the screw (shaft and blades)\n";
   std::string ids;
-  for (const ExportedMesh& m : meshes) {
+  for (const ExportedMesh& m : e.meshes) {
     d << "fix " << m.name << " all mesh/surface file " << m.name << ".stl type "
       << s.bodies[m.body].material + 1 << "\n";
     ids += " " + m.name;
   }
-  d << "fix walls all wall/gran " << models << " mesh n_meshes " << meshes.size() << " meshes"
+  d << "fix walls all wall/gran " << e.models << " mesh n_meshes " << e.meshes.size() << " meshes"
     << ids << "\n\n"
     << "fix integrate all nve/sphere\n";
   for (std::size_t k = 0; k < s.outlets.size(); ++k)
@@ -317,57 +342,58 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
   d << "compute rke all erotate/sphere\ncompute kin all ke\n"
     << "thermo_style custom step atoms c_kin c_rke cpu\nthermo ${thermo_every}\n"
     << "thermo_modify lost ignore norm no\ncompute_modify thermo_temp dynamic yes\n\n";
+}
 
-  if (!from_bed) {
-    std::size_t seed = 0;
-    const auto next_seed = [&seed] { return kPrimes[seed++ % 6]; };
-    for (std::size_t k = 0; k < s.fills.size(); ++k) {
-      const FillSpec& fill = s.fills[k];
-      const ParticleType& t = s.particle_types[fill.type];
-      const std::string n = std::to_string(k);
-      d << "# fill '" << fill.name << "': " << fill.count << " particles poured at "
-        << fmt(fill.rate) << " per s in batches every " << fmt(fill.interval) << " s\n"
-        << "fix template" << n << " all particletemplate/sphere " << next_seed() << " atom_type "
-        << t.material + 1 << " density constant " << fmt(s.materials[t.material].density)
-        << " radius constant " << fmt(t.radius) << "\n"
-        << "fix distribution" << n << " all particledistribution/discrete " << next_seed()
-        << " 1 template" << n << " 1.0\n"
-        << region_block("fill" + n, fill.region) << "fix insert" << n
-        << " all insert/rate/region seed " << next_seed() << " distributiontemplate distribution"
-        << n << " nparticles " << fill.count << " particlerate " << fmt(fill.rate)
-        << " insert_every " << steps_for(fill.interval, s.dt) << " overlapcheck yes vel constant "
-        << fmt(fill.velocity.x()) << " " << fmt(fill.velocity.y()) << " " << fmt(fill.velocity.z())
-        << " region fill" << n << " ntry_mc 10000";
-      if (fill.start_time > 0) d << " start " << steps_for(fill.start_time, s.dt);
-      d << "\n";
-      r.particles += fill.count;
-      if (fill.method != FillSpec::Method::pour)
-        note("fill '" + fill.name +
+// without a bed: the fills poured, then settled in chunks until still
+void write_fill_and_settle(std::ostringstream& d, Export& e) {
+  const Scene& s = e.s;
+  std::size_t seed = 0;
+  const auto next_seed = [&seed] { return kPrimes[seed++ % 6]; };
+  for (std::size_t k = 0; k < s.fills.size(); ++k) {
+    const FillSpec& fill = s.fills[k];
+    const ParticleType& t = s.particle_types[fill.type];
+    const std::string n = std::to_string(k);
+    d << "# fill '" << fill.name << "': " << fill.count << " particles poured at "
+      << fmt(fill.rate) << " per s in batches every " << fmt(fill.interval) << " s\n"
+      << "fix template" << n << " all particletemplate/sphere " << next_seed() << " atom_type "
+      << t.material + 1 << " density constant " << fmt(s.materials[t.material].density)
+      << " radius constant " << fmt(t.radius) << "\n"
+      << "fix distribution" << n << " all particledistribution/discrete " << next_seed()
+      << " 1 template" << n << " 1.0\n"
+      << region_block("fill" + n, fill.region) << "fix insert" << n
+      << " all insert/rate/region seed " << next_seed() << " distributiontemplate distribution"
+      << n << " nparticles " << fill.count << " particlerate " << fmt(fill.rate)
+      << " insert_every " << steps_for(fill.interval, s.dt) << " overlapcheck yes vel constant "
+      << fmt(fill.velocity.x()) << " " << fmt(fill.velocity.y()) << " " << fmt(fill.velocity.z())
+      << " region fill" << n << " ntry_mc 10000";
+    if (fill.start_time > 0) d << " start " << steps_for(fill.start_time, s.dt);
+    d << "\n";
+    e.r.particles += fill.count;
+    if (fill.method != FillSpec::Method::pour)
+      e.note("fill '" + fill.name +
              "' places its particles at once in screwdem; the deck pours them");
-    }
-    d << "run ${fill_steps}\n"
-      << "variable ke_per_particle equal (c_kin+c_rke)/atoms\n"
-      << "label settle\nvariable settle_chunks loop ${settle_max_chunks}\nrun ${settle_chunk}\n"
-      << "if \"${settle_chunks} >= ${settle_min_chunks} && ${ke_per_particle} < "
-      << fmt(s.settle.kinetic_energy_per_particle) << "\" then \"jump SELF settled\"\n"
-      << "next settle_chunks\njump SELF settle\nlabel settled\n\n";
   }
-  for (const FillSpec& fill : s.fills)
-    if (fill.replenish)
-      note("fill '" + fill.name +
-           "' refills in screwdem (refill = true); the deck does not: compare with "
-           "refill = false");
+  d << "run ${fill_steps}\n"
+    << "variable ke_per_particle equal (c_kin+c_rke)/atoms\n"
+    << "label settle\nvariable settle_chunks loop ${settle_max_chunks}\nrun ${settle_chunk}\n"
+    << "if \"${settle_chunks} >= ${settle_min_chunks} && ${ke_per_particle} < "
+    << fmt(s.settle.kinetic_energy_per_particle) << "\" then \"jump SELF settled\"\n"
+    << "next settle_chunks\njump SELF settle\nlabel settled\n\n";
+}
 
+// the screw turning, and the outlets emptied every outlet_every steps
+void write_conveying(std::ostringstream& d, const Export& e, const Motion& motion) {
+  const Scene& s = e.s;
   d << "# the screw turns at " << fmt(std::abs(motion.speed) * 60 / (2 * M_PI))
-    << " rpm, right-handed about " << (r.axis_sign < 0 ? "-x" : "+x")
+    << " rpm, right-handed about " << (e.r.axis_sign < 0 ? "-x" : "+x")
     << ", conveying toward the outlet at +x\n";
   // + 0.0: no "-0" in the deck
-  const Vec3 axis = static_cast<double>(r.axis_sign) * motion.axis_direction + Vec3::Zero();
-  if (r.period > 0)
+  const Vec3 axis = static_cast<double>(e.r.axis_sign) * motion.axis_direction + Vec3::Zero();
+  if (e.r.period > 0)
     d << "fix turn all move/mesh mesh screw rotate origin " << fmt(motion.axis_origin.x()) << " "
       << fmt(motion.axis_origin.y()) << " " << fmt(motion.axis_origin.z()) << " axis "
       << fmt(axis.x()) << " " << fmt(axis.y()) << " " << fmt(axis.z()) << " period "
-      << fmt(r.period) << "\n";
+      << fmt(e.r.period) << "\n";
   std::string deletes;
   for (std::size_t k = 0; k < s.outlets.size(); ++k)
     deletes += "delete_atoms region outlet" + std::to_string(k) + " compress no\n";
@@ -383,8 +409,42 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
   for (std::size_t k = 0; k < s.outlets.size(); ++k)
     d << " \"delete_atoms region outlet" << k << " compress no\"";
   d << "\nprint \"screwdem-export: conveying done\"\n";
+}
 
-  r.deck = (dir / "in.feeder").string();
+}  // namespace
+
+// The stages of the export, in the order the deck needs their results.
+LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOptions& o) {
+  const Scene& s = setup.scene;
+  const Feeder& f = setup.feeder;
+  if (!f.present)
+    throw Error("scene '" + s.name +
+                "' has no [feeder] table: only feeder scenes can be exported to LIGGGHTS");
+  if (o.cohesion != "auto" && o.cohesion != "off" && o.cohesion != "sjkr")
+    throw Error("cohesion '" + o.cohesion + "': give auto, off or sjkr");
+  LiggghtsExport r;
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) throw Error(o.out_dir + ": cannot create the export folder: " + ec.message());
+  Export e(s, o, r);
+  const Motion& motion = s.bodies[f.screw_body].motion;
+
+  read_bed(e, f.screw_body);
+  write_wall_meshes(e, setup);
+  plan_steps(e, motion);
+  choose_models(e);
+  std::ostringstream d;
+  write_header(d, e);
+  write_system(d, e);
+  if (!e.from_bed) write_fill_and_settle(d, e);
+  for (const FillSpec& fill : s.fills)
+    if (fill.replenish)
+      e.note("fill '" + fill.name +
+             "' refills in screwdem (refill = true); the deck does not: compare with "
+             "refill = false");
+  write_conveying(d, e, motion);
+
+  r.deck = (e.dir / "in.feeder").string();
   std::ofstream deck(r.deck);
   deck << d.str();
   if (!deck) throw Error(r.deck + ": cannot write the LIGGGHTS input deck");

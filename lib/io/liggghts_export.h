@@ -56,6 +56,12 @@ struct LiggghtsExport {
   std::vector<std::string> notes;   ///< what differs from the screwdem run, for the user
 };
 
+/// The walls of a feeder scene as closed meshes (feeder_wall_meshes in
+/// feeder/feeder_walls.h). Throws Error for a setup without a [feeder]
+/// table or with walls other than the feeder's.
+std::vector<ExportedMesh> feeder_meshes(const SceneSetup& setup, double thickness,
+                                        int facets_per_turn, double screw_angle = 0.0);
+
 /// Write the deck, meshes and bed for a feeder scene. Throws Error naming
 /// what cannot be exported (no [feeder] table, a bed of another scene, a
 /// damping beyond LIGGGHTS's range, an unwritable folder).

@@ -17,18 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "core/series_column.h"
 #include "dem/scene.h"
 #include "dem/state.h"
 #include "io/hdf5_file.h"
 
 namespace screwdem {
-
-/// One named column of the time series.
-struct SeriesColumn {
-  std::string name;
-  std::string unit;
-  std::string meaning;
-};
 
 /// Where a resumed run continues its file. Kept: the first row (the start
 /// of the file) and, after it, the rows at steps up to `step` on the grid of

@@ -10,6 +10,7 @@
 #include "dem/contact_law.h"
 #include "geometry/mesh_check.h"
 #include "feeder/feeder.h"
+#include "io/feeder_reader.h"
 #include "io/measure_reader.h"
 #include "io/toml_reader.h"
 #include "io/wall_shapes.h"
@@ -66,12 +67,8 @@ Motion read_motion(TomlTable& t) {
   return m;
 }
 
-SceneSetup read_setup(toml::table& root_table, const std::string& file) {
-  SceneSetup setup;
-  Scene& s = setup.scene;
-  TomlTable root(root_table, file, "");
-  const std::string folder = std::filesystem::path(file).parent_path().string();
-
+// [scene] => name, seed, threads and their balance
+void read_identity(TomlTable& root, Scene& s) {
   TomlTable meta = root.table("scene");
   s.name = meta.text("name", "scene");
   s.seed = static_cast<std::uint64_t>(meta.integer("seed", 1, 0, std::int64_t{1} << 62));
@@ -80,7 +77,10 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
                          ? Scene::ThreadBalance::measured
                          : Scene::ThreadBalance::lists;
   meta.finish();
+}
 
+// [effects], [gravity], [domain] => the laws in force and the world
+void read_world(TomlTable& root, Scene& s) {
   TomlTable fx = root.table("effects");
   s.effects.gravity = fx.boolean("gravity", true);
   s.effects.damping = fx.boolean("damping", true);
@@ -97,8 +97,10 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     TomlTable dom = root.table("domain");
     s.domain = read_box(dom);
   }
+}
 
-  // materials
+// [[materials]] => materials; returns their names
+std::vector<std::string> read_materials(TomlTable& root, Scene& s) {
   std::vector<std::string> material_names;
   for (TomlTable& t : root.tables("materials")) {
     Material m;
@@ -113,34 +115,39 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     s.materials.push_back(m);
   }
   if (s.materials.empty()) root.fail("materials", "at least one [[materials]] table is needed");
+  return material_names;
+}
 
-  // contact coefficients: [contact] for all pairs, [[contact.pairs]] overrides
-  {
-    TomlTable ct = root.table("contact");
-    ContactParameters all;
-    read_contact_parameters(ct, all);
-    const std::size_t nm = s.materials.size();
-    s.contact_parameters.assign(nm * nm, all);
-    for (TomlTable& pt : ct.tables("pairs")) {
-      const std::vector<std::string> pair = pt.strings("materials");
-      if (pair.size() != 2) pt.fail("materials", "expected two material names");
-      int idx[2];
-      for (int k = 0; k < 2; ++k) {
-        idx[k] = -1;
-        for (std::size_t m = 0; m < nm; ++m)
-          if (material_names[m] == pair[k]) idx[k] = static_cast<int>(m);
-        if (idx[k] < 0) pt.fail("materials", "no material named \"" + pair[k] + "\"");
-      }
-      ContactParameters c = all;
-      read_contact_parameters(pt, c);
-      pt.finish();
-      s.contact_parameters[idx[0] * nm + idx[1]] = c;
-      s.contact_parameters[idx[1] * nm + idx[0]] = c;
+// [contact] for all pairs, [[contact.pairs]] overrides => the coefficient table
+void read_contacts(TomlTable& root, const std::vector<std::string>& material_names, Scene& s) {
+  TomlTable ct = root.table("contact");
+  ContactParameters all;
+  read_contact_parameters(ct, all);
+  const std::size_t nm = s.materials.size();
+  s.contact_parameters.assign(nm * nm, all);
+  for (TomlTable& pt : ct.tables("pairs")) {
+    const std::vector<std::string> pair = pt.strings("materials");
+    if (pair.size() != 2) pt.fail("materials", "expected two material names");
+    int idx[2];
+    for (int k = 0; k < 2; ++k) {
+      idx[k] = -1;
+      for (std::size_t m = 0; m < nm; ++m)
+        if (material_names[m] == pair[k]) idx[k] = static_cast<int>(m);
+      if (idx[k] < 0) pt.fail("materials", "no material named \"" + pair[k] + "\"");
     }
-    ct.finish();
+    ContactParameters c = all;
+    read_contact_parameters(pt, c);
+    pt.finish();
+    s.contact_parameters[idx[0] * nm + idx[1]] = c;
+    s.contact_parameters[idx[1] * nm + idx[0]] = c;
   }
+  ct.finish();
+}
 
-  // particle types
+// [[particle_types]] => particle types; returns their names
+std::vector<std::string> read_particle_types(TomlTable& root,
+                                             const std::vector<std::string>& material_names,
+                                             Scene& s) {
   std::vector<std::string> type_names;
   for (TomlTable& t : root.tables("particle_types")) {
     ParticleType p;
@@ -151,9 +158,14 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     type_names.push_back(p.name);
     s.particle_types.push_back(p);
   }
-  if (s.particle_types.empty()) root.fail("particle_types", "at least one [[particle_types]] table is needed");
+  if (s.particle_types.empty())
+    root.fail("particle_types", "at least one [[particle_types]] table is needed");
+  return type_names;
+}
 
-  // walls: mesh walls need the particles' reach for their level-set bands
+// [neighbours] => the skin; returns what mesh walls need for their level-set
+// bands (the particles' reach) and where level sets are cached
+WallShapeContext read_neighbours(TomlTable& root, const std::string& folder, Scene& s) {
   TomlTable nb = root.table("neighbours");
   s.skin = nb.number("skin", s.skin, Range::positive());
   s.wall_free_travel = nb.boolean("wall_free_travel", s.wall_free_travel);
@@ -166,6 +178,12 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     const double range = s.effects.cohesion ? c.cohesion_range * 2 * p.radius : 0.0;
     wall_context.required_reach = std::max(wall_context.required_reach, p.radius + s.skin + range);
   }
+  return wall_context;
+}
+
+// [[walls]] => bodies
+void read_walls(TomlTable& root, const std::vector<std::string>& material_names,
+                const WallShapeContext& wall_context, Scene& s) {
   for (TomlTable& t : root.tables("walls")) {
     Body b;
     b.name = t.text("name");
@@ -186,14 +204,10 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     t.finish();
     s.bodies.push_back(std::move(b));
   }
+}
 
-  // the screw feeder: bin, trough, casing, screw, fill and outlet from lengths
-  if (root.has("feeder")) {
-    TomlTable feeder = root.table("feeder");
-    setup.feeder = read_feeder(feeder, wall_context, s);
-  }
-
-  // fills
+// [[fill]] and [[outlets]] => sources and sinks
+void read_fills_and_outlets(TomlTable& root, const std::vector<std::string>& type_names, Scene& s) {
   for (TomlTable& t : root.tables("fill")) {
     FillSpec f;
     f.name = t.text("name", "fill");
@@ -213,8 +227,6 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     t.finish();
     s.fills.push_back(f);
   }
-
-  // outlets
   for (TomlTable& t : root.tables("outlets")) {
     Outlet o;
     o.name = t.text("name", "outlet");
@@ -223,7 +235,10 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     t.finish();
     s.outlets.push_back(o);
   }
+}
 
+// [time_step], [settle], [run] => the step and the phases
+void read_time_and_phases(TomlTable& root, Scene& s) {
   TomlTable ts = root.table("time_step");
   s.time_step.rayleigh_fraction =
       ts.number("rayleigh_fraction", s.time_step.rayleigh_fraction, Range{0, 10, true});
@@ -242,12 +257,10 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
   TomlTable run = root.table("run");
   s.run_duration = run.number("duration", 0.0, Range::non_negative());
   run.finish();
+}
 
-  if (root.has("measure")) {
-    TomlTable measure = root.table("measure");
-    setup.measure = read_measure_spec(measure);
-  }
-
+// [output] => intervals of series, snapshots and checkpoints
+void read_output(TomlTable& root, Scene& s) {
   TomlTable out = root.table("output");
   s.output.snapshot_interval = out.number("snapshot_interval", s.output.snapshot_interval, Range::non_negative());
   s.output.series_interval = out.number("series_interval", s.output.series_interval, Range::positive());
@@ -256,6 +269,35 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
   s.output.checkpoint_at_settle =
       out.boolean("checkpoint_at_settle", s.output.checkpoint_at_settle);
   out.finish();
+}
+
+// The scene file's tables in order, each by its stage; the feeder after the
+// walls, so that its bodies follow theirs.
+SceneSetup read_setup(toml::table& root_table, const std::string& file) {
+  SceneSetup setup;
+  Scene& s = setup.scene;
+  TomlTable root(root_table, file, "");
+  const std::string folder = std::filesystem::path(file).parent_path().string();
+
+  read_identity(root, s);
+  read_world(root, s);
+  const std::vector<std::string> material_names = read_materials(root, s);
+  read_contacts(root, material_names, s);
+  const std::vector<std::string> type_names = read_particle_types(root, material_names, s);
+  const WallShapeContext wall_context = read_neighbours(root, folder, s);
+  read_walls(root, material_names, wall_context, s);
+  if (root.has("feeder")) {
+    TomlTable feeder = root.table("feeder");
+    const FeederSpec spec = read_feeder_spec(feeder, s, folder);
+    setup.feeder = build_feeder(spec, {wall_context.required_reach, wall_context.cache_dir}, s);
+  }
+  read_fills_and_outlets(root, type_names, s);
+  read_time_and_phases(root, s);
+  if (root.has("measure")) {
+    TomlTable measure = root.table("measure");
+    setup.measure = read_measure_spec(measure);
+  }
+  read_output(root, s);
 
   root.finish();
   try {

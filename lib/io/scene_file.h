@@ -15,7 +15,7 @@ namespace screwdem {
 /// ([feeder]) resolved to, and what it asks to measure ([measure]).
 struct SceneSetup {
   Scene scene;
-  FeederInfo feeder;
+  Feeder feeder;
   MeasureSpec measure;
 };
 

@@ -1,14 +1,13 @@
 // A screw design: the parameters of a shaft with one or two helical blades,
-// read from a small TOML design file (schema in screws/README.md).
+// as a design file gives them (io/design_file.h reads one; schema in
+// screws/README.md).
 #pragma once
 
 #include <cmath>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "core/vec3.h"
-#include "io/toml_reader.h"
 
 namespace screwdem {
 
@@ -85,19 +84,22 @@ struct ScrewDesign {
   }
 };
 
-/// Read a design from a TOML table (a whole design file, or a table of a scene
-/// file). Every key is checked; errors name the file, line and key.
-ScrewDesign read_design(TomlTable& table);
+/// One thing wrong with a design, at the key of a design file that sets it.
+struct DesignProblem {
+  std::string key;  ///< full key path, e.g. "blade.pitches[1].segments[0].radius"
+  std::string what;
+};
 
-/// Read a design file. Throws Error naming the file, line and key for a
-/// missing file, a syntax error, an unknown key or a bad value.
-ScrewDesign read_design_file(const std::string& path);
+/// Everything geometrically inconsistent in a design (empty: nothing), each
+/// named by the design-file key that sets it, so a reader can point at its line.
+std::vector<DesignProblem> design_problems(const ScrewDesign& design);
 
-/// Read a design from TOML text; `file` names it in error messages.
-ScrewDesign read_design_text(std::string_view text, const std::string& file);
+/// The zero direction of a design that gives none: +y made normal to the
+/// axis (+z for an axis along y).
+Vec3 default_zero_direction(const Vec3& axis);
 
-/// Check the geometric consistency of a design built in code (the readers do
-/// this too, with file, line and key). Throws Error saying what is wrong.
+/// Check the geometric consistency of a design built in code (the design-file
+/// reader does this too, with file, line and key). Throws Error saying what is wrong.
 void validate_design(const ScrewDesign& design);
 
 }  // namespace screwdem

@@ -1,0 +1,67 @@
+#include "io/feeder_reader.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "io/builtin_designs.h"
+
+namespace screwdem {
+namespace {
+
+int material_named(TomlTable& t, std::string_view key, const Scene& s, std::string_view fallback) {
+  const std::string name = t.text(key, fallback);
+  for (std::size_t k = 0; k < s.materials.size(); ++k)
+    if (s.materials[k].name == name) return static_cast<int>(k);
+  t.fail(key, "no material named \"" + name + "\"");
+}
+
+}  // namespace
+
+FeederSpec read_feeder_spec(TomlTable& f, const Scene& s, const std::string& folder) {
+  FeederSpec spec;
+  // the bin and casing (paper-model.md): bin x in [-L, 0], y in [-W/2, W/2]
+  spec.bin_length = f.number("bin_length", 0.150, Range::positive());
+  spec.bin_width = f.number("bin_width", 0.150, Range::positive());
+  spec.bin_height = f.number("bin_height", 0.300, Range::positive());
+  spec.casing_diameter = f.number("casing_diameter", 0.040, Range::positive());
+  spec.casing_length = f.number("casing_length", 0.150, Range::positive());
+  spec.floor_height = f.number("floor_height", 0.0, Range::non_negative());
+  spec.wall_material = material_named(f, "wall_material", s, s.materials.back().name);
+  spec.lid = f.boolean("lid", true);
+
+  // the screw
+  try {
+    spec.design = design_by_name_or_file(f.text("screw", "A"), folder);
+  } catch (const Error& e) {
+    f.fail("screw", e.what());
+  }
+  // the cross-checks need only the lengths and the design
+  for (const FeederProblem& p : feeder_problems(spec)) f.fail(p.key, p.what);
+  spec.voxel_size = f.number("voxel_size", 2e-4, Range::between(1e-6, 0.01));
+  spec.facets_per_turn =
+      static_cast<int>(f.integer("facets_per_turn", spec.facets_per_turn, 8, 4096));
+  spec.rpm = f.number("rpm", 600.0, Range::between(0.0, 1e5));
+  spec.sense = f.text("sense", "conveying", {"conveying", "reverse"}) == "conveying"
+                   ? FeederSpec::Sense::conveying
+                   : FeederSpec::Sense::reverse;
+  spec.screw_material =
+      material_named(f, "screw_material", s, s.materials[spec.wall_material].name);
+
+  // the fill
+  const std::string type = f.text("particle_type", s.particle_types.front().name);
+  spec.particle_type = -1;
+  for (std::size_t k = 0; k < s.particle_types.size(); ++k)
+    if (s.particle_types[k].name == type) spec.particle_type = static_cast<int>(k);
+  if (spec.particle_type < 0) f.fail("particle_type", "no particle type named \"" + type + "\"");
+  spec.particles =
+      static_cast<std::uint64_t>(f.integer("particles", 100000, 1, std::int64_t{1} << 31));
+  const double above_floor = spec.bin_height - spec.floor_height;
+  spec.pour_depth = f.number("pour_depth", std::min(0.05, 0.5 * above_floor), Range::positive());
+  spec.pour_rate = f.number("pour_rate", 0.0, Range::non_negative());
+  spec.refill = f.boolean("refill", true);
+
+  f.finish();
+  return spec;
+}
+
+}  // namespace screwdem
