@@ -263,7 +263,7 @@ TEST_CASE("the CLI resumes a run stopped by SIGTERM, bitwise", "[checkpoint]") {
   const pid_t pid = start_cli(dir / "bed.toml", dir / "out");
   wait_for(dir / "out" / "checkpoint.h5");
   kill(pid, SIGTERM);
-  CHECK(wait_exit(pid) == 0);
+  CHECK(wait_exit(pid) == 4);  // interrupted: resume with --resume
   CHECK_THAT(slurp(dir / "out" / "summary.json"), Contains("\"status\": \"interrupted\""));
   const Checkpoint stopped = read_checkpoint((dir / "out" / "checkpoint.h5").string());
   CHECK(stopped.kind == "final");

@@ -172,6 +172,7 @@ TEST_CASE("SIGTERM stops a run cleanly and SIGKILL loses nothing flushed", "[run
     CHECK(shape[0] >= offset.back() + count.back());
     if (sig == SIGTERM) {
       CHECK(WIFEXITED(status));
+      CHECK(WEXITSTATUS(status) == 4);  // interrupted, not completed
       CHECK_THAT(slurp((dir / "out" / "summary.json").string()), Contains("\"status\": \"interrupted\""));
     }
   }

@@ -105,7 +105,7 @@ TEST_CASE(
   pid_t pid = start_command(sweep, dir / "stopped.log");
   const bool bed_running = wait_for_files({out / "beds/cohesion=0/checkpoint.h5"});
   kill(pid, SIGTERM);
-  CHECK(wait_command(pid, 60) == 1);
+  CHECK(wait_command(pid, 60) == 4);  // interrupted, as a run is
   REQUIRE(bed_running);
   {
     const std::string log = slurp(dir / "stopped.log");

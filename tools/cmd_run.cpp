@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/run_job.h"
+#include "core/error.h"
 #include "io/scene_file.h"
 #include "tools/commands.h"
 
@@ -11,6 +12,7 @@ namespace screwdem::cli {
 
 void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run a scene (default: the built-in scene) and write its results");
+  cmd->footer(kExitCodesHelp);
   auto scene_path = std::make_shared<std::string>();
   auto options = std::make_shared<RunOptions>();
   auto quiet = std::make_shared<bool>(false);
@@ -72,9 +74,13 @@ void add_run_command(CLI::App& app) {
     for (const std::string& p : r.plots) std::printf("  %s\n", p.c_str());
     if (!r.checkpoint_path.empty())
       std::printf("  %s   (checkpoint: the last state)\n", r.checkpoint_path.c_str());
-    if (r.status == RunStatus::interrupted && !r.checkpoint_path.empty())
-      std::printf("continue with: screwdem run %s--out %s --resume\n",
-                  scene_path->empty() ? "" : (*scene_path + " ").c_str(), options->out_dir.c_str());
+    if (r.status == RunStatus::interrupted) {
+      if (!r.checkpoint_path.empty())
+        std::printf("continue with: screwdem run %s--out %s --resume\n",
+                    scene_path->empty() ? "" : (*scene_path + " ").c_str(), options->out_dir.c_str());
+      std::fflush(stdout);
+      throw exit_with(kExitInterrupted);
+    }
   });
 }
 

@@ -66,10 +66,11 @@ int finish(const SweepPlan& plan, const SweepArgs& a, const SweepOutcome& o, boo
         "screwdem sweep: %d done, %d finished before, %d failed, %d not started%s; run the "
         "same command again to continue (finished tasks are skipped, stopped ones resume)\n",
         o.done, o.skipped, o.failed, o.not_started, o.stopped ? " (stopped)" : "");
-    return 1;
+    // a stopped sweep's running cases end as interrupted, not failed
+    return o.stopped ? kExitInterrupted : kExitRunFailed;
   }
   std::printf("screwdem sweep: %d done, %d finished before\n", o.done, o.skipped);
-  return 0;
+  return kExitCompleted;
 }
 
 int run_sweep_command(const SweepArgs& args) {
@@ -143,6 +144,7 @@ int run_sweep_command(const SweepArgs& args) {
 void add_sweep_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "sweep", "Run every case of a sweep file (a product of scene values) and compare them");
+  cmd->footer(kExitCodesHelp);
   auto args = std::make_shared<SweepArgs>();
   cmd->add_option("sweep", args->file, "Sweep file (TOML, see docs/sweeps.md)")->required();
   cmd->add_option(
@@ -167,7 +169,7 @@ void add_sweep_command(CLI::App& app) {
   list->excludes(report);
   cmd->callback([args]() {
     const int rc = run_sweep_command(*args);
-    if (rc != 0) throw CLI::RuntimeError(rc);
+    if (rc != kExitCompleted) throw exit_with(rc);
   });
 }
 

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   screwdem::keep_freed_memory();  // no page faults for each rebuild's new lists
   CLI::App app{"screwdem: DEM of screw feeders for cohesive powders, on signed-distance geometry"};
   app.require_subcommand(1);
+  app.footer(screwdem::cli::kExitCodesHelp);
   screwdem::cli::add_run_command(app);
   screwdem::cli::add_bench_command(app);
   screwdem::cli::add_screw_command(app);
@@ -17,16 +18,23 @@ int main(int argc, char** argv) {
   screwdem::cli::add_export_command(app);
   screwdem::cli::add_study_command(app);
   screwdem::cli::add_sweep_command(app);
+  using namespace screwdem::cli;
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command's own status (exit_with)
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int help = app.exit(e);  // prints the help, or what is wrong with the command line
+    return help == 0 ? kExitCompleted : kExitUsage;
+  } catch (const screwdem::RunFailure& e) {
+    std::fprintf(stderr, "screwdem: run failed: %s\n", e.what());
+    return kExitRunFailed;
   } catch (const screwdem::Error& e) {
     std::fprintf(stderr, "screwdem: error: %s\n", e.what());
-    return 1;
+    return kExitInputError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "screwdem: internal error: %s\n", e.what());
-    return 2;
+    return kExitInputError;
   }
-  return 0;
+  return kExitCompleted;
 }

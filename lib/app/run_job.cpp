@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "app/progress.h"
+#include "app/run_checks.h"
 #include "app/run_summary_file.h"
 #include "core/error.h"
 #include "core/stop_signals.h"
@@ -277,6 +278,8 @@ void step_to_end(Run& run, Progress& progress) {
       run.particle_steps += sim.state().particles.size();
       sim.step();
       const State& s = sim.state();
+      if (const std::string why = losses_beyond_limit(scene, s); !why.empty())
+        throw RunFailure(why);
       run.entered_run = false;
       if (s.phase != last_phase) {
         if (last_phase == Phase::settle) run.job.settle_time = s.time;

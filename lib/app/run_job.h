@@ -34,8 +34,10 @@ struct RunOptions {
 /// snapshot and a checkpoint written, file closed). With
 /// [output] checkpoint_interval > 0 a checkpoint.h5 is written at that
 /// interval and at the end; with checkpoint_at_settle, settled.h5 when the
-/// bodies start moving. An Error during the run (a NaN, say) is reported in
-/// the summary as failed after what was written is saved, then rethrown.
+/// bodies start moving. A run that fails (RunFailure: a non-finite state,
+/// particles lost beyond [run] max_lost_fraction; or any other Error while
+/// it steps) is reported as failed in the summary after what was written is
+/// saved, and the exception is rethrown.
 RunSummary run_job(const SceneSetup& setup, const RunOptions& options);
 RunSummary run_job(const Scene& scene, const RunOptions& options);
 

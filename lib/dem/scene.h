@@ -143,6 +143,10 @@ struct Scene {
   SettleSpec settle;
   bool settle_enabled = true;
   double run_duration = 0;  ///< s of the run phase
+  /// The run fails once more than this fraction of the particles inserted is
+  /// lost (left the domain elsewhere than through an outlet: a leaking wall,
+  /// a step too long); with a forced time step any loss fails it.
+  double max_lost_fraction = 0.01;
 
   OutputSpec output;
 

@@ -290,7 +290,7 @@ void Simulation::check_state(const char* stage) const {
       << p.position[i].transpose() << ") m, velocity (" << p.velocity[i].transpose()
       << ") m/s, force (" << p.force[i].transpose()
       << ") N; the run stops here (what was written so far is kept)";
-    throw Error(m.str());
+    throw RunFailure(m.str());
   }
 }
 

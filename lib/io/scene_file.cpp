@@ -256,6 +256,8 @@ void read_time_and_phases(TomlTable& root, Scene& s) {
 
   TomlTable run = root.table("run");
   s.run_duration = run.number("duration", 0.0, Range::non_negative());
+  s.max_lost_fraction =
+      run.number("max_lost_fraction", s.max_lost_fraction, Range::between(0, 1));
   run.finish();
 }
 

@@ -1,0 +1,175 @@
+// A run that fails of itself fails loudly: particles lost beyond [run]
+// max_lost_fraction, or lost at all under a time step forced past its limit,
+// end the run with status "failed" in summary.json, the reason, and exit
+// status 3 from the command line; each exit status of COMMON's convention
+// through the real binary.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/run_checks.h"
+#include "app/run_summary_file.h"
+#include "support.h"
+
+using namespace screwdem;
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// 200 particles dropped into a closed box (test_run_job.cpp's bin)
+const std::string kBin =
+    "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.03, 0.03, 0.06]\n"
+    "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.01], max = [0.028, 0.028, 0.05] }\ncount = 200\n"
+    "[output]\nsnapshot_interval = 0.01\nseries_interval = 0.001\n";
+
+// the same particles with no walls at all: every one falls out of the domain
+const std::string kNoFloor =
+    "[domain]\nmin = [0, 0, 0]\nmax = [0.03, 0.03, 0.06]\n"
+    "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.01], max = [0.028, 0.028, 0.05] }\ncount = 200\n"
+    "[output]\nsnapshot_interval = 0.01\nseries_interval = 0.001\n";
+
+std::string slurp(const fs::path& path) {
+  std::ifstream f(path);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+struct Cli {
+  int status = -1;     // exit status (-1: killed)
+  std::string output;  // stdout and stderr
+};
+
+// `screwdem ARGS...` to its end, its output captured
+Cli run_cli(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!std::freopen(log.c_str(), "w", stdout)) _exit(126);
+    dup2(fileno(stdout), STDERR_FILENO);
+    std::vector<std::string> all = {SCREWDEM_CLI};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& s : all) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    execv(SCREWDEM_CLI, argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(log)};
+}
+
+// write the scene into a fresh folder and run it there
+Cli run_scene(const std::string& name, const std::string& extra) {
+  const fs::path dir = fs::path(SCREWDEM_BINARY_DIR) / "test-output" / "run-checks" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  test::TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = true;
+  std::ofstream(dir / "scene.toml") << test::scene_text(fx, extra);
+  return run_cli({"run", (dir / "scene.toml").string(), "--out", (dir / "out").string(),
+                  "--threads", "1", "--quiet"},
+                 dir / "log");
+}
+
+RunSummaryFile summary_of(const std::string& name) {
+  const fs::path path =
+      fs::path(SCREWDEM_BINARY_DIR) / "test-output" / "run-checks" / name / "out" / "summary.json";
+  const std::optional<RunSummaryFile> s = RunSummaryFile::read(path.string());
+  REQUIRE(s);
+  return *s;
+}
+
+}  // namespace
+
+TEST_CASE("a forced time step that loses particles fails the run with exit status 3",
+          "[run_checks]") {
+  // 1e-4 s is 3.7 times the limit 0.5 x Rayleigh time (2.7e-5 s) of 4 mm
+  // glass: particles tunnel through the walls within 0.05 s
+  const Cli cli = run_scene("forced", kBin +
+                                          "[time_step]\nvalue = 1.0e-4\nforce = true\n"
+                                          "[run]\nduration = 0.05\n");
+  INFO(cli.output);
+  CHECK(cli.status == 3);
+  CHECK_THAT(cli.output, Contains("run failed") && Contains("forced past its stable limit"));
+  const RunSummaryFile s = summary_of("forced");
+  CHECK(s.text("status") == "failed");
+  CHECK_THAT(s.text("message"), Contains("were lost") && Contains("[time_step] force = true"));
+  // it stops at the first loss: far fewer than the 166 the whole run loses
+  CHECK(s.number("lost") >= 1);
+  CHECK(s.number("lost") < 20);
+}
+
+TEST_CASE("a step of 1e-2 s names the losses, not an internal message", "[run_checks]") {
+  const Cli cli = run_scene("blow-up", kBin +
+                                           "[time_step]\nvalue = 1e-2\nforce = true\n"
+                                           "[run]\nduration = 0.5\n");
+  INFO(cli.output);
+  CHECK(cli.status == 3);
+  CHECK_THAT(cli.output, Contains("were lost"));
+  CHECK(summary_of("blow-up").text("status") == "failed");
+}
+
+TEST_CASE("losses beyond [run] max_lost_fraction fail the run, and the key lifts the limit",
+          "[run_checks]") {
+  // a sound step: only the missing floor loses the particles
+  const Cli lost = run_scene("no-floor", kNoFloor + "[run]\nduration = 0.2\n");
+  INFO(lost.output);
+  CHECK(lost.status == 3);
+  const RunSummaryFile s = summary_of("no-floor");
+  CHECK(s.text("status") == "failed");
+  CHECK_THAT(s.text("message"), Contains("more than [run] max_lost_fraction = 0.01"));
+  // stopped at the third particle lost (2 = 0.01 x 200 are allowed)
+  CHECK(s.number("lost") == 3);
+
+  const Cli allowed =
+      run_scene("no-floor-allowed", kNoFloor + "[run]\nduration = 0.2\nmax_lost_fraction = 1\n");
+  INFO(allowed.output);
+  CHECK(allowed.status == 0);
+  CHECK(summary_of("no-floor-allowed").text("status") == "completed");
+  CHECK(summary_of("no-floor-allowed").number("lost") == 200);
+}
+
+TEST_CASE("the limit counts lost against inserted particles", "[run_checks]") {
+  test::TestEffects fx;
+  Scene scene = test::make_scene(fx, kBin + "[run]\nmax_lost_fraction = 0.1\n");
+  State state;
+  state.ledger.inserted = 100;
+  state.ledger.lost = 10;
+  CHECK(losses_beyond_limit(scene, state).empty());  // 10 of 100 is allowed
+  state.ledger.lost = 11;
+  CHECK_THAT(losses_beyond_limit(scene, state), Contains("11 of the 100 particles inserted"));
+  CHECK_FALSE(time_step_forced_past_limit(scene));
+  scene.time_step.force = true;
+  scene.dt = scene.rayleigh_time;  // twice the limit
+  CHECK(time_step_forced_past_limit(scene));
+  state.ledger.lost = 1;
+  CHECK_THAT(losses_beyond_limit(scene, state), Contains("forced past its stable limit"));
+  state.ledger.lost = 0;
+  CHECK(losses_beyond_limit(scene, state).empty());
+}
+
+TEST_CASE("exit status 1 for bad input and 2 for a bad command line", "[run_checks]") {
+  const fs::path dir = fs::path(SCREWDEM_BINARY_DIR) / "test-output" / "run-checks" / "usage";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const Cli missing = run_cli({"run", (dir / "missing.toml").string(), "--quiet"}, dir / "log1");
+  CHECK(missing.status == 1);
+  CHECK_THAT(missing.output, Contains("missing.toml"));
+  const Cli usage = run_cli({"run", "--no-such-option"}, dir / "log2");
+  CHECK(usage.status == 2);
+  const Cli unknown = run_cli({"no-such-command"}, dir / "log3");
+  CHECK(unknown.status == 2);
+  // --help lists the statuses
+  const Cli help = run_cli({"run", "--help"}, dir / "log4");
+  CHECK(help.status == 0);
+  CHECK_THAT(help.output, Contains("Exit status: 0 completed") && Contains("4 interrupted"));
+}
