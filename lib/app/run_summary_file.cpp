@@ -80,10 +80,10 @@ void write_run_summary(const RunSummary& r, const std::string& scene_name) {
 }
 
 RunSummaryFile RunSummaryFile::parse(const std::string& text) {
-  nlohmann::json j;
+  nlohmann::ordered_json j;  // objects keep the file's order
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
+    j = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::ordered_json::exception& e) {
     throw Error(std::string("summary.json: ") + e.what());
   }
   if (!j.is_object()) throw Error("summary.json: expected an object");
