@@ -173,3 +173,23 @@ TEST_CASE("exit status 1 for bad input and 2 for a bad command line", "[run_chec
   CHECK(help.status == 0);
   CHECK_THAT(help.output, Contains("Exit status: 0 completed") && Contains("4 interrupted"));
 }
+
+TEST_CASE("a sweep with a failed case exits with status 3", "[run_checks][sweep]") {
+  const fs::path dir = fs::path(SCREWDEM_BINARY_DIR) / "test-output" / "run-checks" / "sweep";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  test::TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = true;
+  // the second step is 3.7 times the limit: that case loses particles
+  std::ofstream(dir / "bin.toml") << test::scene_text(
+      fx, kBin + "[time_step]\nvalue = 1.0e-5\nforce = true\n[run]\nduration = 0.05\n");
+  std::ofstream(dir / "steps.toml")
+      << "[sweep]\nbase = \"bin.toml\"\n[parameters]\n\"time_step.value\" = [1.0e-5, 1.0e-4]\n";
+  const Cli cli = run_cli({"sweep", (dir / "steps.toml").string(), "--out", (dir / "out").string(),
+                           "--quiet", "--jobs", "1", "--threads", "1"},
+                          dir / "log");
+  INFO(cli.output);
+  CHECK(cli.status == 3);
+  CHECK_THAT(cli.output, Contains("1 failed"));
+  CHECK_THAT(cli.output, Contains("forced past its stable limit"));
+}
