@@ -366,7 +366,7 @@ std::vector<SdfBenchResult> bench_sdf_screw(const SdfScrewBenchOptions& o, std::
   for (double h : o.voxel_sizes) {
     LevelSetSettings s;
     s.voxel_size = h;
-    s.exterior_band = 1.1 * o.reach + 3 * h;  // as lib/io/feeder_scene.cpp builds the blade
+    s.exterior_band = 1.1 * o.reach + 3 * h;  // as lib/feeder/build_feeder.cpp builds the blade
     s.interior_band = std::max(1e-3, 2 * h);
     LevelSet ls = o.cache_dir.empty() ? LevelSet::from_mesh(o.blade, s)
                                       : load_or_build(o.blade, s, o.cache_dir);
