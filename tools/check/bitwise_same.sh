@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Are two screwdem binaries' results bitwise the same? Runs a short feeder
-# scene (every measurement on) with each, for 1 and 2 threads, and compares
+# scene (every measurement on) with each, with 600 particles on 1 thread and
+# 4400 on 2 (a step uses a second thread from 4000 particles), and compares
 # what a run writes: the HDF5 series, snapshots, discharges, flowrate table
 # and velocity field (h5diff, exact), the force-network and velocity-field
 # VTK files (bytes), summary.json without its wall times and paths, and the
@@ -16,7 +17,7 @@ work=${3:-$(mktemp -d)}
 mkdir -p "$work"
 cd "$work"
 
-# the reduced feeder, small and short: 600 particles, 0.3 s of turning
+# the reduced feeder, small and short: 0.3 s of turning
 cat > scene.toml <<'SCENE'
 [scene]
 name = "bitwise"
@@ -92,10 +93,12 @@ PY
 }
 
 for threads in 1 2; do
+  particles=$([ $threads = 1 ] && echo 600 || echo 4400)
+  sed "s/^particles = .*/particles = $particles/" scene.toml > scene-$threads.toml
   for which in old new; do
     bin=$old; [ $which = new ] && bin=$new
     rm -rf "run-$which-$threads"
-    "$bin" run scene.toml --out "run-$which-$threads" --threads $threads --quiet > "run-$which-$threads.log" 2>&1 ||
+    "$bin" run scene-$threads.toml --out "run-$which-$threads" --threads $threads --quiet > "run-$which-$threads.log" 2>&1 ||
       { say "the $which binary's run failed (see $work/run-$which-$threads.log)"; exit 1; }
   done
   a=run-old-$threads b=run-new-$threads
@@ -110,7 +113,7 @@ for threads in 1 2; do
   done
   same_summary "$a/summary.json" "$b/summary.json" || { say "$threads threads: summary.json differs"; differ=1; }
   steps=$(python3 -c "import json; print(json.load(open('$b/summary.json'))['steps'])")
-  say "$threads threads: $steps steps compared"
+  say "$threads threads, $particles particles: $steps steps compared"
 done
 
 for which in old new; do
