@@ -8,7 +8,7 @@
 #include "app/range_job.h"
 #include "core/error.h"
 #include "core/stop_signals.h"
-#include "sweep/child_process.h"
+#include "app/child_process.h"
 #include "tools/commands.h"
 
 namespace screwdem::cli {

@@ -9,17 +9,17 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "feeder/feeder_pictures.h"
-#include "sweep/run_summary_file.h"
+#include "app/run_summary_file.h"
 
 namespace screwdem {
 
-BedLevel bed_level(const RunRecord& record, const FeederInfo& feeder) {
+BedLevel bed_level(const RunRecord& record, const Feeder& feeder) {
   BedLevel bed;
   record.for_each_snapshot([&](const SnapshotParticles& s) {
     double n = 0;
     for (const Vec3& x : s.position)
-      if (x.x() > -feeder.bin_length && x.x() < 0 && std::abs(x.y()) < feeder.casing_radius &&
-          x.z() > feeder.casing_radius)
+      if (x.x() > -feeder.dimensions.bin_length && x.x() < 0 && std::abs(x.y()) < feeder.dimensions.casing_radius &&
+          x.z() > feeder.dimensions.casing_radius)
         n += 1;
     bed.time.push_back(s.time);
     bed.particles.push_back(n);
@@ -27,8 +27,8 @@ BedLevel bed_level(const RunRecord& record, const FeederInfo& feeder) {
   return bed;
 }
 
-double empty_bin_level(const FeederInfo& feeder, double particle_diameter) {
-  return std::floor(feeder.bin_length * 2 * feeder.casing_radius /
+double empty_bin_level(const Feeder& feeder, double particle_diameter) {
+  return std::floor(feeder.dimensions.bin_length * 2 * feeder.dimensions.casing_radius /
                     (particle_diameter * particle_diameter));
 }
 
@@ -49,7 +49,7 @@ FeederJudgement judge_feeder_run(const SceneSetup& setup, const RunRecord& recor
                                  double run_start, double run_end,
                                  const std::string& picture_dir, const std::string& title) {
   FeederJudgement j;
-  const FeederInfo& feeder = setup.feeder;
+  const Feeder& feeder = setup.feeder;
   const double d = 2 * setup.scene.particle_types.at(0).radius;
   j.bed = bed_level(record, feeder);
   j.min_bed = empty_bin_level(feeder, d);
@@ -85,10 +85,10 @@ FeederJudgement judge_feeder_run(const SceneSetup& setup, const RunRecord& recor
   slab.velocity = last.velocity;
   slab.radius = last.radius;
   slab.slab_half_width = d;
-  slab.casing_radius = feeder.casing_radius;
-  slab.bin_length = feeder.bin_length;
-  slab.bin_height = feeder.bin_height;
-  slab.casing_length = feeder.casing_length;
+  slab.casing_radius = feeder.dimensions.casing_radius;
+  slab.bin_length = feeder.dimensions.bin_length;
+  slab.bin_height = feeder.dimensions.bin_height;
+  slab.casing_length = feeder.dimensions.casing_length;
   slab.title = title + ": " + regime_name(j.regime.regime) + " at t = " +
                std::to_string(last.time).substr(0, 5) + " s (slab |y| < d through the axis)";
   const std::string arch = (fs::path(picture_dir) / "arch.png").string();

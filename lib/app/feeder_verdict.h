@@ -27,11 +27,11 @@ struct FeederJudgement {
 /// x < 0, |y| < casing radius, z > casing radius: where an arch stands; the
 /// dead zones on the floor beside the trough do not count) in each snapshot
 /// of `record`.
-BedLevel bed_level(const RunRecord& record, const FeederInfo& feeder);
+BedLevel bed_level(const RunRecord& record, const Feeder& feeder);
 
 /// About one layer of particles over the trough's opening (bin length x
 /// casing diameter / d^2): the bed below which a bin counts as empty.
-double empty_bin_level(const FeederInfo& feeder, double particle_diameter);
+double empty_bin_level(const Feeder& feeder, double particle_diameter);
 
 /// Judge the run of `setup` recorded in `record` between `run_start` and
 /// `run_end` (s, the screw turning). With `picture_dir` non-empty, writes

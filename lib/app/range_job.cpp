@@ -12,9 +12,9 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/stop_signals.h"
-#include "sweep/sweep_file.h"
-#include "sweep/sweep_plan.h"
-#include "sweep/sweep_runner.h"
+#include "app/sweep_file.h"
+#include "app/sweep_plan.h"
+#include "app/sweep_runner.h"
 
 namespace screwdem {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "geometry/triangle_mesh.h"
+#include "core/triangle_mesh.h"
 
 namespace screwdem {
 
