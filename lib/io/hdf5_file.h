@@ -21,6 +21,12 @@ class Handle {
   std::int64_t id() const { return id_; }
   bool valid() const { return id_ >= 0; }
   void close();
+  /// Give up the id without closing it (the caller closes it).
+  std::int64_t release() {
+    const std::int64_t id = id_;
+    id_ = -1;
+    return id;
+  }
 
  private:
   std::int64_t id_ = -1;
@@ -44,11 +50,16 @@ class Growing {
   std::size_t rows() const { return rows_; }
 
  private:
+  std::string name_;
   Handle set_;
   Type type_ = Type::f64;
   int width_ = 1;
   std::size_t rows_ = 0;
 };
+
+// Every Error names the file; a failed write says the system's reason ("No
+// space left on device"), from the errno HDF5 recorded or, failing that, from
+// the free space of the file's file system.
 
 /// Create (truncate) a file; throws Error naming the path on failure.
 Handle create_file(const std::string& path);
@@ -56,6 +67,10 @@ Handle create_file(const std::string& path);
 Handle open_file(const std::string& path);
 /// Open a file to read and write; throws Error naming the path on failure.
 Handle open_file_rw(const std::string& path);
+/// Close a file, writing what HDF5 still holds of it; throws Error naming the
+/// file when that fails (a full disk). The handle is spent either way. Close
+/// its groups and datasets first: HDF5 closes a file with its last object.
+void close_file(Handle& file);
 Handle open_group(std::int64_t parent, const std::string& name);
 /// Open a dataset (to put attributes on it); throws Error when missing.
 Handle open_dataset(std::int64_t parent, const std::string& name);
@@ -71,7 +86,7 @@ void write_string(std::int64_t parent, const std::string& name, const std::strin
 void write_strings(std::int64_t parent, const std::string& name,
                    const std::vector<std::string>& texts);
 std::vector<std::string> read_strings(std::int64_t file, const std::string& path);
-/// Write a string attribute on an object.
+/// Write a string attribute on an object (replacing one of that name).
 void write_attribute(std::int64_t object, const std::string& name, const std::string& text);
 void write_attribute(std::int64_t object, const std::string& name, double value);
 std::string read_attribute(std::int64_t object, const std::string& name);
@@ -83,6 +98,9 @@ void write_array(std::int64_t parent, const std::string& name, Type type, int wi
 void flush(std::int64_t file);
 
 /// Read a whole 1-D or 2-D dataset of doubles / uint64 (for tests and tools).
+/// The sizes in the file are checked before anything is allocated: a dataset
+/// whose values could not fit in the file is refused, naming the file, the
+/// dataset and its claimed shape.
 std::vector<double> read_doubles(std::int64_t file, const std::string& path,
                                  std::vector<std::size_t>* shape = nullptr);
 std::vector<std::uint64_t> read_u64(std::int64_t file, const std::string& path);
@@ -90,5 +108,7 @@ std::vector<std::uint32_t> read_u32(std::int64_t file, const std::string& path);
 std::vector<std::int32_t> read_i32(std::int64_t file, const std::string& path);
 std::string read_string(std::int64_t file, const std::string& path);
 bool exists(std::int64_t file, const std::string& path);
+/// The dimensions of a dataset, read from its header without its values.
+std::vector<std::size_t> shape(std::int64_t file, const std::string& path);
 
 }  // namespace screwdem::h5
