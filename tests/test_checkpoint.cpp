@@ -18,6 +18,8 @@
 #include "io/checkpoint.h"
 #include "io/hdf5_file.h"
 #include "io/run_job.h"
+#include "disk_support.h"
+#include "file_damage.h"
 #include "support.h"
 
 using namespace screwdem;
@@ -426,4 +428,177 @@ TEST_CASE("a checkpoint refuses lists that a removal has renumbered until the re
       write_checkpoint((dir / "bad.h5").string(), scene, state, JobCounters{}, 1, "periodic"),
       Contains("between a removal or insertion and the neighbour rebuild"));
   CHECK_FALSE(fs::exists(dir / "bad.h5"));
+}
+
+namespace {
+
+// a checkpoint of 20 frictional particles in contact rows, with pair lists
+struct SmallCheckpoint {
+  Scene scene;
+  State state;
+  std::string path;
+};
+
+SmallCheckpoint small_checkpoint(const std::string& name, const fs::path& dir) {
+  test::TestEffects fx;
+  fx.friction = true;
+  SmallCheckpoint c{test::make_scene(fx, "[domain]\nmin = [0, 0, 0]\nmax = [0.05, 0.05, 0.05]\n"),
+                    {}, (dir / name).string()};
+  Simulation sim(c.scene, 1);
+  for (int k = 0; k < 20; ++k)
+    sim.add_particle(0, Vec3(0.0113 + 0.0041 * (k % 5), 0.0127 + 0.0041 * (k / 5), 0.0131),
+                     Vec3::Zero());
+  sim.refresh();
+  c.state = sim.state();
+  REQUIRE(c.state.pairs.partner.size() >= 8);
+  write_checkpoint(c.path, c.scene, c.state, JobCounters{}, 1, "periodic");
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("a flipped byte in a checkpoint's values is refused naming the file and the dataset",
+          "[checkpoint]") {
+  const fs::path dir = fresh_dir("corrupt");
+  {
+    // a particle's x: its exponent byte, which sent one particle 757 m away
+    const SmallCheckpoint c = small_checkpoint("position.h5", dir);
+    REQUIRE_NOTHROW(read_checkpoint(c.path));
+    const std::size_t at =
+        test::find_first(c.path, test::bytes_of(c.state.particles.position.data(), 2));
+    test::flip(c.path, at + 6, 0x10);
+    CHECK_THROWS_WITH(read_checkpoint(c.path),
+                      Contains(c.path) && Contains("/particles/position") &&
+                          Contains("do not match their checksum") && Contains("corrupted"));
+  }
+  {
+    // a partner in the pair list
+    const SmallCheckpoint c = small_checkpoint("pairs.h5", dir);
+    const std::size_t at =
+        test::find_once(c.path, test::bytes_of(c.state.pairs.partner.data(), 8));
+    test::flip(c.path, at, 0x80);
+    CHECK_THROWS_WITH(read_checkpoint(c.path), Contains(c.path) &&
+                                                   Contains("/contacts/pairs/partner") &&
+                                                   Contains("do not match their checksum"));
+  }
+  {
+    // the scene hash among the root attributes
+    const SmallCheckpoint c = small_checkpoint("attributes.h5", dir);
+    const std::string hash = scene_hash(c.scene);
+    const std::size_t at = test::find_first(c.path, hash);
+    test::flip(c.path, at + 3, 0x01);
+    CHECK_THROWS_WITH(read_checkpoint(c.path),
+                      Contains(c.path) && Contains("root attributes") && Contains("checksum"));
+  }
+}
+
+TEST_CASE("a checkpoint whose header claims 2^31 particles is refused before allocating",
+          "[checkpoint]") {
+  const fs::path dir = fresh_dir("claims");
+  const SmallCheckpoint c = small_checkpoint("claims.h5", dir);
+  // the first [20, 3] dataspace in the file (dimensions and maximum
+  // dimensions), a particle field's, made [2^31, 3]
+  const std::string dims = test::u64_bytes(20) + test::u64_bytes(3);
+  const std::string claimed = test::u64_bytes(std::uint64_t{1} << 31) + test::u64_bytes(3);
+  test::patch(c.path, test::find_first(c.path, dims + dims), claimed + claimed);
+  CHECK_THROWS_WITH(read_checkpoint(c.path), Contains(c.path) && Contains("/particles/") &&
+                                                 Contains("2147483648"));
+}
+
+TEST_CASE("resuming from a damaged checkpoint is refused naming the file", "[checkpoint]") {
+  const fs::path dir = fresh_dir("resume-damaged");
+  RunOptions o = options(dir);
+  o.stop_at_time = 0.005;
+  REQUIRE(run_job(bed_setup({}), o).status == "interrupted");
+  o.stop_at_time = -1;
+  o.resume = true;
+  const std::string path = (dir / "checkpoint.h5").string();
+  const Checkpoint good = read_checkpoint(path);
+  REQUIRE(good.state.pairs.partner.size() >= 8);
+
+  // the values checksummed: a flipped partner is found by its checksum
+  fs::copy_file(path, path + ".good");
+  test::flip(path, test::find_once(path, test::bytes_of(good.state.pairs.partner.data(), 8)), 0x40);
+  CHECK_THROWS_WITH(run_job(bed_setup({}), o),
+                    Contains(path) && Contains("/contacts/pairs/partner") && Contains("checksum"));
+
+  // lists that name particles out of range, checksummed as written
+  State bad = good.state;
+  bad.pairs.partner[0] = static_cast<std::uint32_t>(bad.particles.size() + 7);
+  write_checkpoint(path, bed_setup({}).scene, bad, good.job, good.threads, "final");
+  CHECK_THROWS_WITH(run_job(bed_setup({}), o), Contains(path) && Contains("does not fit") &&
+                                                   Contains("pair list names a particle"));
+
+  // the good one still resumes
+  fs::rename(path + ".good", path);
+  o.stop_at_time = 0.006;
+  CHECK(run_job(bed_setup({}), o).status == "interrupted");
+}
+
+TEST_CASE("a version 1 checkpoint without checksums is read with a warning", "[checkpoint]") {
+  const fs::path dir = fresh_dir("version-1");
+  const SmallCheckpoint c = small_checkpoint("old.h5", dir);
+  {
+    h5::Handle f = h5::open_file_rw(c.path);
+    h5::write_attribute(f.id(), "version", "1");
+    h5::close_file(f);
+  }
+  const Checkpoint read = read_checkpoint(c.path);
+  CHECK_THAT(read.warning, Contains("format version 1") && Contains("cannot be verified"));
+  CHECK(read.state.particles.position == c.state.particles.position);
+  // and a version 2 one has none
+  CHECK(read_checkpoint(small_checkpoint("new.h5", dir).path).warning.empty());
+  {
+    h5::Handle f = h5::open_file_rw(c.path);
+    h5::write_attribute(f.id(), "version", "3");
+    h5::close_file(f);
+  }
+  CHECK_THROWS_WITH(read_checkpoint(c.path),
+                    Contains(c.path) && Contains("format version 3") && Contains("reads versions 1 and 2"));
+}
+
+TEST_CASE("a checkpoint that cannot be written leaves the last good one whole", "[checkpoint]") {
+  const fs::path dir = fresh_dir("full-disk");
+  {
+    // the temporary file on /dev/full: ENOSPC at the first write
+    const SmallCheckpoint c = small_checkpoint("checkpoint.h5", dir);
+    test::link_to_dev_full(c.path + ".tmp");
+    State later = c.state;
+    later.time += 1;
+    CHECK_THROWS_WITH(
+        write_checkpoint(c.path, c.scene, later, JobCounters{}, 1, "periodic"),
+        Contains(c.path + ": cannot write the checkpoint") && Contains("No space left on device"));
+    CHECK_FALSE(fs::exists(fs::symlink_status(c.path + ".tmp")));
+    check_same_state(read_checkpoint(c.path).state, c.state);
+  }
+  test::SmallDisk disk(dir / "disk", 256 * 1024);
+  if (!disk.mounted()) {
+    WARN("skipped the full tmpfs: " << disk.why());
+    return;
+  }
+  {
+    // a whole disk full: the write fails part way
+    const SmallCheckpoint c = small_checkpoint("checkpoint.h5", disk.folder());
+    disk.fill();
+    State later = c.state;
+    later.time += 1;
+    CHECK_THROWS_WITH(
+        write_checkpoint(c.path, c.scene, later, JobCounters{}, 1, "periodic"),
+        Contains(c.path + ": cannot write the checkpoint") && Contains("No space left on device"));
+    CHECK_FALSE(fs::exists(c.path + ".tmp"));
+    check_same_state(read_checkpoint(c.path).state, c.state);
+  }
+}
+
+TEST_CASE("a run on a full disk fails naming the file and ENOSPC", "[checkpoint]") {
+  const fs::path dir = fresh_dir("run-full-disk");
+  test::SmallDisk disk(dir / "disk", 256 * 1024);
+  if (!disk.mounted()) {
+    WARN("skipped: " << disk.why());
+    return;
+  }
+  disk.fill(48 * 1024);
+  const fs::path out = disk.folder() / "out";
+  CHECK_THROWS_WITH(run_job(bed_setup({}), options(out)),
+                    Contains(out.string()) && Contains("No space left on device"));
 }

@@ -62,34 +62,7 @@ class StageClock {
 
 }  // namespace
 
-// what depends on the scene and the threads only, not on the state
-void Simulation::set_up(int threads) {
-  threads_ = resolve_threads(threads > 0 ? threads : scene_.threads);
-  forces_ = select_force_kernel(scene_.effects);
-  grid_ = CellGrid(scene_.domain, 2.0 * scene_.max_radius + list_margin(scene_));
-  tag_wall_parts(scene_, grid_);
-  settle_check_every_ = std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::llround(scene_.output.series_interval / scene_.dt)));
-}
-
-Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
-  set_up(threads);
-  state_.rng = Random(scene.seed);
-  for (const Body& b : scene.bodies) state_.poses.push_back(BodyPose::of(b.motion, 0.0, 0.0));
-  state_.body_force.assign(scene.bodies.size(), Vec3::Zero());
-  state_.body_torque.assign(scene.bodies.size(), Vec3::Zero());
-  start_phase(Phase::fill);
-  // forces at t = 0, so the first half kick has F(0)
-  insert_particles(scene_, state_);
-  refresh();
-  advance_phase();
-}
-
-Simulation::Simulation(const Scene& scene, State state, int threads)
-    : scene_(scene), state_(std::move(state)) {
-  set_up(threads);
-  // what the step indexes must fit the scene, or a step reads out of bounds
-  const State& s = state_;
+std::string saved_state_problem(const Scene& scene, const State& s) {
   const std::size_t n = s.particles.size();
   std::string why;
   if (s.poses.size() != scene.bodies.size() || s.body_force.size() != scene.bodies.size() ||
@@ -125,6 +98,38 @@ Simulation::Simulation(const Scene& scene, State state, int threads)
           why = "its wall list names a wall part out of range";
     }
   }
+  return why;
+}
+
+// what depends on the scene and the threads only, not on the state
+void Simulation::set_up(int threads) {
+  threads_ = resolve_threads(threads > 0 ? threads : scene_.threads);
+  forces_ = select_force_kernel(scene_.effects);
+  grid_ = CellGrid(scene_.domain, 2.0 * scene_.max_radius + list_margin(scene_));
+  tag_wall_parts(scene_, grid_);
+  settle_check_every_ = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(scene_.output.series_interval / scene_.dt)));
+}
+
+Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
+  set_up(threads);
+  state_.rng = Random(scene.seed);
+  for (const Body& b : scene.bodies) state_.poses.push_back(BodyPose::of(b.motion, 0.0, 0.0));
+  state_.body_force.assign(scene.bodies.size(), Vec3::Zero());
+  state_.body_torque.assign(scene.bodies.size(), Vec3::Zero());
+  start_phase(Phase::fill);
+  // forces at t = 0, so the first half kick has F(0)
+  insert_particles(scene_, state_);
+  refresh();
+  advance_phase();
+}
+
+Simulation::Simulation(const Scene& scene, State state, int threads)
+    : scene_(scene), state_(std::move(state)) {
+  set_up(threads);
+  // what the step indexes must fit the scene, or a step reads out of bounds
+  const State& s = state_;
+  const std::string why = saved_state_problem(scene, s);
   if (!why.empty()) throw Error("the saved state does not fit scene '" + scene.name + "': " + why);
   // non-finite values are reported by the first step (inside the job, which
   // then saves what it has); deep overlaps are worth a warning at the start

@@ -20,6 +20,11 @@ const char* stage_name(Stage s);
 /// Wall time spent in each stage since the Simulation was made, s.
 using StageTimes = std::array<double, kStages>;
 
+/// Why a saved state (a checkpoint's) does not fit `scene`, empty if it does:
+/// the counts of bodies and fills, the particle types, and the contact lists
+/// (ordered, in range, with their histories), all that a step indexes by.
+std::string saved_state_problem(const Scene& scene, const State& state);
+
 /// Drives a State through the phases fill -> settle -> run -> done.
 class Simulation {
  public:

@@ -1,15 +1,17 @@
 #include "io/checkpoint.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <new>
+#include <optional>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
+#include "dem/simulation.h"
 #include "io/hdf5_file.h"
 #include "io/toml_reader.h"
 
@@ -17,11 +19,13 @@ namespace screwdem {
 namespace {
 
 constexpr const char* kFormat = "screwdem checkpoint";
-constexpr const char* kVersion = "1";
+// version 2 added the checksums; version 1 files are read unverified
+constexpr const char* kVersion = "2";
+constexpr const char* kUnverifiedVersion = "1";
 
 // ---- hashes of the scene text
 
-std::string fnv1a_hex(const std::string& text) {
+std::string fnv1a_hex(std::string_view text) {
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : text) {
     h ^= c;
@@ -74,6 +78,29 @@ std::string first_difference(const std::string& a, const std::string& b) {
   }
 }
 
+// ---- checksums: FNV-1a 64 of a dataset's values as stored (native byte
+// order, rows one after another), kept as the dataset's attribute "checksum"
+
+std::string digest(const void* data, std::size_t bytes) {
+  return fnv1a_hex(std::string_view(static_cast<const char*>(data), bytes));
+}
+
+// the root attributes, in one text: a flipped byte in the scene hash would
+// otherwise read as a checkpoint of another scene
+std::string attributes_text(const std::vector<std::string>& values) {
+  std::string all;
+  for (const std::string& v : values) all += v + '\0';
+  return all;
+}
+
+constexpr const char* kRootAttributes[] = {"format",    "version",  "kind",   "scene_name",
+                                           "scene_hash", "bed_hash", "threads"};
+
+void put_checksum(std::int64_t g, const std::string& name, const void* data, std::size_t bytes) {
+  h5::Handle set = h5::open_dataset(g, name);
+  h5::write_attribute(set.id(), "checksum", digest(data, bytes));
+}
+
 // ---- typed arrays
 
 template <class T>
@@ -92,6 +119,7 @@ template <class T>
 void put(std::int64_t g, const std::string& name, const std::vector<T>& v) {
   static_assert(!std::is_same_v<T, Vec3> || sizeof(Vec3) == 3 * sizeof(double));
   h5::write_array(g, name, h5_type<T>(), std::is_same_v<T, Vec3> ? 3 : 1, v.data(), v.size());
+  put_checksum(g, name, v.data(), v.size() * sizeof(T));
 }
 
 template <class T>
@@ -99,58 +127,119 @@ void put1(std::int64_t g, const std::string& name, T value) {
   put(g, name, std::vector<T>{value});
 }
 
-template <class T>
-std::vector<T> get(std::int64_t g, const std::string& name) {
-  if constexpr (std::is_same_v<T, Vec3>) {
-    std::vector<std::size_t> shape;
-    const std::vector<double> d = h5::read_doubles(g, name, &shape);
-    const bool empty = !shape.empty() && shape[0] == 0;
-    if (!empty && (shape.size() != 2 || shape[1] != 3))
-      throw Error("dataset " + name + " is not [rows, 3]");
-    std::vector<Vec3> v(d.size() / 3);
-    for (std::size_t k = 0; k < v.size(); ++k) v[k] = Vec3(d[3 * k], d[3 * k + 1], d[3 * k + 2]);
+void put_text(std::int64_t g, const std::string& name, const std::string& text) {
+  h5::write_string(g, name, text);
+  put_checksum(g, name, text.data(), text.size());
+}
+
+// What a dataset's row count must be, from another dataset read before it:
+// checked before the values are allocated and read.
+struct Rows {
+  std::size_t count = 0;
+  std::string because;  // "(the rows of /particles/id)", for the message
+};
+
+// Reads the datasets of one checkpoint, each checked against its checksum
+// (format version 2 on) and its rows against what the others say.
+class Reader {
+ public:
+  Reader(std::int64_t root, bool verify) : root_(root), verify_(verify) {}
+
+  template <class T>
+  std::vector<T> get(const std::string& name, const std::optional<Rows>& rows = std::nullopt) {
+    if (rows) {
+      const std::vector<std::size_t> dims = h5::shape(root_, name);
+      const std::size_t have = dims.empty() ? 1 : dims[0];
+      if (have != rows->count)
+        throw Error("dataset " + name + " has " + std::to_string(have) + " rows, expected " +
+                    std::to_string(rows->count) + " " + rows->because);
+    }
+    std::vector<T> v;
+    if constexpr (std::is_same_v<T, Vec3>) {
+      std::vector<std::size_t> shape;
+      const std::vector<double> d = h5::read_doubles(root_, name, &shape);
+      const bool empty = !shape.empty() && shape[0] == 0;
+      if (!empty && (shape.size() != 2 || shape[1] != 3))
+        throw Error("dataset " + name + " is not [rows, 3]");
+      v.resize(d.size() / 3);
+      for (std::size_t k = 0; k < v.size(); ++k) v[k] = Vec3(d[3 * k], d[3 * k + 1], d[3 * k + 2]);
+    } else if constexpr (std::is_same_v<T, double>) {
+      v = h5::read_doubles(root_, name);
+    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+      v = h5::read_u64(root_, name);
+    } else if constexpr (std::is_same_v<T, std::int32_t>) {
+      v = h5::read_i32(root_, name);
+    } else {
+      v = h5::read_u32(root_, name);
+    }
+    verify(name, v.data(), v.size() * sizeof(T));
     return v;
-  } else if constexpr (std::is_same_v<T, double>) {
-    return h5::read_doubles(g, name);
-  } else if constexpr (std::is_same_v<T, std::uint64_t>) {
-    return h5::read_u64(g, name);
-  } else if constexpr (std::is_same_v<T, std::int32_t>) {
-    return h5::read_i32(g, name);
-  } else {
-    return h5::read_u32(g, name);
   }
-}
 
-template <class T>
-T get1(std::int64_t g, const std::string& name) {
-  const std::vector<T> v = get<T>(g, name);
-  if (v.size() != 1) throw Error("dataset " + name + " should hold one value");
-  return v[0];
-}
+  template <class T>
+  T get1(const std::string& name) {
+    const std::vector<T> v = get<T>(name);
+    if (v.size() != 1) throw Error("dataset " + name + " should hold one value");
+    return v[0];
+  }
 
-// make a file's data reach the disk
-void sync_path(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw Error(path + ": cannot open to sync");
-  const int rc = ::fsync(fd);
-  ::close(fd);
-  if (rc != 0) throw Error(path + ": fsync failed");
-}
+  std::string text(const std::string& name) {
+    const std::string t = h5::read_string(root_, name);
+    verify(name, t.data(), t.size());
+    return t;
+  }
+
+  // the root attributes against their checksum
+  void verify_attributes(const std::vector<std::string>& values) {
+    if (!verify_) return;
+    const std::string stored = h5::read_attribute(root_, "attributes_checksum");
+    const std::string all = attributes_text(values);
+    const std::string computed = digest(all.data(), all.size());
+    if (stored != computed)
+      throw Error("the root attributes (format, kind, scene name and hashes, threads) do not match "
+                  "their checksum (stored " + stored + ", computed " + computed +
+                  "): the file is corrupted" + kCorruptAdvice);
+  }
+
+  static constexpr const char* kCorruptAdvice =
+      "; resume from an earlier copy, or run afresh without --resume";
+
+ private:
+  void verify(const std::string& name, const void* data, std::size_t bytes) {
+    if (!verify_) return;
+    std::string stored;
+    {
+      h5::Handle set = h5::open_dataset(root_, name);
+      try {
+        stored = h5::read_attribute(set.id(), "checksum");
+      } catch (const Error&) {
+        throw Error("dataset " + name + " has no checksum: the file is damaged");
+      }
+    }
+    const std::string computed = digest(data, bytes);
+    if (stored != computed)
+      throw Error("dataset " + name + ": its values do not match their checksum (stored " + stored +
+                  ", computed " + computed + "): the file is corrupted" + kCorruptAdvice);
+  }
+
+  std::int64_t root_;
+  bool verify_;
+};
 
 void write_all(const std::string& path, const Scene& scene, const State& s, const JobCounters& job,
                int threads, const std::string& kind) {
   h5::Handle f = h5::create_file(path);
   const auto root = f.id();
-  h5::write_attribute(root, "format", kFormat);
-  h5::write_attribute(root, "version", kVersion);
-  h5::write_attribute(root, "kind", kind);
-  h5::write_attribute(root, "scene_name", scene.name);
-  h5::write_attribute(root, "scene_hash", scene_hash(scene));
-  h5::write_attribute(root, "bed_hash", bed_hash(scene));
-  h5::write_attribute(root, "threads", std::to_string(threads));
+  const std::vector<std::string> attributes = {kFormat,          kVersion,        kind,
+                                               scene.name,       scene_hash(scene), bed_hash(scene),
+                                               std::to_string(threads)};
+  for (std::size_t k = 0; k < attributes.size(); ++k)
+    h5::write_attribute(root, kRootAttributes[k], attributes[k]);
+  const std::string all = attributes_text(attributes);
+  h5::write_attribute(root, "attributes_checksum", digest(all.data(), all.size()));
   {
     h5::Handle g = h5::create_group(root, "scene");
-    h5::write_string(g.id(), "resolved", scene.resolved_text);
+    put_text(g.id(), "resolved", scene.resolved_text);
   }
 
   // scalars of the state, and the random stream
@@ -168,7 +257,7 @@ void write_all(const std::string& path, const Scene& scene, const State& s, cons
     put1<std::uint64_t>(id, "rebuild_needed", s.rebuild_needed);
     std::ostringstream rng;
     rng << s.rng;
-    h5::write_string(id, "rng", rng.str());
+    put_text(id, "rng", rng.str());
   }
 
   // every particle field, from the one table
@@ -193,6 +282,7 @@ void write_all(const std::string& path, const Scene& scene, const State& s, cons
     }
     put(g.id(), "angle", angle);
     h5::write_array(g.id(), "rotation", h5::Type::f64, 9, rotation.data(), s.poses.size());
+    put_checksum(g.id(), "rotation", rotation.data(), rotation.size() * sizeof(double));
     put(g.id(), "angular_velocity", omega);
     put(g.id(), "force", s.body_force);
     put(g.id(), "torque", s.body_torque);
@@ -254,6 +344,7 @@ void write_all(const std::string& path, const Scene& scene, const State& s, cons
     put1<std::uint64_t>(g.id(), "particle_steps", job.particle_steps);
   }
   h5::flush(root);
+  h5::close_file(f);  // what HDF5 still holds is written here, and checked
 }
 
 Checkpoint read_all(const std::string& path) {
@@ -266,50 +357,62 @@ Checkpoint read_all(const std::string& path) {
   } catch (const Error&) {
   }
   if (format != kFormat) throw Error("not a screwdem checkpoint");
-  if (const std::string v = h5::read_attribute(root, "version"); v != kVersion)
-    throw Error("checkpoint format version " + v + ", this screwdem reads version " + kVersion);
+  const std::string version = h5::read_attribute(root, "version");
+  if (version != kVersion && version != kUnverifiedVersion)
+    throw Error("checkpoint format version " + version + ", this screwdem reads versions " +
+                kUnverifiedVersion + " and " + kVersion);
+  const bool verify = version == kVersion;
+  if (!verify)
+    c.warning = "format version " + version +
+                ", written by an older screwdem without checksums: its contents cannot be verified";
   c.kind = h5::read_attribute(root, "kind");
   c.scene_name = h5::read_attribute(root, "scene_name");
   c.scene_hash = h5::read_attribute(root, "scene_hash");
   c.bed_hash = h5::read_attribute(root, "bed_hash");
-  c.threads = std::stoi(h5::read_attribute(root, "threads"));
-  c.resolved_text = h5::read_string(root, "/scene/resolved");
+  const std::string threads = h5::read_attribute(root, "threads");
+  Reader in(root, verify);
+  in.verify_attributes({format, version, c.kind, c.scene_name, c.scene_hash, c.bed_hash, threads});
+  try {
+    c.threads = std::stoi(threads);
+  } catch (const std::exception&) {
+    throw Error("attribute threads is '" + threads + "', not a number");
+  }
+  c.resolved_text = in.text("/scene/resolved");
 
   State& s = c.state;
-  s.time = get1<double>(root, "/state/time");
-  s.phase_start = get1<double>(root, "/state/phase_start");
-  s.max_displacement2 = get1<double>(root, "/state/max_displacement2");
-  s.step = get1<std::uint64_t>(root, "/state/step");
-  s.next_id = get1<std::uint64_t>(root, "/state/next_id");
-  s.rebuilds = get1<std::uint64_t>(root, "/state/rebuilds");
-  const std::uint64_t phase = get1<std::uint64_t>(root, "/state/phase");
+  s.time = in.get1<double>("/state/time");
+  s.phase_start = in.get1<double>("/state/phase_start");
+  s.max_displacement2 = in.get1<double>("/state/max_displacement2");
+  s.step = in.get1<std::uint64_t>("/state/step");
+  s.next_id = in.get1<std::uint64_t>("/state/next_id");
+  s.rebuilds = in.get1<std::uint64_t>("/state/rebuilds");
+  const std::uint64_t phase = in.get1<std::uint64_t>("/state/phase");
   if (phase > static_cast<std::uint64_t>(Phase::done))
     throw Error("unknown phase " + std::to_string(phase));
   s.phase = static_cast<Phase>(phase);
-  s.detached = get1<std::uint64_t>(root, "/state/detached") != 0;
-  s.rebuild_needed = get1<std::uint64_t>(root, "/state/rebuild_needed") != 0;
+  s.detached = in.get1<std::uint64_t>("/state/detached") != 0;
+  s.rebuild_needed = in.get1<std::uint64_t>("/state/rebuild_needed") != 0;
   {
-    std::istringstream rng(h5::read_string(root, "/state/rng"));
+    std::istringstream rng(in.text("/state/rng"));
     rng >> s.rng;
     if (!rng) throw Error("the random stream state is unreadable");
   }
 
-  std::size_t n = 0;
-  bool first = true;
+  // every field has the rows of the first
+  std::optional<Rows> particles;
   for_each_field(s.particles, [&](const char* name, const char*, bool, auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
-    v = get<T>(root, std::string("/particles/") + name);
-    if (first) n = v.size();
-    first = false;
-    if (v.size() != n)
-      throw Error(std::string("particle field ") + name + " has a different length");
+    const std::string dataset = std::string("/particles/") + name;
+    v = in.get<T>(dataset, particles);
+    if (!particles) particles = Rows{v.size(), "(the rows of " + dataset + ")"};
   });
+  const std::size_t n = particles ? particles->count : 0;
 
   {
-    const std::vector<double> angle = get<double>(root, "/bodies/angle");
-    std::vector<std::size_t> shape;
-    const std::vector<double> rotation = h5::read_doubles(root, "/bodies/rotation", &shape);
-    const std::vector<Vec3> omega = get<Vec3>(root, "/bodies/angular_velocity");
+    const std::vector<double> angle = in.get<double>("/bodies/angle");
+    const Rows bodies{angle.size(), "(the rows of /bodies/angle)"};
+    const std::vector<double> rotation = in.get<double>("/bodies/rotation", bodies);
+    const std::vector<Vec3> omega = in.get<Vec3>("/bodies/angular_velocity", bodies);
     if (rotation.size() != 9 * angle.size() || omega.size() != angle.size())
       throw Error("the body poses are incomplete");
     for (std::size_t b = 0; b < angle.size(); ++b) {
@@ -320,45 +423,63 @@ Checkpoint read_all(const std::string& path) {
       p.angular_velocity = omega[b];
       s.poses.push_back(p);
     }
-    s.body_force = get<Vec3>(root, "/bodies/force");
-    s.body_torque = get<Vec3>(root, "/bodies/torque");
+    s.body_force = in.get<Vec3>("/bodies/force", bodies);
+    s.body_torque = in.get<Vec3>("/bodies/torque", bodies);
   }
 
-  s.pairs.offset = get<std::uint32_t>(root, "/contacts/pairs/offset");
-  s.pairs.partner = get<std::uint32_t>(root, "/contacts/pairs/partner");
-  s.pairs.history = get<Vec3>(root, "/contacts/pairs/history");
-  s.walls.offset = get<std::uint32_t>(root, "/contacts/walls/offset");
-  s.walls.part = get<std::uint32_t>(root, "/contacts/walls/part");
-  s.walls.history = get<Vec3>(root, "/contacts/walls/history");
-  s.carry.pair_keys = get<std::uint64_t>(root, "/contacts/carry/pair_keys");
-  s.carry.pair_values = get<Vec3>(root, "/contacts/carry/pair_values");
-  s.carry.wall_keys = get<std::uint64_t>(root, "/contacts/carry/wall_keys");
-  s.carry.wall_values = get<Vec3>(root, "/contacts/carry/wall_values");
-  if (s.carry.pair_keys.size() != s.carry.pair_values.size() ||
-      s.carry.wall_keys.size() != s.carry.wall_values.size())
-    throw Error("the tangential history carry is incomplete");
+  // the lists: offsets of every particle, then as many entries as they end at
+  const auto list = [&](const std::string& group, const char* entries, auto& offset, auto& index,
+                        std::vector<Vec3>& history) {
+    const std::string at = "/contacts/" + group + "/";
+    offset = in.get<std::uint32_t>(at + "offset");
+    if (!offset.empty() && offset.size() != n + 1)
+      throw Error("dataset " + at + "offset has " + std::to_string(offset.size()) +
+                  " rows, expected " + std::to_string(n + 1) + " (the particles and one)");
+    const std::size_t count = offset.empty() ? 0 : offset.back();
+    index = in.get<std::uint32_t>(at + entries,
+                                  Rows{count, "(the end of " + at + "offset)"});
+    const std::vector<std::size_t> dims = h5::shape(root, at + "history");
+    if (!dims.empty() && dims[0] != 0 && dims[0] != count)
+      throw Error("dataset " + at + "history has " + std::to_string(dims[0]) + " rows, expected 0 or " +
+                  std::to_string(count) + " (the rows of " + at + entries + ")");
+    history = in.get<Vec3>(at + "history");
+  };
+  list("pairs", "partner", s.pairs.offset, s.pairs.partner, s.pairs.history);
+  list("walls", "part", s.walls.offset, s.walls.part, s.walls.history);
+  s.carry.pair_keys = in.get<std::uint64_t>("/contacts/carry/pair_keys");
+  s.carry.pair_values = in.get<Vec3>("/contacts/carry/pair_values",
+                                     Rows{s.carry.pair_keys.size(), "(the rows of pair_keys)"});
+  s.carry.wall_keys = in.get<std::uint64_t>("/contacts/carry/wall_keys");
+  s.carry.wall_values = in.get<Vec3>("/contacts/carry/wall_values",
+                                     Rows{s.carry.wall_keys.size(), "(the rows of wall_keys)"});
 
-  s.fill_inserted = get<std::uint64_t>(root, "/fills/inserted");
-  s.fill_next_batch = get<double>(root, "/fills/next_batch");
-  s.ledger.inserted = get1<std::uint64_t>(root, "/ledger/inserted");
-  s.ledger.discharged = get1<std::uint64_t>(root, "/ledger/discharged");
-  s.ledger.lost = get1<std::uint64_t>(root, "/ledger/lost");
+  s.fill_inserted = in.get<std::uint64_t>("/fills/inserted");
+  s.fill_next_batch =
+      in.get<double>("/fills/next_batch", Rows{s.fill_inserted.size(), "(the rows of /fills/inserted)"});
+  s.ledger.inserted = in.get1<std::uint64_t>("/ledger/inserted");
+  s.ledger.discharged = in.get1<std::uint64_t>("/ledger/discharged");
+  s.ledger.lost = in.get1<std::uint64_t>("/ledger/lost");
   {
-    const auto id = get<std::uint64_t>(root, "/discharges/id");
-    const auto time = get<double>(root, "/discharges/time");
-    const auto outlet = get<std::int32_t>(root, "/discharges/outlet");
-    const auto mass = get<double>(root, "/discharges/mass");
-    if (time.size() != id.size() || outlet.size() != id.size() || mass.size() != id.size())
-      throw Error("the discharge records are incomplete");
+    const auto id = in.get<std::uint64_t>("/discharges/id");
+    const Rows records{id.size(), "(the rows of /discharges/id)"};
+    const auto time = in.get<double>("/discharges/time", records);
+    const auto outlet = in.get<std::int32_t>("/discharges/outlet", records);
+    const auto mass = in.get<double>("/discharges/mass", records);
     for (std::size_t k = 0; k < id.size(); ++k)
       s.discharges.push_back({id[k], time[k], outlet[k], mass[k]});
   }
 
-  c.job.settle_time = get1<double>(root, "/job/settle_time");
-  c.job.run_start = get1<double>(root, "/job/run_start");
-  c.job.wall_time = get1<double>(root, "/job/wall_time");
-  c.job.particle_steps = get1<std::uint64_t>(root, "/job/particle_steps");
+  c.job.settle_time = in.get1<double>("/job/settle_time");
+  c.job.run_start = in.get1<double>("/job/run_start");
+  c.job.wall_time = in.get1<double>("/job/wall_time");
+  c.job.particle_steps = in.get1<std::uint64_t>("/job/particle_steps");
   return c;
+}
+
+// `message` without a leading "path: ", which the caller's message already names
+std::string without_path(const std::string& message, const std::string& path) {
+  const std::string prefix = path + ": ";
+  return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
 }
 
 }  // namespace
@@ -372,7 +493,6 @@ std::string bed_hash(const Scene& scene) {
 
 void write_checkpoint(const std::string& path, const Scene& scene, const State& state,
                       const JobCounters& job, int threads, const std::string& kind) {
-  namespace fs = std::filesystem;
   // lists saved verbatim must describe the particles saved with them; they
   // do between steps, not between a removal and the rebuild that follows it
   if (!state.list_slot.empty())
@@ -380,34 +500,47 @@ void write_checkpoint(const std::string& path, const Scene& scene, const State& 
                        "neighbour rebuild (the contact lists are renumbered at the rebuild)");
   const std::string tmp = path + ".tmp";
   try {
-    write_all(tmp, scene, state, job, threads, kind);  // the file is closed here
-    sync_path(tmp);
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) throw Error("cannot rename " + tmp + " to it: " + ec.message());
-    // the rename itself reaches the disk with its folder
-    const fs::path folder = fs::path(path).parent_path();
-    sync_path(folder.empty() ? std::string(".") : folder.string());
+    write_all(tmp, scene, state, job, threads, kind);  // written, flushed and closed here
+    sync_and_rename(tmp, path);
   } catch (const Error& e) {
     std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw Error(path + ": cannot write the checkpoint: " + e.what());
+    std::filesystem::remove(tmp, ignored);
+    throw Error(path + ": cannot write the checkpoint (the previous one, if any, is kept whole): " +
+                without_path(e.what(), path));
   }
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path +
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw Error(path +
                 ": no checkpoint there (a run writes one every [output] checkpoint_interval and "
                 "when Ctrl-C or SIGTERM stops it)");
+  if (fs::is_directory(status)) throw Error(path + ": is a folder, expected a checkpoint file");
+  Checkpoint c;
   try {
-    return read_all(path);
+    c = read_all(path);
   } catch (const Error& e) {
-    throw Error(path + ": cannot read the checkpoint: " + e.what());
+    throw Error(path + ": cannot read the checkpoint: " + without_path(e.what(), path));
+  } catch (const std::bad_alloc&) {
+    throw Error(path + ": cannot read the checkpoint: out of memory");
   }
+  if (!c.warning.empty()) std::fprintf(stderr, "note: %s: %s\n", path.c_str(), c.warning.c_str());
+  return c;
 }
 
+namespace {
+// every refusal names the checkpoint
+void check_fits(const Checkpoint& c, const Scene& scene, const std::string& path) {
+  if (const std::string why = saved_state_problem(scene, c.state); !why.empty())
+    throw Error(path + ": the saved state does not fit scene '" + scene.name + "': " + why +
+                " (a damaged checkpoint, or one of another build of the scene)");
+}
+}  // namespace
+
 void check_same_scene(const Checkpoint& c, const Scene& scene, const std::string& path) {
-  if (c.scene_hash == scene_hash(scene)) return;
+  if (c.scene_hash == scene_hash(scene)) return check_fits(c, scene, path);
   const std::string why =
       first_difference(normalised(c.resolved_text, false), normalised(scene.resolved_text, false));
   throw Error(path + ": written by a run of another scene ('" + c.scene_name + "', hash " +
@@ -439,6 +572,7 @@ void adopt_bed(Checkpoint& c, const Scene& scene, const std::string& path) {
     const Motion& m = scene.bodies[b].motion;
     s.poses[b] = BodyPose::of(m, s.poses[b].angle, s.phase == Phase::run ? m.speed : 0.0);
   }
+  check_fits(c, scene, path);
 }
 
 }  // namespace screwdem

@@ -3,10 +3,11 @@
 // every speed from one settled bed (`screwdem run --from settled.h5`).
 //
 // Layout of checkpoint.h5 (and settled.h5), SI units:
-//   /  attributes   format = "screwdem checkpoint", version = "1",
+//   /  attributes   format = "screwdem checkpoint", version = "2",
 //                   kind = periodic | final | settled, scene_name,
 //                   scene_hash, bed_hash (FNV-1a 64 of the normalised resolved
-//                   scene text, hex; see scene_hash() and bed_hash()), threads
+//                   scene text, hex; see scene_hash() and bed_hash()), threads,
+//                   attributes_checksum (of the attributes before it)
 //   /scene/resolved                       the resolved scene text (to name a difference)
 //   /state/{time, phase_start, max_displacement2}        f64 [1]
 //   /state/{step, next_id, rebuilds, phase, detached, rebuild_needed}  u64 [1]
@@ -25,8 +26,14 @@
 //   /ledger/{inserted, discharged, lost}  u64 [1]
 //   /discharges/{id u64, time f64, outlet i32, mass f64} [D]
 //   /job/{settle_time, run_start, wall_time} f64 [1], /job/particle_steps u64 [1]
+// Every dataset carries an attribute `checksum`: FNV-1a 64 (hex) of its values
+// as stored (native byte order, row after row; text: its bytes). Reading
+// verifies each one and refuses a checkpoint whose values do not match,
+// naming the file and the dataset; every size is checked against the file's
+// size and the other datasets' counts before anything is allocated. Version 1
+// files (before the checksums) are read unverified, with a note saying so.
 // Written to a temporary file, fsync'ed, then renamed over the old one, so a
-// kill during the write leaves the previous checkpoint whole.
+// kill or a full disk during the write leaves the previous checkpoint whole.
 #pragma once
 
 #include <cstdint>
@@ -54,6 +61,7 @@ struct Checkpoint {
   std::string scene_hash, bed_hash;  ///< hex
   std::string resolved_text;
   int threads = 0;  ///< threads of the run that wrote it
+  std::string warning;  ///< why its contents are not verified (format version 1), empty if they are
 };
 
 /// Hash of the scene for --resume: the resolved text with what cannot change
@@ -73,16 +81,20 @@ void write_checkpoint(const std::string& path, const Scene& scene, const State& 
                       const JobCounters& job, int threads, const std::string& kind);
 
 /// Read a checkpoint. Throws Error naming the path if it is missing, not a
-/// checkpoint, or incomplete.
+/// checkpoint, incomplete, or damaged (a checksum or a size that does not
+/// match, naming the dataset). A version 1 checkpoint is read unverified and
+/// its `warning` says so (also printed to stderr as a note).
 Checkpoint read_checkpoint(const std::string& path);
 
 /// Refuse (Error naming `path` and the first line that differs) a checkpoint
-/// of another scene than `scene`, for --resume.
+/// of another scene than `scene`, for --resume; and one whose state does not
+/// fit the scene (bodies, fills, particle types, contact lists), naming `path`.
 void check_same_scene(const Checkpoint& c, const Scene& scene, const std::string& path);
 
 /// Refuse a checkpoint whose bed differs from `scene`'s (bed_hash), or whose
 /// bodies have already turned, for --from. Then make the state `scene`'s:
-/// body poses at the saved angles with `scene`'s speeds.
+/// body poses at the saved angles with `scene`'s speeds; and refuse it, naming
+/// `path`, when the state does not fit the scene.
 void adopt_bed(Checkpoint& c, const Scene& scene, const std::string& path);
 
 }  // namespace screwdem
