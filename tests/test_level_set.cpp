@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "geometry/level_set.h"
 #include "geometry/level_set_shape.h"
+#include "disk_support.h"
 #include "level_set_support.h"
 
 using namespace screwdem;
@@ -377,4 +378,21 @@ TEST_CASE("several threads asking the cache for one grid all get it", "[level_se
   int leftovers = 0;
   for (const auto& e : fs::directory_iterator(dir)) leftovers += e.path().extension() != ".vdb";
   CHECK(leftovers == 0);
+}
+
+TEST_CASE("a level set saved to a full disk fails naming the file and leaves none", "[level_set]") {
+  const std::string dir = scratch("full-disk");
+  test::SmallDisk disk(fs::path(dir) / "disk", 64 * 1024);
+  if (!disk.mounted()) {
+    WARN("skipped: " << disk.why());
+    return;
+  }
+  const LevelSet built = LevelSet::from_mesh(small_cylinder(), small_settings());
+  const std::string path = (disk.folder() / "cylinder.vdb").string();
+  disk.fill();
+  CHECK_THROWS_WITH(built.save(path), Catch::Contains("cannot write level-set file " + path) &&
+                                          Catch::Contains("No space left on device"));
+  CHECK_FALSE(fs::exists(path));
+  for (const auto& entry : fs::directory_iterator(disk.folder()))
+    CHECK(entry.path().filename() == "filler");
 }

@@ -9,6 +9,8 @@
 #include "sweep/results_table.h"
 #include "sweep/sweep_plots.h"
 #include "sweep/sweep_report.h"
+#include "sweep/task_folder.h"
+#include "disk_support.h"
 #include "sweep_support.h"
 
 using namespace screwdem;
@@ -84,4 +86,43 @@ TEST_CASE("the report gives each design's working-range end and plots every view
   } else {
     WARN("gnuplot is not installed: the sweep's plots are not checked");
   }
+}
+
+TEST_CASE("the sweep's table and report on a full disk name the file and keep the last ones",
+          "[sweep]") {
+  const fs::path dir = test::tiny_sweep_dir("report-full-disk");
+  std::ofstream(dir / "speeds.toml") << "[sweep]\nbase = \"tiny-feeder.toml\"\nshare_beds = false\n"
+                                        "[parameters]\n\"feeder.rpm\" = [300, 600]\n";
+  const SweepPlan plan = make_plan(read_sweep_file((dir / "speeds.toml").string()), 1);
+  const fs::path out = dir / "out";
+  write_summary(out / plan.tasks[0].folder, "continuous", 50);
+  const SweepReportFiles files = write_sweep_report(plan, out.string());
+  write_summary(out / plan.tasks[1].folder, "continuous", 80);
+  // each file in turn on a full disk: the error names it, the last one stays
+  for (const std::string& path : {files.csv, files.h5, files.markdown}) {
+    INFO(path);
+    const std::string before = test::slurp(path);
+    test::link_to_dev_full(path + ".tmp");
+    CHECK_THROWS_WITH(write_sweep_report(plan, out.string()),
+                      Contains(path) && Contains("No space left on device"));
+    CHECK(test::slurp(path) == before);
+    CHECK_FALSE(fs::exists(fs::symlink_status(path + ".tmp")));
+  }
+}
+
+TEST_CASE("a task's scene copy on a full disk names the file", "[sweep]") {
+  const fs::path dir = test::tiny_sweep_dir("task-full-disk");
+  std::ofstream(dir / "speeds.toml") << "[sweep]\nbase = \"tiny-feeder.toml\"\nshare_beds = false\n"
+                                        "[parameters]\n\"feeder.rpm\" = [300, 600]\n";
+  const SweepPlan plan = make_plan(read_sweep_file((dir / "speeds.toml").string()), 1);
+  const fs::path out = dir / "out";
+  const fs::path scene = fs::path(task_dir(plan, 0, out.string())) / "scene.toml";
+  fs::create_directories(scene.parent_path());
+  test::link_to_dev_full(scene.string() + ".tmp");
+  CHECK_THROWS_WITH(prepare_task(plan, 0, out.string()),
+                    Contains(scene.string()) && Contains("No space left on device"));
+  CHECK_FALSE(fs::exists(fs::symlink_status(scene)));
+  fs::remove(scene.string() + ".tmp");
+  prepare_task(plan, 0, out.string());
+  CHECK(test::slurp(scene) == plan.tasks[0].scene_text);
 }

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/gnuplot.h"
 
@@ -22,8 +22,7 @@ void StudyTable::print() const {
 }
 
 void StudyTable::write_csv(const std::string& path) const {
-  std::ofstream f(path);
-  if (!f) throw Error(path + ": cannot write the study's table");
+  std::ostringstream f;
   for (std::size_t c = 0; c < columns.size(); ++c) f << (c ? "," : "") << columns[c];
   f << "\n";
   f.precision(10);
@@ -31,7 +30,7 @@ void StudyTable::write_csv(const std::string& path) const {
     for (std::size_t c = 0; c < row.size(); ++c) f << (c ? "," : "") << row[c];
     f << "\n";
   }
-  if (!f) throw Error(path + ": writing the study's table failed");
+  write_file_atomically(path, f.str());
 }
 
 void StudyTable::plot(const std::string& png, int cost, const std::vector<int>& errors) const {

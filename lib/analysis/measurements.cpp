@@ -3,9 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 #include "analysis/contact_survey.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace screwdem {
@@ -33,8 +34,7 @@ void write_network_vtk(const std::string& path, const Scene& scene, const State&
     b.push_back(s.particles.position[c.j]);
     f.push_back(c.normal_force / weight);
   });
-  std::ofstream o(path);
-  if (!o) throw Error(path + ": cannot write the force network");
+  std::ostringstream o;
   o << "# vtk DataFile Version 3.0\nscrewdem normal contact forces at t = " << s.time
     << " s (units of |mg|)\nASCII\nDATASET POLYDATA\nPOINTS " << 2 * a.size() << " double\n";
   for (std::size_t k = 0; k < a.size(); ++k)
@@ -43,6 +43,7 @@ void write_network_vtk(const std::string& path, const Scene& scene, const State&
   for (std::size_t k = 0; k < a.size(); ++k) o << "2 " << 2 * k << " " << 2 * k + 1 << "\n";
   o << "CELL_DATA " << a.size() << "\nSCALARS normal_force_mg double 1\nLOOKUP_TABLE default\n";
   for (double v : f) o << v << "\n";
+  write_file_atomically(path, o.str());
 }
 
 }  // namespace
@@ -125,10 +126,11 @@ void Measurements::after_sample(const State& s) {
     write_network_vtk((std::filesystem::path(out_dir_) / rel).string(), scene_, s, spec_.force_network, weight_);
     network_index_.push_back({s.time, rel});
     // a ParaView collection, so the files play as one time series
-    std::ofstream pvd(std::filesystem::path(out_dir_) / "force_network.pvd");
+    std::ostringstream pvd;
     pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n <Collection>\n";
     for (const auto& [t, f] : network_index_) pvd << "  <DataSet timestep=\"" << t << "\" file=\"" << f << "\"/>\n";
     pvd << " </Collection>\n</VTKFile>\n";
+    write_file_atomically((std::filesystem::path(out_dir_) / "force_network.pvd").string(), pvd.str());
     next_network_ = s.time + spec_.force_network.interval - 0.5 * scene_.dt;
   }
   if (velocity_) {

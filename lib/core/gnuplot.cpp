@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace screwdem {
@@ -38,11 +39,17 @@ void run_gnuplot(std::string script, const std::string& data, const std::string&
                 fs::temp_directory_path().string());
   const fs::path dir = tmpl;
   const fs::path data_file = dir / "plot.dat", script_file = dir / "plot.gp", log = dir / "gnuplot.log";
-  std::ofstream(data_file) << data;
   const std::string quoted_data = gnuplot_quoted(data_file.string());
   for (std::size_t at = 0; (at = script.find("$DATA", at)) != std::string::npos; at += quoted_data.size())
     script.replace(at, 5, quoted_data);
-  std::ofstream(script_file) << script;
+  try {
+    write_file_atomically(data_file.string(), data);
+    write_file_atomically(script_file.string(), script);
+  } catch (const Error&) {
+    std::error_code ignored;
+    fs::remove_all(dir, ignored);
+    throw;
+  }
 
   std::error_code ec;
   fs::remove(png, ec);

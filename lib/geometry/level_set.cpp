@@ -13,16 +13,19 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <mutex>
 #include <sstream>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace screwdem {
@@ -357,27 +360,46 @@ std::shared_ptr<LevelSet::Impl> read_grid(const std::string& path) {
   return impl;
 }
 
+// openvdb::io::File::write does not look at its stream after writing, so a
+// full disk would leave a cut file to be renamed into place. The same
+// archive (Archive::write, seekable, as File::write does), to a stream whose
+// failure is seen.
+class CheckedVdbFile : public openvdb::io::File {
+ public:
+  using openvdb::io::File::File;
+  void write_checked(const openvdb::GridCPtrVec& grids) const {
+    errno = 0;
+    std::ofstream out(filename(), std::ios::binary | std::ios::trunc);
+    if (out) openvdb::io::Archive::write(out, grids, /*seekable=*/true);
+    if (out) out.flush();
+    const int code = errno;
+    if (out) out.close();
+    if (!out)
+      throw Error(filename() + ": cannot write: " +
+                  (code != 0 ? system_reason(code) : std::string("the write failed")));
+  }
+};
+
 void write_grid(const openvdb::FloatGrid& grid, const std::string& path) {
   ensure_openvdb();
-  // write beside the target, then rename: readers never see half a file
+  // write beside the target, sync, then rename: readers never see half a file
   static std::atomic<unsigned> counter{0};
   const std::string tmp =
       path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
   try {
-    openvdb::io::File file(tmp);
+    CheckedVdbFile file(tmp);
     // active-mask compression drops the inactive values; blosc is fast where present
     std::uint32_t compression = openvdb::io::COMPRESS_ACTIVE_MASK;
     if (openvdb::io::Archive::hasBloscCompression()) compression |= openvdb::io::COMPRESS_BLOSC;
     file.setCompression(compression);
     openvdb::GridCPtrVec grids{grid.copyGrid()};
-    file.write(grids);
-    file.close();
-    std::filesystem::rename(tmp, path);
+    file.write_checked(grids);
+    sync_and_rename(tmp, path);
   } catch (const std::exception& e) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw Error("cannot write level-set file " + path + " (" + e.what() +
-                "); check that the folder exists and is writable");
+                "); check that the folder exists and is writable, and the free space");
   }
 }
 

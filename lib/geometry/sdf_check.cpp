@@ -8,13 +8,14 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
+#include <sstream>
 #include <limits>
 #include <memory>
 #include <ostream>
 #include <random>
 #include <unordered_map>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "geometry/level_set.h"
 #include "geometry/level_set_shape.h"
@@ -607,8 +608,7 @@ void print_sdf_report(const SdfCheckReport& r, std::ostream& out) {
 }
 
 void write_sdf_csv(const SdfCheckReport& r, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw Error("cannot write the sdf check CSV file " + path);
+  std::ostringstream f;
   f << "kind,name,points,outside_points,distance_mean_m,distance_p99_m,distance_max_m,"
        "angle_mean_deg,angle_p99_deg,angle_max_deg,sign_errors,missed_contacts,voxel_size_m,"
        "exterior_band_m,interior_band_m,reach_m,inner_m,triangles,active_voxels,grid_bytes,"
@@ -635,7 +635,7 @@ void write_sdf_csv(const SdfCheckReport& r, const std::string& path) {
   rows("region", r.regions);
   rows("shell", r.shells);
   for (const auto& row : r.region_shells) rows("region_shell", row);
-  if (!f.flush()) throw Error("cannot write the sdf check CSV file " + path);
+  write_file_atomically(path, f.str());
 }
 
 }  // namespace screwdem

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "dem/time_step.h"
 #include "io/checkpoint.h"
@@ -91,7 +91,7 @@ int facets_of(const Scene& s) {
 // ----------------------------------------------------------------- files
 
 void write_data(const std::string& path, const Scene& s, const Particles& p, const Aabb& box) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f.precision(17);
   f << "LIGGGHTS data file: the bed of screwdem scene " << s.name << " (SI units)\n\n"
     << p.size() << " atoms\n"
@@ -112,7 +112,7 @@ void write_data(const std::string& path, const Scene& s, const Particles& p, con
     f << i + 1 << " " << p.velocity[i].x() << " " << p.velocity[i].y() << " " << p.velocity[i].z()
       << " " << p.angular_velocity[i].x() << " " << p.angular_velocity[i].y() << " "
       << p.angular_velocity[i].z() << "\n";
-  if (!f) throw Error(path + ": cannot write the LIGGGHTS data file");
+  write_file_atomically(path, f.str());
 }
 
 std::string region_block(const std::string& id, const Aabb& b) {
@@ -385,9 +385,7 @@ LiggghtsExport export_liggghts(const SceneSetup& setup, const LiggghtsExportOpti
   d << "\nprint \"screwdem-export: conveying done\"\n";
 
   r.deck = (dir / "in.feeder").string();
-  std::ofstream deck(r.deck);
-  deck << d.str();
-  if (!deck) throw Error(r.deck + ": cannot write the LIGGGHTS input deck");
+  write_file_atomically(r.deck, d.str());
   return r;
 }
 

@@ -18,6 +18,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "geometry/mesh_weld.h"
 #include "io/mesh_file_check.h"
@@ -281,12 +282,13 @@ void write_mesh(const TriangleMesh& mesh, const std::string& path, MeshFormat fo
   }
   if (!blob) cannot(std::string("assimp could not export it: ") + exporter.GetErrorString());
 
-  // write it ourselves, so the error says what went wrong
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) cannot("it cannot be opened for writing (does the folder exist?)");
-  file.write(static_cast<const char*>(blob->data), static_cast<std::streamsize>(blob->size));
-  file.close();
-  if (!file) cannot("writing failed (disk full?)");
+  // write it ourselves, whole or not at all, so the error says what went wrong
+  try {
+    write_file_atomically(path, std::string_view(static_cast<const char*>(blob->data), blob->size));
+  } catch (const Error& e) {
+    const std::string why = e.what();  // "PATH: cannot write: reason"
+    cannot(why.rfind(path + ": ", 0) == 0 ? why.substr(path.size() + 2) : why);
+  }
 }
 
 }  // namespace screwdem

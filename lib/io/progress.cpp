@@ -3,8 +3,9 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
 
 namespace screwdem {
 
@@ -20,13 +21,10 @@ void Progress::update(double fraction, const std::string& phase, double sim_time
   const auto now = std::chrono::steady_clock::now();
   if (!file_.empty() && now - file_last_ >= std::chrono::seconds(1)) {
     file_last_ = now;
-    {
-      // written beside and renamed, so a reader never sees half a line
-      std::ofstream f(file_ + ".tmp");
-      f << fraction << " " << particle_steps << " " << sim_time << "\n";
-    }
-    std::error_code ec;
-    std::filesystem::rename(file_ + ".tmp", file_, ec);
+    // written beside and renamed, so a reader never sees half a line
+    std::ostringstream line;
+    line << fraction << " " << particle_steps << " " << sim_time << "\n";
+    write_file_atomically(file_, line.str());
   }
   if (!on_) return;
   if (printed_ && now - last_ < std::chrono::milliseconds(250)) return;

@@ -14,7 +14,8 @@ class Progress {
   /// `enabled` = false, or stderr not a terminal: prints nothing.
   explicit Progress(bool enabled, std::string file = {});
   /// Report at most a few times a second. `fraction` in [0, 1] of the
-  /// expected run; `particle_steps` done so far.
+  /// expected run; `particle_steps` done so far. The file is written whole
+  /// (write_file_atomically): throws Error naming it when it cannot be.
   void update(double fraction, const std::string& phase, double sim_time,
               std::uint64_t particle_steps, std::size_t particles);
   void finish();

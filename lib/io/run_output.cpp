@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <type_traits>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "io/xdmf.h"
 
@@ -239,8 +240,7 @@ void RunOutput::write_field(const std::string& name, const Vec3& origin, double 
   flush();
   // the same as legacy VTK structured points, which ParaView opens directly
   const std::string vtk = (std::filesystem::path(h5_path_).parent_path() / (name + ".vtk")).string();
-  std::ofstream o(vtk);
-  if (!o) throw Error(vtk + ": cannot write");
+  std::ostringstream o;
   o << "# vtk DataFile Version 3.0\nscrewdem " << name << " (mean over the run phase)\nASCII\n"
     << "DATASET STRUCTURED_POINTS\nDIMENSIONS " << dims.x() << " " << dims.y() << " " << dims.z() << "\n"
     << "ORIGIN " << origin.x() + 0.5 * cell << " " << origin.y() + 0.5 * cell << " " << origin.z() + 0.5 * cell
@@ -250,6 +250,7 @@ void RunOutput::write_field(const std::string& name, const Vec3& origin, double 
     o << vectors[3 * k] << " " << vectors[3 * k + 1] << " " << vectors[3 * k + 2] << "\n";
   o << "SCALARS occupancy double 1\nLOOKUP_TABLE default\n";
   for (double v : occupancy) o << v << "\n";
+  write_file_atomically(vtk, o.str());
 }
 
 void RunOutput::flush() {
@@ -267,7 +268,7 @@ void RunOutput::close() {
   series_group_.close();
   snapshot_group_.close();
   discharge_group_.close();
-  file_.close();
+  h5::close_file(file_);  // what HDF5 still holds is written here, and checked
 }
 
 void RunOutput::write_xdmf() const {

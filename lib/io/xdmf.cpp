@@ -1,9 +1,9 @@
 #include "io/xdmf.h"
 
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace screwdem {
@@ -61,14 +61,7 @@ void write_xdmf_file(const std::string& path, const XdmfSnapshots& s) {
   }
   o << "  </Grid>\n </Domain>\n</Xdmf>\n";
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw Error(tmp + ": cannot write");
-    f << o.str();
-    if (!f) throw Error(tmp + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot rename " + tmp);
+  write_file_atomically(path, o.str());
 }
 
 }  // namespace screwdem

@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "io/hdf5_file.h"
 #include "sweep/run_summary_file.h"
@@ -99,7 +99,7 @@ ResultsTable collect_results(const SweepPlan& plan, const std::string& out) {
 }
 
 void write_results_csv(const ResultsTable& table, const std::string& path) {
-  std::ofstream f(path + ".tmp");
+  std::ostringstream f;
   f << "case";
   for (const std::string& l : table.labels) f << "," << csv_text(l);
   f << ",status,regime";
@@ -112,14 +112,12 @@ void write_results_csv(const ResultsTable& table, const std::string& path) {
     for (const NumberColumn& c : kNumbers) f << "," << csv_number(r.*c.field);
     f << "," << csv_text(r.folder) << "\n";
   }
-  f.close();
-  if (!f) throw Error(path + ": cannot write the results table");
-  fs::rename(path + ".tmp", path);
+  write_file_atomically(path, f.str());
 }
 
 void write_results_h5(const ResultsTable& table, const SweepPlan& plan, const std::string& path) {
   const std::string tmp = path + ".tmp";
-  {
+  try {
     h5::Handle file = h5::create_file(tmp);
     h5::Handle sweep = h5::create_group(file.id(), "sweep");
     h5::write_string(sweep.id(), "file", plan.spec.text);
@@ -160,8 +158,15 @@ void write_results_h5(const ResultsTable& table, const SweepPlan& plan, const st
       h5::Handle set = h5::open_dataset(cases.id(), c.name);
       h5::write_attribute(set.id(), "unit", c.unit);
     }
+    sweep.close();
+    cases.close();
+    h5::close_file(file);  // what HDF5 still holds is written here, and checked
+    sync_and_rename(tmp, path);
+  } catch (const Error&) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw;
   }
-  fs::rename(tmp, path);
 }
 
 }  // namespace screwdem

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "sweep/results_table.h"
 #include "sweep/run_summary_file.h"
@@ -109,10 +109,7 @@ SweepReportFiles write_sweep_report(const SweepPlan& plan, const std::string& ou
   }
   md << "\nFiles: `results.csv` and `results.h5` (the table), `cases/NAME/` (each case's run), "
         "`beds/NAME/` (the shared beds).\n";
-  std::ofstream f(files.markdown + ".tmp");
-  f << md.str();
-  f.close();
-  fs::rename(files.markdown + ".tmp", files.markdown);
+  write_file_atomically(files.markdown, md.str());
   return files;
 }
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "sweep/run_summary_file.h"
 
@@ -87,10 +88,7 @@ TaskStart prepare_task(const SweepPlan& plan, int task, const std::string& out) 
                   "): the output folder holds a different sweep; give another --out, or remove "
                   "the folder to run it again");
   } else {
-    const std::string tmp = s.scene_file + ".tmp";
-    std::ofstream(tmp, std::ios::binary) << t.scene_text;
-    fs::rename(tmp, s.scene_file, ec);
-    if (ec) throw Error(s.scene_file + ": cannot write: " + ec.message());
+    write_file_atomically(s.scene_file, t.scene_text);
   }
 
   if (task_finished(plan, task, out)) {
