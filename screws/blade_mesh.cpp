@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <span>
@@ -414,11 +415,37 @@ void check_resolution(const MeshResolution& r) {
   if (!(r.shaft_spacing >= 0)) throw Error("mesh resolution: shaft_spacing must be >= 0 m");
 }
 
+// A mesh the design and resolution imply is counted before it is built: a
+// design of many fine turns would otherwise take all memory. Per sample of a
+// blade (one per shaft edge per turn): the two faces, the rim and the root's
+// shaft panel; per shaft edge: the panels between blade roots and the caps.
+constexpr double kMaxTriangles = 2e7;  // about 1 GB of mesh
+
+void check_mesh_size(const ScrewDesign& d, const MeshResolution& r, std::size_t lines,
+                     bool with_shaft) {
+  const double samples = d.flights * (d.blade_turns + 1) * static_cast<double>(lines);
+  const double per_sample = 4.0 * r.radial_divisions + 4.0 * r.thickness_divisions + 8;
+  const double shaft_rows =
+      with_shaft && r.shaft_spacing > 0 ? d.length / r.shaft_spacing + 2 : 2;
+  const double triangles =
+      samples * per_sample + (with_shaft ? 2.0 * shaft_rows * static_cast<double>(lines) : 0.0);
+  if (triangles > kMaxTriangles) {
+    char m[400];
+    std::snprintf(m, sizeof m,
+                  "design '%s': its mesh would have about %.3g triangles (%d flight(s) x %g turns "
+                  "x %zu edges per turn, blade.turns and facets_per_turn), more than the limit "
+                  "of %.3g; give fewer turns (a coarser pitch) or fewer facets per turn",
+                  d.name.c_str(), triangles, d.flights, d.blade_turns, lines, kMaxTriangles);
+    throw Error(m);
+  }
+}
+
 ScrewMesh generate(const ScrewDesign& design, const MeshResolution& res, bool with_shaft) {
   validate_design(design);
   check_resolution(res);
   const std::vector<BladeProfile> profiles = blade_profiles(design);
   const std::vector<double> lines = shaft_lines(profiles, res.facets_per_turn);
+  check_mesh_size(design, res, lines.size(), with_shaft);
 
   Builder b{design, {}};
   std::vector<std::vector<Sample>> blades;

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "screws/blade_profile.h"
 
 namespace screwdem {
@@ -14,6 +14,9 @@ namespace {
 
 // the blade's end faces stay at least this far (m) inside the shaft's end caps
 constexpr double kEndClearance = 1e-4;
+// turns of one blade: far past any feeder (the study's screws have 8), and a
+// bound on what a mesh or profile of the design allocates
+constexpr double kMaxTurns = 1000;
 
 // one thing wrong with a design, at the key of the design file that sets it
 struct Problem {
@@ -108,6 +111,10 @@ std::vector<Problem> design_problems(const ScrewDesign& d) {
                                           " m): neighbouring turns of the blade would overlap"});
   if (!(d.blade_turns > 0))
     out.push_back({"blade.turns", "must be positive, got " + str(d.blade_turns)});
+  else if (d.blade_turns > kMaxTurns)
+    out.push_back({"blade.turns", str(d.blade_turns) + " turns (the smallest pitch is " +
+                                      str(min_pitch) + " m) is more than the " + str(kMaxTurns) +
+                                      " a blade may have; check the pitch's units (m)"});
   if (d.blade_start < d.start + kEndClearance)
     out.push_back({"blade.start", str(d.blade_start) + " m: the blade must start at least " +
                                       str(kEndClearance) + " m inside the shaft, which starts at " +
@@ -261,11 +268,7 @@ ScrewDesign read_design_text(std::string_view text, const std::string& file) {
 }
 
 ScrewDesign read_design_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open design file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_design_text(text.str(), path);
+  return read_design_text(read_text_file(path, "a design file"), path);
 }
 
 void validate_design(const ScrewDesign& design) {

@@ -320,3 +320,20 @@ TEST_CASE("a bad mesh resolution is refused", "[screws]") {
   res.facets_per_turn = 4;
   CHECK_THROWS_WITH(generate_screw_mesh(study("A"), res), Catch::Contains("facets_per_turn"));
 }
+
+TEST_CASE("a mesh of too many triangles is refused before it is built", "[screws]") {
+  // 900 turns of a 0.3 mm pitch at 4096 facets a turn: about 1e8 triangles
+  ScrewDesign d = study("A");
+  d.pitch = {{0.0, 3e-4}};
+  d.blade_thickness = 2e-4;
+  d.blade_turns = 900;
+  REQUIRE_NOTHROW(validate_design(d));
+  MeshResolution res;
+  res.facets_per_turn = 4096;
+  CHECK_THROWS_WITH(generate_screw_mesh(d, res),
+                    Catch::Contains("design 'A'") && Catch::Contains("triangles") &&
+                        Catch::Contains("900 turns") && Catch::Contains("more than the limit of 2e+07"));
+  CHECK_THROWS_WITH(generate_blade_mesh(d, res), Catch::Contains("more than the limit"));
+  // the study's own mesh is far below it
+  CHECK(generate_screw_mesh(study("A")).mesh.size() < 200000);
+}

@@ -238,3 +238,21 @@ TEST_CASE("designs built in code are validated too", "[screws]") {
   d.flights = 3;
   CHECK_THROWS_WITH(validate_design(d), Catch::Contains("flights"));
 }
+
+TEST_CASE("a design of more turns than a blade may have is refused at its key", "[screws]") {
+  // a pitch of 1 um: 140 000 turns, which would mesh to gigabytes
+  const std::string head = "name = \"fine\"\n[pitch]\nvalue = 1e-6\n[blade]\nthickness = 5e-7\n";
+  const std::string tail = "[[blade.pitches]]\nradius = 0.019\n";
+  const std::string by_turns = error_of(head + "turns = 140000\n" + tail);
+  CHECK_THAT(by_turns, Catch::Contains("bad.toml:6: blade.turns: 140000 turns") &&
+                           Catch::Contains("smallest pitch is 1e-06 m") &&
+                           Catch::Contains("more than the 1000"));
+  const std::string by_end = error_of(head + "end = -0.009\n" + tail);
+  CHECK_THAT(by_end, Catch::Contains("bad.toml:6: blade.end") && Catch::Contains("more than the 1000"));
+  CHECK(error_of(head + "turns = 1000\nstart = -0.149\n" + tail).empty());
+}
+
+TEST_CASE("a design path that is a folder is refused as a folder", "[screws]") {
+  const std::string dir = std::string(SCREWDEM_SOURCE_DIR) + "/screws/designs";
+  CHECK_THROWS_WITH(read_design_file(dir), Catch::Contains(dir + ": is a folder, expected a design file"));
+}

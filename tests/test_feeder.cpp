@@ -184,3 +184,13 @@ TEST_CASE("with cohesion high enough the flow stops and the regime says stable a
   INFO(flow.reason);
   CHECK(flow.regime == "stable arch");
 }
+
+TEST_CASE("a feeder voxel too coarse for the blade level set names the file and line and key",
+          "[feeder]") {
+  std::string text = feeder_text(600, 0, false);
+  text.replace(text.find("voxel_size = 0.0004"), 19, "voxel_size = 0.001");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("voxel_size"), '\n'));
+  CHECK_THROWS_WITH(read_setup_text(text, "feeder-test.toml"),
+                    Catch::Contains("feeder-test.toml:" + std::to_string(line) + ": feeder.voxel_size") &&
+                        Catch::Contains("0.001 m") && Catch::Contains("at most 0.0005 m works"));
+}

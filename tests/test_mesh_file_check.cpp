@@ -52,3 +52,38 @@ TEST_CASE("every refusal names the file", "[mesh_file_check]") {
                                     MeshFileKind::stl),
                     Contains("facet 1 has more than 3 vertices"));
 }
+
+TEST_CASE("a header claiming more elements than the file holds is refused naming the file",
+          "[mesh_file_check]") {
+  // binary STL: 2^31 - 1 triangles claimed, one present
+  std::string stl(84 + 50, '\0');
+  const std::uint32_t claimed = 0x7fffffff;
+  std::memcpy(stl.data() + 80, &claimed, 4);
+  CHECK_THROWS_WITH(check_mesh_file("big.stl", stl, MeshFileKind::stl),
+                    Contains("mesh file 'big.stl': binary STL header says 2147483647 triangles") &&
+                        Contains("but the file has 134 bytes"));
+  // binary PLY: 2^28 faces claimed after 3 vertices
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 268435456\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  ply += std::string(36, '\0');
+  ply += std::string("\x03\0\0\0\0\x01\0\0\0\x02\0\0\0", 13);
+  CHECK_THROWS_WITH(check_mesh_file("big.ply", ply, MeshFileKind::ply),
+                    Contains("mesh file 'big.ply': binary PLY is truncated: it ends inside face 1 "
+                             "of 268435456"));
+  // ASCII PLY: 10^8 vertices claimed, 3 given
+  const std::string ascii =
+      "ply\nformat ascii 1.0\nelement vertex 100000000\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n";
+  CHECK_THROWS_WITH(check_mesh_file("big_ascii.ply", ascii, MeshFileKind::ply),
+                    Contains("mesh file 'big_ascii.ply': ASCII PLY ends after 3 of 100000000 "
+                             "'vertex' elements"));
+  // more than can be read at all
+  const std::string huge =
+      "ply\nformat ascii 1.0\nelement vertex 3000000000\nproperty float x\nend_header\n";
+  CHECK_THROWS_WITH(check_mesh_file("huge.ply", huge, MeshFileKind::ply),
+                    Contains("mesh file 'huge.ply': PLY header line 3") &&
+                        Contains("count 3000000000 is more than can be read"));
+}

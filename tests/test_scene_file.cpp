@@ -132,3 +132,10 @@ TEST_CASE("a fill whose particles cannot fit the machine's memory is refused bef
   CHECK_THAT(e, Contains("particles need about 1024 GB"));
   CHECK_THAT(e, Contains("of memory"));
 }
+
+TEST_CASE("a scene path that is a folder is refused as a folder", "[scene_file]") {
+  const std::string dir = std::string(SCREWDEM_SOURCE_DIR) + "/data/scenes";
+  CHECK_THROWS_WITH(read_setup_file(dir), Contains(dir + ": is a folder, expected a scene file"));
+  CHECK_THROWS_WITH(read_setup_file(dir + "/none.toml"),
+                    Contains("none.toml: cannot open a scene file: No such file or directory"));
+}

@@ -1,6 +1,7 @@
 #include "io/feeder_scene.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -123,6 +124,15 @@ FeederInfo read_feeder(TomlTable& f, const WallShapeContext& context, Scene& s) 
   ls.voxel_size = f.number("voxel_size", 2e-4, Range::between(1e-6, 0.01));
   ls.exterior_band = 1.1 * context.required_reach + 3.0 * ls.voxel_size;
   ls.interior_band = 1e-3;
+  // the level set keeps at least two voxels inside the blade's surface
+  if (ls.voxel_size > 0.5 * ls.interior_band) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "%g m leaves less than two voxels in the blade level set's %g m interior band; "
+                  "at most %g m works (default 0.0002 m, docs/accuracy.md)",
+                  ls.voxel_size, ls.interior_band, 0.5 * ls.interior_band);
+    f.fail("voxel_size", why);
+  }
   MeshResolution res;
   res.facets_per_turn = static_cast<int>(f.integer("facets_per_turn", res.facets_per_turn, 8, 4096));
 

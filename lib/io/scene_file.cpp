@@ -2,11 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "dem/contact_law.h"
 #include "geometry/mesh_check.h"
 #include "io/feeder_scene.h"
@@ -278,11 +277,7 @@ SceneSetup read_setup_text(std::string_view text, const std::string& file) {
 }
 
 SceneSetup read_setup_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_setup_text(text.str(), path);
+  return read_setup_text(read_text_file(path, "a scene file"), path);
 }
 
 Scene read_scene_text(std::string_view text, const std::string& file) {

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "io/scene_file.h"
 #include "io/toml_reader.h"
 
@@ -14,14 +13,6 @@ namespace screwdem {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open " + what);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
@@ -138,7 +129,7 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
     spec.base_file = (p.is_absolute() ? p : fs::path(spec.folder) / p).lexically_normal().string();
     spec.base_label = base;
     try {
-      spec.base_text = slurp(spec.base_file, "the base scene");
+      spec.base_text = read_text_file(spec.base_file, "the base scene");
     } catch (const Error& e) {
       sweep.fail("base", e.what());
     }
@@ -267,7 +258,7 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
 }
 
 SweepSpec read_sweep_file(const std::string& path) {
-  return read_sweep_text(slurp(path, "the sweep file"), path);
+  return read_sweep_text(read_text_file(path, "the sweep file"), path);
 }
 
 }  // namespace screwdem
