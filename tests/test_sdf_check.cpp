@@ -257,7 +257,8 @@ TEST_CASE("the report prints and writes CSV, bad options are refused", "[sdf_che
   while (std::getline(in, line)) ++rows;
   CHECK(rows == 3 + 6 + 3 * 6);
   CHECK_THROWS_WITH(write_sdf_csv(r, scratch("csv") + "/no/such/folder/x.csv"),
-                    Catch::Contains("cannot write the sdf check CSV file"));
+                    Catch::Contains("/no/such/folder/x.csv: cannot write") &&
+                        Catch::Contains("No such file or directory"));
 
   SdfCheckOptions bad = o;
   bad.reach = 3e-3;  // the band holds 3 mm, less two voxels of stencil

@@ -118,8 +118,8 @@ Handle open_set(hid_t parent, const std::string& path) {
   const Failure f = last_failure();
   const std::string name = file_name(parent);
   if (!exists(parent, path)) throw Error(name + ": no dataset " + path);
-  throw Error(name + ": dataset " + path + " cannot be opened: the file is damaged" +
-              reason(f, name, false));
+  throw Error(name + ": " + path + " cannot be opened as a dataset: the file is damaged, or it is "
+              "not a dataset" + reason(f, name, false));
 }
 
 // Sizes read from a file are checked before anything is allocated for them:
