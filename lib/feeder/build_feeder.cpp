@@ -78,7 +78,7 @@ Body make_screw(const Feeder& f, const BladeLevelSet& level_set, int material) {
   LevelSetSettings ls;
   ls.voxel_size = f.spec.voxel_size;
   ls.exterior_band = 1.1 * level_set.required_reach + 3.0 * ls.voxel_size;
-  ls.interior_band = 1e-3;
+  ls.interior_band = kBladeInteriorBand;
   MeshResolution res;
   res.facets_per_turn = f.spec.facets_per_turn;
   Body screw;

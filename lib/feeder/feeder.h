@@ -66,6 +66,10 @@ ScrewDesign fit_to_casing(const ScrewDesign& design, const FeederDimensions& dim
 /// bin, a floor above its top, a blade that reaches the casing.
 std::vector<FeederProblem> feeder_problems(const FeederSpec& spec);
 
+/// m inside the blade's surface that its level set covers (its thinnest
+/// part is 2 mm thick); a voxel must fit in it at least twice.
+inline constexpr double kBladeInteriorBand = 1e-3;
+
 /// What the blade's level set must cover and where it is cached.
 struct BladeLevelSet {
   double required_reach = 0;  ///< m: largest particle radius + skin + cohesion range

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "screws/blade_profile.h"
 
 namespace screwdem {
@@ -145,11 +146,7 @@ ScrewDesign read_design_text(std::string_view text, const std::string& file) {
 }
 
 ScrewDesign read_design_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open design file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_design_text(text.str(), path);
+  return read_design_text(read_text_file(path, "a design file"), path);
 }
 
 }  // namespace screwdem

@@ -1,5 +1,7 @@
 #include "io/feeder_reader.h"
 
+#include <cstdio>
+
 #include <algorithm>
 
 #include "core/error.h"
@@ -38,6 +40,16 @@ FeederSpec read_feeder_spec(TomlTable& f, const Scene& s, const std::string& fol
   // the cross-checks need only the lengths and the design
   for (const FeederProblem& p : feeder_problems(spec)) f.fail(p.key, p.what);
   spec.voxel_size = f.number("voxel_size", 2e-4, Range::between(1e-6, 0.01));
+  // the blade's level set keeps at least two voxels inside its surface
+  // (build_feeder's interior band of kBladeInteriorBand)
+  if (spec.voxel_size > 0.5 * kBladeInteriorBand) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "%g m leaves less than two voxels in the blade level set's %g m interior band; "
+                  "at most %g m works (default 0.0002 m, docs/accuracy.md)",
+                  spec.voxel_size, kBladeInteriorBand, 0.5 * kBladeInteriorBand);
+    f.fail("voxel_size", why);
+  }
   spec.facets_per_turn =
       static_cast<int>(f.integer("facets_per_turn", spec.facets_per_turn, 8, 4096));
   spec.rpm = f.number("rpm", 600.0, Range::between(0.0, 1e5));

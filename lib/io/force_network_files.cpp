@@ -2,8 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace screwdem {
@@ -20,8 +21,7 @@ void ForceNetworkFiles::write(const ForceNetwork& n) {
   const std::string rel = std::string("force_network/") + name;
   const std::string path = (std::filesystem::path(out_dir_) / rel).string();
   {
-    std::ofstream o(path);
-    if (!o) throw Error(path + ": cannot write the force network");
+    std::ostringstream o;
     const std::size_t lines = n.from.size();
     o << "# vtk DataFile Version 3.0\nscrewdem normal contact forces at t = " << n.time
       << " s (units of |mg|)\nASCII\nDATASET POLYDATA\nPOINTS " << 2 * lines << " double\n";
@@ -32,13 +32,15 @@ void ForceNetworkFiles::write(const ForceNetwork& n) {
     for (std::size_t k = 0; k < lines; ++k) o << "2 " << 2 * k << " " << 2 * k + 1 << "\n";
     o << "CELL_DATA " << lines << "\nSCALARS normal_force_mg double 1\nLOOKUP_TABLE default\n";
     for (double v : n.normal_force_mg) o << v << "\n";
+    write_file_atomically(path, o.str());
   }
   index_.push_back({n.time, rel});
   // a ParaView collection, so the files play as one time series
-  std::ofstream pvd(std::filesystem::path(out_dir_) / "force_network.pvd");
+  std::ostringstream pvd;
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n <Collection>\n";
   for (const auto& [t, f] : index_) pvd << "  <DataSet timestep=\"" << t << "\" file=\"" << f << "\"/>\n";
   pvd << " </Collection>\n</VTKFile>\n";
+  write_file_atomically((std::filesystem::path(out_dir_) / "force_network.pvd").string(), pvd.str());
 }
 
 }  // namespace screwdem

@@ -13,6 +13,9 @@ namespace {
 
 // the blade's end faces stay at least this far (m) inside the shaft's end caps
 constexpr double kEndClearance = 1e-4;
+// turns of one blade: far past any feeder (the study's screws have 8), and a
+// bound on what a mesh or profile of the design allocates
+constexpr double kMaxTurns = 1000;
 
 std::string str(double v) {
   std::ostringstream s;
@@ -103,6 +106,10 @@ std::vector<DesignProblem> design_problems(const ScrewDesign& d) {
                                           " m): neighbouring turns of the blade would overlap"});
   if (!(d.blade_turns > 0))
     out.push_back({"blade.turns", "must be positive, got " + str(d.blade_turns)});
+  else if (d.blade_turns > kMaxTurns)
+    out.push_back({"blade.turns", str(d.blade_turns) + " turns (the smallest pitch is " +
+                                      str(min_pitch) + " m) is more than the " + str(kMaxTurns) +
+                                      " a blade may have; check the pitch's units (m)"});
   if (d.blade_start < d.start + kEndClearance)
     out.push_back({"blade.start", str(d.blade_start) + " m: the blade must start at least " +
                                       str(kEndClearance) + " m inside the shaft, which starts at " +
