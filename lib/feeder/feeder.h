@@ -13,8 +13,9 @@
 namespace screwdem {
 
 /// Everything that defines a feeder, lengths in metres. The defaults are the
-/// study's values (shared/docs/paper-model.md). Materials and the particle
-/// type are indices into the scene the feeder is built into.
+/// study's values (Li, Hou, Dong, Zou and Yu, Powder Technology 2019).
+/// Materials and the particle type are indices into the scene the feeder is
+/// built into.
 struct FeederSpec {
   // the bin: x in [-bin_length, 0], y in [-bin_width / 2, bin_width / 2],
   // floor at floor_height, open or closed (lid) at bin_height

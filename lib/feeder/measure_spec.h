@@ -43,7 +43,7 @@ struct MeasureSpec {
   VelocityFieldSpec velocity_field;
 };
 
-/// The study's boxes by name (paper-model.md: A-F and 1-4), in metres in the
+/// The study's boxes by name (Li, Hou, Dong, Zou and Yu 2019: A-F and 1-4), in metres in the
 /// study's frame (bin x in [-0.150, 0], y in [-0.075, 0.075], axis at z = 0).
 /// Throws Error for an unknown name, listing the known ones.
 MeasureBox study_box(const std::string& name);

@@ -10,7 +10,7 @@ struct MmBox {
   double x0, x1, y0, y1, z0, z1;  // mm
 };
 
-// paper-model.md, "What is measured": the study's boxes in mm
+// the study's boxes in mm (Li, Hou, Dong, Zou and Yu 2019, its contact-force analysis)
 const std::map<std::string, MmBox>& table() {
   static const std::map<std::string, MmBox> boxes = {
       {"A", {-120, -80, -20, 20, 50, 90}},   {"B", {-120, -80, -60, -20, 50, 90}},

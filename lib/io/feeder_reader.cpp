@@ -21,7 +21,7 @@ int material_named(TomlTable& t, std::string_view key, const Scene& s, std::stri
 
 FeederSpec read_feeder_spec(TomlTable& f, const Scene& s, const std::string& folder) {
   FeederSpec spec;
-  // the bin and casing (paper-model.md): bin x in [-L, 0], y in [-W/2, W/2]
+  // the bin and casing (the study's geometry): bin x in [-L, 0], y in [-W/2, W/2]
   spec.bin_length = f.number("bin_length", 0.150, Range::positive());
   spec.bin_width = f.number("bin_width", 0.150, Range::positive());
   spec.bin_height = f.number("bin_height", 0.300, Range::positive());
