@@ -509,7 +509,7 @@ TEST_CASE("resuming from a damaged checkpoint is refused naming the file", "[che
   const fs::path dir = fresh_dir("resume-damaged");
   RunOptions o = options(dir);
   o.stop_at_time = 0.005;
-  REQUIRE(run_job(bed_setup({}), o).status == "interrupted");
+  REQUIRE(run_job(bed_setup({}), o).status == RunStatus::interrupted);
   o.stop_at_time = -1;
   o.resume = true;
   const std::string path = (dir / "checkpoint.h5").string();
@@ -532,7 +532,7 @@ TEST_CASE("resuming from a damaged checkpoint is refused naming the file", "[che
   // the good one still resumes
   fs::rename(path + ".good", path);
   o.stop_at_time = 0.006;
-  CHECK(run_job(bed_setup({}), o).status == "interrupted");
+  CHECK(run_job(bed_setup({}), o).status == RunStatus::interrupted);
 }
 
 TEST_CASE("a version 1 checkpoint without checksums is read with a warning", "[checkpoint]") {

@@ -1,6 +1,6 @@
 // The progress file a sweep reads: written whole about once a second, and a
 // write that fails stops the run with the file and the reason.
-#include "io/progress.h"
+#include "app/progress.h"
 
 #include <catch2/catch.hpp>
 #include <chrono>

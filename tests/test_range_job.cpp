@@ -46,3 +46,24 @@ TEST_CASE("screwdem range prints a working range with its evidence and resumes",
   CHECK(count_of(again, "start ") == 0);
   CHECK(slurp(out / "range.json") == json);
 }
+
+TEST_CASE("every feeder run's summary carries the protocol's regime and the designer's figures",
+          "[range]") {
+  const fs::path dir = tiny_sweep_dir("run-figures");
+  const fs::path out = dir / "run";
+  const std::vector<std::string> run = {SCREWDEM_CLI, "run", (dir / "tiny-feeder.toml").string(),
+                                        "--out", out.string(), "--threads", "1"};
+  REQUIRE(wait_command(start_command(run, dir / "run.log"), 300) == 0);
+  const std::string summary = slurp(out / "summary.json");
+  INFO(summary);
+  // the regime is the protocol's: this shallow bin empties within the run
+  CHECK_THAT(summary, Contains("\"regime\": \"bin emptied\""));
+  for (const char* key : {"\"bed_over_screw_at_end\": ", "\"empty_bin_level\": 180",
+                          "\"cv_blade_pass\": ", "\"blade_pass_frequency_hz\": 10.0",
+                          "\"volumetric_efficiency\": 0.", "\"specific_drive_energy_J_per_kg\": "})
+    CHECK_THAT(summary, Contains(key));
+  CHECK_THAT(summary, !Contains("\"volumetric_efficiency\": null"));
+  CHECK_THAT(summary, !Contains("\"specific_drive_energy_J_per_kg\": null"));
+  CHECK(fs::exists(out / "arch.png"));
+  CHECK(fs::exists(out / "spectrum.png"));
+}

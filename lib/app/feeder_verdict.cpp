@@ -16,13 +16,9 @@ namespace screwdem {
 BedLevel bed_level(const RunRecord& record, const Feeder& feeder) {
   BedLevel bed;
   record.for_each_snapshot([&](const SnapshotParticles& s) {
-    double n = 0;
-    for (const Vec3& x : s.position)
-      if (x.x() > -feeder.dimensions.bin_length && x.x() < 0 && std::abs(x.y()) < feeder.dimensions.casing_radius &&
-          x.z() > feeder.dimensions.casing_radius)
-        n += 1;
     bed.time.push_back(s.time);
-    bed.particles.push_back(n);
+    bed.particles.push_back(
+        bed_over_screw(s.position, feeder.dimensions.bin_length, feeder.dimensions.casing_radius));
   });
   return bed;
 }

@@ -1,5 +1,6 @@
 #include "app/run_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,9 @@
 #include "core/stop_signals.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
+#include "feeder/discharge_figures.h"
+#include "feeder/discharge_regime.h"
+#include "feeder/feeder_pictures.h"
 #include "feeder/flowrate.h"
 #include "feeder/measurements.h"
 #include "feeder/plots.h"
@@ -125,6 +129,7 @@ struct Run {
   std::vector<std::vector<double>> series;  // kept in memory too, for the plots
   std::vector<double> row;
   std::exception_ptr failure;  // what failed the run, rethrown at its end
+  std::optional<DischargeFigures> figures;  // a feeder run's, for its spectrum plot
 
   void note(const std::string& what) {
     std::fprintf(stderr, "note: %s\n", what.c_str());
@@ -353,6 +358,56 @@ void write_final_state(Run& run) {
     run.out->write_field("velocity_field", v->origin, v->cell, v->dims, v->mean, v->occupancy);
 }
 
+// a feeder run's discharges and its bed over the screw => the working-range
+// protocol's regime (told from an emptied bin) and the designer's figures
+void judge_feeder(Run& run) {
+  RunSummary& r = run.r;
+  const Feeder& feeder = run.setup.feeder;
+  const auto bed_column = run.measure->where().bed_over_screw;
+  if (!feeder.present || !bed_column || r.run_start < 0 || r.regime == "too short") return;
+  const State& s = run.sim->state();
+  const MeasureSpec& m = run.setup.measure;
+  BedLevel bed{run.series[0], run.series[run.base_count + *bed_column]};
+  RegimeCriteria k;
+  k.window = m.flowrate_window;
+  k.steady_after = m.steady_after;
+  k.arch_time = m.arch_time;
+  k.arch_fraction = m.arch_fraction;
+  k.swept_throughput = feeder.swept_throughput;
+  const double d = 2 * run.scene.particle_types.at(0).radius;
+  k.min_bed = std::floor(feeder.dimensions.bin_length * 2 * feeder.dimensions.casing_radius / (d * d));
+  std::vector<double> times, masses;
+  for (const DischargeRecord& rec : s.discharges) times.push_back(rec.time), masses.push_back(rec.mass);
+  const RegimeVerdict v = classify_discharge(times, r.run_start, s.time, bed, k);
+  r.regime = regime_name(v.regime);
+  r.regime_reason = v.reason;
+  r.bed_over_screw_at_end = v.bed_at_end;
+  r.empty_bin_level = k.min_bed;
+  if (v.emptied_at >= 0) r.bin_emptied_at = v.emptied_at;
+  if (v.stopped_since >= 0) r.stopped_since = v.stopped_since;
+
+  // the figures while the feeder ran: to an arch or an emptied bin
+  const double from = r.run_start + k.steady_after;
+  double to = s.time;
+  for (const double end : {v.stopped_since, v.emptied_at})
+    if (end > from) to = std::min(to, end);
+  DischargeContext c;
+  c.rpm = std::abs(feeder.rpm);
+  c.flights = feeder.design.flights;
+  c.swept_throughput = feeder.swept_throughput;
+  if (const auto power = run.measure->where().drive_power)
+    c.mean_drive_power = std::abs(mean_between(run.series[0], run.series[run.base_count + *power], from, to));
+  const DischargeFigures f = discharge_figures(times, masses, from, to, c);
+  auto known = [](double x) { return x >= 0 ? x : RunSummary::kUnknown; };
+  r.cv_blade_pass = known(f.cv_blade_pass);
+  r.cv_revolution = known(f.cv_revolution);
+  r.blade_pass_frequency = f.blade_pass_frequency;
+  r.spectrum_peak = f.frequency.empty() ? RunSummary::kUnknown : f.peak_frequency;
+  r.volumetric_efficiency = known(f.volumetric_efficiency);
+  r.specific_drive_energy = known(f.specific_drive_energy);
+  run.figures = f;
+}
+
 // the discharges and the series => the flow over the run phase (regime,
 // flowrates, the /flowrate table) and the mean drive torque
 std::optional<FlowAnalysis> analyse(Run& run) {
@@ -369,13 +424,14 @@ std::optional<FlowAnalysis> analyse(Run& run) {
     r.mean_flowrate = flow->mean_particles_per_s;
     r.mean_flowrate_kg = flow->mean_kg_per_s;
     r.mean_flowrate_per_blade_area = flow->mean_per_blade_area;
+    judge_feeder(run);  // a feeder's regime: the protocol's, told from an emptied bin
     run.out->write_table("flowrate",
                          {{"window_start", "s", flow->window_start},
                           {"particles_per_s", "1/s", flow->particles_per_s},
                           {"kg_per_s", "kg/s", flow->kg_per_s},
                           {"per_blade_area", "1/(s m^2)", flow->per_blade_area}},
-                         {{"regime", flow->regime},
-                          {"reason", flow->reason},
+                         {{"regime", r.regime},
+                          {"reason", r.regime_reason},
                           {"window_s", std::to_string(run.setup.measure.flowrate_window)},
                           {"steady_from_s", std::to_string(flow->steady_from)},
                           {"mean_particles_per_s", std::to_string(flow->mean_particles_per_s)}});
@@ -388,6 +444,35 @@ std::optional<FlowAnalysis> analyse(Run& run) {
                      steady ? r.steady_from : r.run_start, steady ? r.steady_to : s.time);
   }
   return flow;
+}
+
+// a feeder run's last state => the bed in the slab through the axis (where
+// an arch's cavity shows), and its discharge spectrum
+std::vector<PlotJob> feeder_plots(const Run& run) {
+  std::vector<PlotJob> jobs;
+  const Feeder& feeder = run.setup.feeder;
+  if (!feeder.present || !run.figures) return jobs;
+  const std::string arch = (run.dir / "arch.png").string();
+  jobs.push_back({arch, [&run, &feeder, arch] {
+                    const State& s = run.sim->state();
+                    SlabPicture p;
+                    p.position = s.particles.position;
+                    p.velocity = s.particles.velocity;
+                    p.radius = s.particles.radius;
+                    p.slab_half_width = 2 * run.scene.particle_types.at(0).radius;
+                    p.casing_radius = feeder.dimensions.casing_radius;
+                    p.bin_length = feeder.dimensions.bin_length;
+                    p.bin_height = feeder.dimensions.bin_height;
+                    p.casing_length = feeder.dimensions.casing_length;
+                    p.title = run.scene.name + ": " + run.r.regime + " at t = " +
+                              std::to_string(s.time).substr(0, 5) + " s (slab |y| < d through the axis)";
+                    plot_slab(arch, p);
+                  }});
+  const std::string spectrum = (run.dir / "spectrum.png").string();
+  jobs.push_back({spectrum, [&run, spectrum] {
+                    plot_discharge_spectrum(spectrum, *run.figures, run.scene.name + ": discharge spectrum");
+                  }});
+  return jobs;
 }
 
 // the flow and the series => PNG plots; one that fails (no gnuplot, say) is
@@ -406,6 +491,7 @@ void plot(Run& run, const std::optional<FlowAnalysis>& flow) {
                                           run.series[0], measured))
       jobs.push_back(std::move(job));
   }
+  for (PlotJob& job : feeder_plots(run)) jobs.push_back(std::move(job));
   for (const PlotJob& job : jobs) {
     try {
       job.draw();

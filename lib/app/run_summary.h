@@ -44,7 +44,7 @@ struct RunSummary {
   std::uint64_t rebuilds = 0;  ///< neighbour list rebuilds since t = 0 (a resumed run's included)
   int threads = 1;
   // the flow at the outlet, when the scene has one and the run phase ran
-  std::string regime;         ///< continuous, intermittent, stable arch, too short
+  std::string regime;  ///< the protocol's (feeder runs), else continuous, intermittent, stable arch, too short
   std::string regime_reason;
   double steady_from = 0, steady_to = 0;  ///< s
   double mean_flowrate = 0;               ///< particles/s over the steady period
@@ -53,6 +53,18 @@ struct RunSummary {
   /// Mean of the drive_torque series over the steady period (over the run
   /// phase when there is none), N m; NaN without [measure] drive_torque.
   double mean_drive_torque = std::numeric_limits<double>::quiet_NaN();
+  // a feeder run, judged by the working-range protocol (feeder/discharge_regime.h)
+  // and read as a designer would (feeder/discharge_figures.h); NaN where not known
+  static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+  double bed_over_screw_at_end = kUnknown;  ///< particles over the trough opening at the end
+  double empty_bin_level = kUnknown;        ///< particles: below it the bin counts as empty
+  double bin_emptied_at = kUnknown;         ///< s: the bed over the screw ran out
+  double stopped_since = kUnknown;          ///< s: the flow has stayed stopped since
+  double cv_blade_pass = kUnknown, cv_revolution = kUnknown;  ///< flowrate std / mean
+  double blade_pass_frequency = kUnknown;   ///< Hz
+  double spectrum_peak = kUnknown;          ///< Hz, the discharge spectrum's largest harmonic
+  double volumetric_efficiency = kUnknown;  ///< mean flowrate / swept throughput
+  double specific_drive_energy = kUnknown;  ///< J/kg: drive power / mass flow
   // where this run began, when it did not begin at t = 0
   double resumed_at = -1;          ///< s, the checkpoint's time (--resume)
   double started_at = -1;          ///< s, the start_from checkpoint's time (--from)

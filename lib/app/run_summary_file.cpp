@@ -52,6 +52,16 @@ void write_run_summary(const RunSummary& r, const std::string& scene_name) {
   j["mean_flowrate_kg_per_s"] = number(r.mean_flowrate_kg);
   j["mean_flowrate_per_blade_area_per_s_m2"] = number(r.mean_flowrate_per_blade_area);
   j["mean_drive_torque_N_m"] = number(r.mean_drive_torque);
+  j["bed_over_screw_at_end"] = number(r.bed_over_screw_at_end);
+  j["empty_bin_level"] = number(r.empty_bin_level);
+  j["bin_emptied_at_s"] = number(r.bin_emptied_at);
+  j["stopped_since_s"] = number(r.stopped_since);
+  j["cv_blade_pass"] = number(r.cv_blade_pass);
+  j["cv_revolution"] = number(r.cv_revolution);
+  j["blade_pass_frequency_hz"] = number(r.blade_pass_frequency);
+  j["spectrum_peak_hz"] = number(r.spectrum_peak);
+  j["volumetric_efficiency"] = number(r.volumetric_efficiency);
+  j["specific_drive_energy_J_per_kg"] = number(r.specific_drive_energy);
   j["steady_period_s"] = {number(r.steady_from), number(r.steady_to)};
   j["settle_time_s"] = number(r.settle_time);
   j["run_start_s"] = number(r.run_start);

@@ -18,6 +18,14 @@ const char* regime_name(FlowRegime regime) {
   return "unknown";
 }
 
+double bed_over_screw(const std::vector<Vec3>& positions, double bin_length, double casing_radius) {
+  double n = 0;
+  for (const Vec3& x : positions)
+    if (x.x() > -bin_length && x.x() < 0 && std::abs(x.y()) < casing_radius && x.z() > casing_radius)
+      n += 1;
+  return n;
+}
+
 namespace {
 
 // the judged windows: their start times (s) and flowrates (particles/s)

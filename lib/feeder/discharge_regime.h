@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/vec3.h"
+
 namespace screwdem {
 
 /// How a run's discharge ended, from the most to the least flowing.
@@ -30,6 +32,11 @@ struct BedLevel {
   std::vector<double> time;       ///< s
   std::vector<double> particles;  ///< particles above the screw at each time
 };
+
+/// Particles whose centres are in the bin's column over the trough opening
+/// (-bin_length < x < 0, |y| < casing_radius, z > casing_radius, m): where
+/// an arch stands; the dead zones on the floor beside the trough do not count.
+double bed_over_screw(const std::vector<Vec3>& positions, double bin_length, double casing_radius);
 
 /// The protocol's thresholds (scene keys under [measure], docs/feeder.md).
 struct RegimeCriteria {

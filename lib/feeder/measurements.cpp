@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "feeder/contact_survey.h"
+#include "feeder/discharge_regime.h"
 #include "screws/blade_profile.h"
 #include "core/error.h"
 
@@ -25,6 +26,8 @@ ScrewContext screw_context(const Feeder& feeder) {
   c.screw_body = feeder.screw_body;
   c.blades = blade_profiles(feeder.design);
   c.blade_area_per_pitch = feeder.blade_area_per_pitch;
+  c.bin_length = feeder.dimensions.bin_length;
+  c.casing_radius = feeder.dimensions.casing_radius;
   return c;
 }
 
@@ -55,6 +58,11 @@ Measurements::Measurements(const Scene& scene, const MeasureSpec& spec, ScrewCon
     where_.blade_tips.push_back(columns_.size() + 1);
     columns_.push_back({"tip_above_" + at, "m", "blade tip height above the axis at x = " + std::to_string(spec_.blade_tips[k]) + " m"});
     columns_.push_back({"tip_below_" + at, "m", "blade tip depth below the axis at x = " + std::to_string(spec_.blade_tips[k]) + " m"});
+  }
+  if (screw_.bin_length > 0) {
+    where_.bed_over_screw = columns_.size();
+    columns_.push_back({"bed_over_screw", "particles",
+                        "particles in the bin's column over the trough opening"});
   }
   if (spec_.velocity_field.enabled) {
     velocity_ = std::make_unique<VelocityGrid>();
@@ -98,6 +106,8 @@ void Measurements::sample(const State& s, std::vector<double>& values) {
       }
     }
   }
+  if (where_.bed_over_screw)
+    values.push_back(bed_over_screw(s.particles.position, screw_.bin_length, screw_.casing_radius));
 }
 
 ForceNetwork Measurements::network_at(const State& s) const {

@@ -24,6 +24,8 @@ struct ScrewContext {
   int screw_body = -1;                 ///< index into Scene::bodies
   std::vector<BladeProfile> blades;    ///< of the design as fitted to the casing
   double blade_area_per_pitch = 0;     ///< m^2
+  /// the bin's column over the trough, m (0: no bin): the bed over the screw
+  double bin_length = 0, casing_radius = 0;
 };
 
 /// The screw of a built feeder (none when it is not present).
@@ -34,6 +36,9 @@ struct MeasurementColumns {
   std::vector<std::size_t> box_forces;   ///< one per [measure] box, in |mg|
   std::optional<std::size_t> screw_angle, drive_torque, drive_power;
   std::vector<std::size_t> blade_tips;   ///< above, below for each blade_tips position, m
+  /// particles over the screw (bed_over_screw), in every feeder run: what
+  /// the working-range protocol tells an arch from an emptied bin by
+  std::optional<std::size_t> bed_over_screw;
 };
 
 /// Contacts in the force-network slab at one time: lines between the
