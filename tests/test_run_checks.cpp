@@ -168,6 +168,11 @@ TEST_CASE("exit status 1 for bad input and 2 for a bad command line", "[run_chec
   CHECK(usage.status == 2);
   const Cli unknown = run_cli({"no-such-command"}, dir / "log3");
   CHECK(unknown.status == 2);
+  CHECK_THAT(unknown.output, Contains("unknown command 'no-such-command'") && Contains("run, "));
+  // a mistyped command with --help is not the top-level help with status 0
+  const Cli mistyped = run_cli({"rnu", "--help"}, dir / "log5");
+  CHECK(mistyped.status == 2);
+  CHECK_THAT(mistyped.output, Contains("unknown command 'rnu'"));
   // --help lists the statuses
   const Cli help = run_cli({"run", "--help"}, dir / "log4");
   CHECK(help.status == 0);

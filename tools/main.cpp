@@ -1,6 +1,7 @@
 // screwdem: DEM simulation of screw feeders on signed-distance geometry.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "core/error.h"
 #include "core/memory_reuse.h"
@@ -21,6 +22,19 @@ int main(int argc, char** argv) {
   screwdem::cli::add_range_command(app);
   screwdem::cli::add_judge_command(app);
   using namespace screwdem::cli;
+  // a mistyped command is named as unknown, with or without --help after it
+  // (CLI11 would ask for "a subcommand", or print the top-level help and exit 0)
+  std::string known;
+  bool found = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+    found = found || sub->get_name() == argv[1];
+  }
+  if (!found) {
+    std::fprintf(stderr, "screwdem: unknown command '%s'; the commands are: %s (screwdem --help)\n",
+                 argv[1], known.c_str());
+    return kExitUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
