@@ -26,7 +26,9 @@ void write_summary(const fs::path& dir, const std::string& regime, double flowra
       << "\",\n  \"mean_flowrate_particles_per_s\": " << flowrate
       << ",\n  \"mean_flowrate_kg_per_s\": " << flowrate * 1e-4
       << ",\n  \"mean_flowrate_per_blade_area_per_s_m2\": " << flowrate * 1e3
-      << ",\n  \"mean_drive_torque_N_m\": null,\n  \"wall_time_s\": 2.5\n}\n";
+      << ",\n  \"mean_drive_torque_N_m\": null,\n  \"wall_time_s\": 2.5"
+      << ",\n  \"cv_blade_pass\": 0.25,\n  \"cv_revolution\": 0.125"
+      << ",\n  \"volumetric_efficiency\": 0.375,\n  \"specific_drive_energy_J_per_kg\": 9.5\n}\n";
 }
 
 }  // namespace
@@ -74,6 +76,10 @@ TEST_CASE("the report gives each design's working-range end and plots every view
                           "| 17 | 300 | not run |"));
   const std::string csv = test::slurp(files.csv);
   CHECK_THAT(csv, Contains("screw=A_cohesion=18_rpm=600,A,18,600,completed,stable arch,0,"));
+  // the designer's figures of each case are columns of the table
+  CHECK_THAT(csv, Contains(",cv_blade_pass,cv_revolution,volumetric_efficiency,"
+                           "specific_drive_energy_J_per_kg"));
+  CHECK_THAT(csv, Contains(",0.25,0.125,0.375,9.5"));
   h5::Handle f = h5::open_file(files.h5);
   CHECK(h5::read_strings(f.id(), "/cases/parameter_screw")[11] == "C");
   CHECK(h5::read_strings(f.id(), "/cases/status")[6] == "not run");

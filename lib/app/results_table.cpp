@@ -46,6 +46,11 @@ constexpr NumberColumn kNumbers[] = {
     {"mean_drive_torque", "mean_drive_torque_N_m", "N m", &CaseRow::drive_torque},
     {"wall_time", "wall_time_s", "s", &CaseRow::wall_time},
     {"bed_wall_time", "bed_wall_time_s", "s", &CaseRow::bed_wall_time},
+    {"cv_blade_pass", "cv_blade_pass", "1", &CaseRow::cv_blade_pass},
+    {"cv_revolution", "cv_revolution", "1", &CaseRow::cv_revolution},
+    {"volumetric_efficiency", "volumetric_efficiency", "1", &CaseRow::volumetric_efficiency},
+    {"specific_drive_energy", "specific_drive_energy_J_per_kg", "J/kg",
+     &CaseRow::specific_drive_energy},
 };
 
 }  // namespace
@@ -83,6 +88,10 @@ ResultsTable collect_results(const SweepPlan& plan, const std::string& out) {
       row.flowrate_per_blade_area = s->number("mean_flowrate_per_blade_area_per_s_m2");
       row.drive_torque = s->number("mean_drive_torque_N_m");
       row.wall_time = s->number("wall_time_s");
+      row.cv_blade_pass = s->number("cv_blade_pass");
+      row.cv_revolution = s->number("cv_revolution");
+      row.volumetric_efficiency = s->number("volumetric_efficiency");
+      row.specific_drive_energy = s->number("specific_drive_energy_J_per_kg");
     } else {
       for (const NumberColumn& c : kNumbers) row.*c.field = kNaN;
     }

@@ -22,6 +22,10 @@ struct CaseRow {
   double drive_torque = 0;             ///< N m, mean (NaN: not measured)
   double wall_time = 0;                ///< s, the case's own run
   double bed_wall_time = 0;            ///< s, its shared bed's (once for all its speeds)
+  // what a feeder designer reads off the discharge (NaN: not known)
+  double cv_blade_pass = 0, cv_revolution = 0;  ///< flowrate std / mean over those windows
+  double volumetric_efficiency = 0;             ///< mean flowrate / swept throughput
+  double specific_drive_energy = 0;             ///< J/kg
   bool finished() const { return status == "completed"; }
 };
 
