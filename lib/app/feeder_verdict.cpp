@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -96,47 +97,28 @@ FeederJudgement judge_feeder_run(const SceneSetup& setup, const RunRecord& recor
   return j;
 }
 
-namespace {
-
-std::string json_text(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
-
 std::string judgement_json(const FeederJudgement& j) {
   const RegimeVerdict& v = j.regime;
   const DischargeFigures& f = j.figures;
-  std::ostringstream s;
-  s << std::setprecision(8) << "{\n  \"regime\": " << json_text(regime_name(v.regime))
-    << ",\n  \"regime_reason\": " << json_text(v.reason)
-    << ",\n  \"stopped_since_s\": " << v.stopped_since
-    << ",\n  \"start_rate_particles_per_s\": " << v.start_rate
-    << ",\n  \"end_rate_particles_per_s\": " << v.end_rate
-    << ",\n  \"bed_above_screw_at_end\": " << v.bed_at_end
-    << ",\n  \"empty_bin_level\": " << j.min_bed << ",\n  \"bin_emptied_at_s\": " << v.emptied_at
-    << ",\n  \"judged_period_s\": [" << f.from << ", " << f.to << "]"
-    << ",\n  \"mean_mass_flow_kg_per_s\": " << f.mean_mass_flow
-    << ",\n  \"cv_blade_pass\": " << f.cv_blade_pass << ",\n  \"cv_revolution\": " << f.cv_revolution
-    << ",\n  \"blade_pass_frequency_hz\": " << f.blade_pass_frequency
-    << ",\n  \"spectrum_peak_hz\": " << f.peak_frequency
-    << ",\n  \"volumetric_efficiency\": " << f.volumetric_efficiency
-    << ",\n  \"specific_drive_energy_J_per_kg\": " << f.specific_drive_energy
-    << ",\n  \"bed_above_screw\": {\"time_s\": [";
-  for (std::size_t i = 0; i < j.bed.time.size(); ++i) s << (i ? ", " : "") << j.bed.time[i];
-  s << "], \"particles\": [";
-  for (std::size_t i = 0; i < j.bed.particles.size(); ++i) s << (i ? ", " : "") << j.bed.particles[i];
-  s << "]}\n}\n";
-  return s.str();
+  nlohmann::ordered_json o;
+  o["regime"] = regime_name(v.regime);
+  o["regime_reason"] = v.reason;
+  o["stopped_since_s"] = v.stopped_since;
+  o["start_rate_particles_per_s"] = v.start_rate;
+  o["end_rate_particles_per_s"] = v.end_rate;
+  o["bed_above_screw_at_end"] = v.bed_at_end;
+  o["empty_bin_level"] = j.min_bed;
+  o["bin_emptied_at_s"] = v.emptied_at;
+  o["judged_period_s"] = {f.from, f.to};
+  o["mean_mass_flow_kg_per_s"] = f.mean_mass_flow;
+  o["cv_blade_pass"] = f.cv_blade_pass;
+  o["cv_revolution"] = f.cv_revolution;
+  o["blade_pass_frequency_hz"] = f.blade_pass_frequency;
+  o["spectrum_peak_hz"] = f.peak_frequency;
+  o["volumetric_efficiency"] = f.volumetric_efficiency;
+  o["specific_drive_energy_J_per_kg"] = f.specific_drive_energy;
+  o["bed_above_screw"] = {{"time_s", j.bed.time}, {"particles", j.bed.particles}};
+  return o.dump(2) + "\n";
 }
 
 std::optional<FeederJudgement> judge_run_folder(const std::string& folder,

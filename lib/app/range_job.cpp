@@ -8,6 +8,9 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
 #include "app/feeder_verdict.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -22,17 +25,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// a TOML string literal (the round's sweep file)
 std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
+  std::ostringstream o;
+  o << toml::value<std::string>(s);
+  return o.str();
 }
 
 // a design name stays a name; a file becomes absolute (the sweep file lives in `out`)
@@ -86,22 +83,22 @@ std::vector<RangeProbe> finished_probes(const RangeJobSpec& spec) {
 }
 
 std::string range_json(const RangeJobSpec& spec, const RangeJobResult& r) {
-  std::ostringstream s;
-  s << "{\n  \"screw\": " << quoted(spec.screw) << ",\n  \"rpm\": " << spec.rpm
-    << ",\n  \"base\": " << quoted(spec.base) << ",\n  \"duration_s\": " << spec.duration
-    << ",\n  \"cohesion_bounds\": [" << spec.search.low << ", " << spec.search.high
-    << "],\n  \"resolution\": " << spec.search.resolution << ",\n  \"done\": "
-    << (r.answer.done ? "true" : "false") << ",\n  \"answer\": " << quoted(r.answer.summary)
-    << ",\n  \"flows_up_to\": " << r.answer.flows_up_to << ",\n  \"arch_from\": "
-    << r.answer.arch_from << ",\n  \"monotone\": " << (r.answer.monotone ? "true" : "false")
-    << ",\n  \"probes\": [";
-  for (std::size_t i = 0; i < r.probes.size(); ++i) {
-    const RangeProbe& p = r.probes[i];
-    s << (i ? ",\n" : "\n") << "    {\"cohesion\": " << p.cohesion << ", \"regime\": "
-      << quoted(p.regime) << ", \"reason\": " << quoted(p.reason) << "}";
-  }
-  s << "\n  ]\n}\n";
-  return s.str();
+  nlohmann::ordered_json o;
+  o["screw"] = spec.screw;
+  o["rpm"] = spec.rpm;
+  o["base"] = spec.base;
+  o["duration_s"] = spec.duration;
+  o["cohesion_bounds"] = {spec.search.low, spec.search.high};
+  o["resolution"] = spec.search.resolution;
+  o["done"] = r.answer.done;
+  o["answer"] = r.answer.summary;
+  o["flows_up_to"] = r.answer.flows_up_to;
+  o["arch_from"] = r.answer.arch_from;
+  o["monotone"] = r.answer.monotone;
+  o["probes"] = nlohmann::ordered_json::array();
+  for (const RangeProbe& p : r.probes)
+    o["probes"].push_back({{"cohesion", p.cohesion}, {"regime", p.regime}, {"reason", p.reason}});
+  return o.dump(2) + "\n";
 }
 
 }  // namespace
