@@ -35,4 +35,15 @@ inline Scene make_scene(const TestEffects& fx, const std::string& extra, double 
   return read_scene_text(scene_text(fx, extra, diameter), "test.toml");
 }
 
+/// 200 particles dropped into a closed 30 x 30 x 60 mm box, snapshots every
+/// `snapshot_interval` (a TOML number, s): the run tests' small scene.
+inline std::string dropped_bin(const std::string& snapshot_interval) {
+  return "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\n"
+         "max = [0.03, 0.03, 0.06]\n"
+         "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.01], max = [0.028, 0.028, 0.05] }\n"
+         "count = 200\n"
+         "[output]\nsnapshot_interval = " +
+         snapshot_interval + "\nseries_interval = 0.001\n";
+}
+
 }  // namespace screwdem::test

@@ -24,11 +24,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-// 200 particles dropped into a closed box (test_run_job.cpp's bin)
-const std::string kBin =
-    "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.03, 0.03, 0.06]\n"
-    "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.01], max = [0.028, 0.028, 0.05] }\ncount = 200\n"
-    "[output]\nsnapshot_interval = 0.01\nseries_interval = 0.001\n";
+// 200 particles dropped into a closed box
+const std::string kBin = test::dropped_bin("0.01");
 
 // the same particles with no walls at all: every one falls out of the domain
 const std::string kNoFloor =

@@ -22,10 +22,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-const std::string kBin =
-    "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\nmax = [0.03, 0.03, 0.06]\n"
-    "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.01], max = [0.028, 0.028, 0.05] }\ncount = 200\n"
-    "[output]\nsnapshot_interval = 0.005\nseries_interval = 0.001\n";
+// 200 particles dropped into a closed box
+const std::string kBin = test::dropped_bin("0.005");
 
 std::string slurp(const std::string& path) {
   std::ifstream f(path);
