@@ -6,7 +6,7 @@
 #   OpenVDB   geometry's .cpp files only (never a header)
 #   HDF5      io/hdf5_file.cpp;  assimp: io/mesh_io.cpp
 #   toml++    io and app (scene, design and sweep files), tools
-#   JSON      app/run_summary_file.cpp;  MPI: app/mpi/
+#   JSON      app (summary.json, judgement.json, range.json);  MPI: app/mpi/
 # and the engine (dem) writes no files. Exits 1 naming each file that breaks it.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
@@ -26,7 +26,7 @@ refuse 'openvdb' OpenVDB $(except '^lib/geometry/[^/]*\.cpp$')
 refuse '(hdf5|H5)' HDF5 $(except '^lib/io/hdf5_file\.cpp$')
 refuse 'assimp' assimp $(except '^lib/io/mesh_io\.cpp$')
 refuse 'toml\+\+' 'toml++' $(except '^lib/(io|app)/')
-refuse 'nlohmann' 'a JSON library' $(except '^lib/app/run_summary_file\.cpp$')
+refuse 'nlohmann' 'a JSON library' $(except '^lib/app/')
 refuse 'mpi\.h' MPI $(except '^lib/app/mpi/')
 refuse '(fstream|filesystem)>' 'files' $(echo "$all" | grep '^lib/dem/')
 if grep -rnE '^#include "\.\./' lib; then echo "layer_libraries: a relative include climbs out of its layer"; bad=1; fi
