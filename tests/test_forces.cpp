@@ -1,0 +1,212 @@
+// Every force kernel (one per combination of effects) against digests of
+// its results recorded before the laws were split into parts: a change to
+// how the laws are composed, or to how the force and neighbour stages are
+// cut into functions, must leave every bit of a run as it was.
+#include <catch2/catch.hpp>
+#include <cstdint>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dem/diagnostics.h"
+#include "dem/forces.h"
+#include "dem/neighbours.h"
+#include "dem/simulation.h"
+#include "support.h"
+
+using namespace screwdem;
+
+namespace {
+
+// FNV-1a over the bytes of whole arrays (Vec3 is three packed doubles)
+struct Digest {
+  std::uint64_t value = 14695981039346656037ull;
+  void add_bytes(const void* data, std::size_t size) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) value = (value ^ b[k]) * 1099511628211ull;
+  }
+  template <class T>
+  void add(const std::vector<T>& v) {
+    const std::uint64_t n = v.size();
+    add_bytes(&n, sizeof n);
+    add_bytes(v.data(), v.size() * sizeof(T));
+  }
+};
+
+// A cohesive bed stirred by a turning shaft in a bin whose floor slot
+// drains into an outlet, topped up by a pour: particle and wall contacts
+// that form, slide, roll and break, removals and insertions between
+// rebuilds, and free travels carried across them.
+Scene stirred_bed(int combination) {
+  test::TestEffects fx;
+  fx.gravity = true;
+  fx.damping = (combination & 1) != 0;
+  fx.friction = (combination & 2) != 0;
+  fx.rolling = (combination & 4) != 0;
+  fx.cohesion = (combination & 8) != 0;
+  const std::string extra =
+      "[domain]\nmin = [-0.01, -0.01, -0.03]\nmax = [0.04, 0.04, 0.07]\n"
+      "[contact]\ncohesion = 3\ncohesion_range = 0.05\n"
+      "[[walls]]\nname = \"bin\"\nmaterial = \"glass\"\nshape = \"box\"\nmin = [0, 0, 0]\n"
+      "max = [0.03, 0.03, 0.05]\nfloor_slot = { x = [0.019, 0.029], y = [0.010, 0.020] }\n"
+      "[[walls]]\nname = \"shaft\"\nmaterial = \"glass\"\nshape = \"solid_cylinder\"\n"
+      "start = [0.015, 0.015, 0.0]\nend = [0.015, 0.015, 0.05]\nradius = 0.003\n"
+      "motion = { type = \"rotation\", origin = [0.015, 0.015, 0], axis = [0, 0, 1], rpm = 600 }\n"
+      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.028, 0.028, 0.025] }\n"
+      "count = 110\nvelocity = [0.2, -0.1, -0.3]\n"
+      "[[fill]]\nname = \"pour\"\ntype = \"p\"\nmethod = \"pour\"\nrate = 4000\nstart_time = 0.005\n"
+      "region = { min = [0.002, 0.002, 0.03], max = [0.028, 0.028, 0.045] }\ncount = 60\n"
+      "[[outlets]]\nregion = { min = [-0.01, -0.01, -0.03], max = [0.04, 0.04, -0.006] }\n";
+  return test::make_scene(fx, extra);
+}
+
+struct Digests {
+  std::uint64_t run = 0;          // particles after the run on one thread
+  std::uint64_t forces = 0;       // the force stage on three threads from that state
+  std::uint64_t rebuild = 0;      // lists rebuilt on two threads from that state detached
+  std::size_t particles = 0, rebuilds = 0;
+  std::size_t particle_contacts = 0, wall_contacts = 0;  // summed over every 100th step
+  double time = 0;                                       // s
+  std::uint64_t inserted = 0, discharged = 0;
+};
+
+Digests digests_of(int combination, int steps) {
+  const Scene scene = stirred_bed(combination);
+  Simulation sim(scene, 1);
+  Digests d;
+  for (int k = 1; k <= steps; ++k) {
+    sim.step();
+    if (k % 100 != 0) continue;
+    const ContactCensus census = contact_census(scene, sim.state());
+    d.particle_contacts += census.particle_contacts;
+    d.wall_contacts += census.wall_contacts;
+  }
+  const State& end = sim.state();
+  const Particles& p = end.particles;
+  Digest run;
+  run.add(p.id);
+  run.add(p.position);
+  run.add(p.velocity);
+  run.add(p.angular_velocity);
+  run.add(p.force);
+  run.add(p.torque);
+  run.add(end.pairs.partner);
+  run.add(end.pairs.history);
+  run.add(end.walls.part);
+  run.add(end.walls.history);
+  run.add(end.body_force);
+  run.add(end.body_torque);
+  d.run = run.value;
+
+  // the same state's forces on three threads: spills across the ranges
+  State state = end;
+  ForceWorkspace ws;
+  REQUIRE(select_force_kernel(scene.effects)(scene, state, ws, 3, {}));
+  Digest forces;
+  forces.add(state.particles.force);
+  forces.add(state.particles.torque);
+  forces.add(state.pairs.history);
+  forces.add(state.walls.history);
+  forces.add(state.body_force);
+  forces.add(state.body_torque);
+  d.forces = forces.value;
+
+  // and its lists rebuilt on two threads from the id-keyed carry
+  State detached = end;
+  detach_contacts(scene, detached);
+  CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
+  tag_wall_parts(scene, grid);
+  REQUIRE(update_neighbours(scene, detached, grid, 2));
+  Digest rebuild;
+  rebuild.add(detached.particles.id);
+  rebuild.add(detached.pairs.offset);
+  rebuild.add(detached.pairs.partner);
+  rebuild.add(detached.pairs.history);
+  rebuild.add(detached.walls.offset);
+  rebuild.add(detached.walls.part);
+  rebuild.add(detached.walls.history);
+  d.rebuild = rebuild.value;
+
+  d.particles = p.size();
+  d.rebuilds = end.rebuilds;
+  d.time = end.time;
+  d.inserted = end.ledger.inserted;
+  d.discharged = end.ledger.discharged;
+  return d;
+}
+
+// The build the digests were recorded with: GCC 12, optimised, for a CPU
+// with FMA and AVX-512 (the release preset's -O3 -march=native here). The
+// compiler's contractions into fused multiply-adds and its choice of
+// instructions change the last bits of a run, so another compiler, other
+// flags or another CPU may give other digests with nothing wrong; there the
+// test prints them (to record anew after an intended numerical change)
+// instead of checking them.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12 && defined(__OPTIMIZE__) && \
+    defined(NDEBUG) && defined(__FMA__) && defined(__AVX512F__) && !defined(__SANITIZE_ADDRESS__)
+constexpr bool kRecordedBuild = true;
+#else
+constexpr bool kRecordedBuild = false;
+#endif
+
+struct Recorded {
+  std::uint64_t run, forces, rebuild;
+};
+// [combination]: bit 0 damping, 1 tangential friction, 2 rolling friction, 3 cohesion
+constexpr Recorded kRecorded[kEffectCombinations] = {
+    {0x0d15334d6ae0de3full, 0xb07be737b46c0707ull, 0xffee31973c07c404ull},  // 0
+    {0x62447fde0c6f01d7ull, 0xd764fe741b1ffd88ull, 0x73ba1b55690f4984ull},  // 1
+    {0xaf6e4bad9004b841ull, 0x1b335219794c6af4ull, 0xd812fdbec5b47a4bull},  // 2
+    {0xebbfdcaba230c1adull, 0x3262bf97b052da92ull, 0xc4e1484cd006256eull},  // 3
+    {0x0d15334d6ae0de3full, 0xb07be737b46c0707ull, 0xffee31973c07c404ull},  // 4
+    {0xd8fb1f56169b4264ull, 0xcb81857937428274ull, 0x73ba1b55690f4984ull},  // 5
+    {0x7016ed02be77d504ull, 0xbb9686e8da9fb3cbull, 0x0df32611879ede70ull},  // 6
+    {0x82f1979b908779e4ull, 0xe376fcf6666233b2ull, 0x2e692c162fd0f591ull},  // 7
+    {0xd8f6a8f1ee6d5b20ull, 0x75b0ab21d4e6b91dull, 0x8e020b462c3cc6e7ull},  // 8
+    {0x3cc44b6f1ace1b55ull, 0x2be393e4e3c05f29ull, 0x5affcf9909f6c2efull},  // 9
+    {0x31c5c01992f400c9ull, 0x3f3a6b5dcc719e0cull, 0xe5943fd59ec36fa5ull},  // 10
+    {0x37da077ba75c67c1ull, 0xd57d2b4c3a150428ull, 0x5eb13440468da255ull},  // 11
+    {0xd8f6a8f1ee6d5b20ull, 0x75b0ab21d4e6b91dull, 0x8e020b462c3cc6e7ull},  // 12
+    {0x0a7c110ec079a2e1ull, 0x9f2ccdb518be3585ull, 0x5affcf9909f6c2efull},  // 13
+    {0xea85b5ed3e55ce66ull, 0x32b82d209ea3fa8bull, 0x05a1e4739e5baa3eull},  // 14
+    {0xd2ddc37cbb950558ull, 0xc9179ea98657bc19ull, 0xa2c124b5ec024833ull},  // 15
+};
+constexpr int kSteps = 6000;
+
+}  // namespace
+
+TEST_CASE("every effect combination gives the recorded run, forces and lists bit for bit",
+          "[forces]") {
+  std::ostringstream table;
+  bool all_recorded = true;
+  for (int combination = 0; combination < kEffectCombinations; ++combination) {
+    const Digests d = digests_of(combination, kSteps);
+    char line[160];
+    std::snprintf(line, sizeof line, "    {0x%016llxull, 0x%016llxull, 0x%016llxull},  // %d\n",
+                  static_cast<unsigned long long>(d.run), static_cast<unsigned long long>(d.forces),
+                  static_cast<unsigned long long>(d.rebuild), combination);
+    table << line;
+    INFO("combination " << combination << ": " << d.particles << " particles at " << d.time
+                        << " s, " << d.rebuilds << " rebuilds, " << d.particle_contacts
+                        << " particle and " << d.wall_contacts
+                        << " wall contacts in every 100th step, " << d.inserted
+                        << " inserted, " << d.discharged << " discharged");
+    // the bed really exercises the stages: contacts of both kinds, rebuilds,
+    // particles that came and went between them
+    CHECK(d.particle_contacts > 150);
+    CHECK(d.wall_contacts > 80);
+    CHECK(d.rebuilds > 5);
+    CHECK(d.inserted > 150);
+    CHECK(d.discharged > 0);
+    if (kRecordedBuild) {
+      const Recorded& r = kRecorded[combination];
+      CHECK(d.run == r.run);
+      CHECK(d.forces == r.forces);
+      CHECK(d.rebuild == r.rebuild);
+      all_recorded = all_recorded && d.run == r.run && d.forces == r.forces && d.rebuild == r.rebuild;
+    }
+  }
+  if (!kRecordedBuild) WARN("not the recorded build: its digests are\n" << table.str());
+  else if (!all_recorded) WARN("this build's digests:\n" << table.str());
+}
