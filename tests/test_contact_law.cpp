@@ -1,5 +1,6 @@
-// Contact laws against closed forms: Hertz collisions, restitution, static
-// overlap, sliding and rolling deceleration, cohesion balance.
+// Contact laws against closed forms: Hertz collisions, restitution, the
+// tangential history and the Mindlin force, and each law's part (law_*.h)
+// on its own and composed.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -133,4 +134,193 @@ TEST_CASE("the Mindlin force reaches the Coulomb limit continuously", "[contact_
   }
   CHECK(last == Approx(c.sliding * r.normal_elastic).epsilon(1e-9));
   CHECK(h.norm() == Approx(limit_disp).epsilon(1e-9));  // history stays at the limit
+}
+
+// ---- each law on its own, as the composition runs it ----
+
+namespace {
+
+// one contact's lane with its own memory for the history and the results
+struct LaneFixture {
+  double hx = 0, hy = 0, hz = 0, fx = 0, fy = 0, fz = 0;
+  double tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
+  ContactLane lane;
+  LaneFixture(const Vec3& n, double overlap, const Vec3& v, const Vec3& w, double dt)
+      : lane{n.x(), n.y(), n.z(), overlap, v.x(), v.y(), v.z(), w.x(), w.y(), w.z(), kR,  0.0, dt,
+             hx,    hy,    hz,    fx,      fy,    fz,    tix,   tiy,   tiz,   tjx,   tjy, tjz} {
+    lane.begin();
+  }
+  Vec3 force() const { return Vec3(fx, fy, fz); }
+  Vec3 torque_i() const { return Vec3(tix, tiy, tiz); }
+  Vec3 torque_j() const { return Vec3(tjx, tjy, tjz); }
+  Vec3 tangential() const { return Vec3(lane.ftx, lane.fty, lane.ftz); }
+};
+
+// a particle against a wall: R* = R, m* = m
+PairCoefficients wall_pair(const ContactParameters& params, bool cohesion = false) {
+  const Material glass{"glass", kE, kNu, kRho};
+  return pair_coefficients(glass, glass, params, kR, kMass, 0.0, 0.0, cohesion, kMass * 9.81,
+                           2 * kR, 1e-5);
+}
+
+}  // namespace
+
+TEST_CASE("the Hertz law alone gives 4/3 E* sqrt(R*) delta^(3/2) and nothing apart",
+          "[contact_law]") {
+  const PairCoefficients c = wall_pair(ContactParameters{});
+  const double delta = 1e-5;
+  LaneFixture touching(Vec3::UnitZ(), delta, Vec3::Zero(), Vec3::Zero(), 1e-5);
+  HertzLaw::apply(c, touching.lane);
+  const double expected = 4.0 / 3.0 * kEstar * std::sqrt(kR) * std::pow(delta, 1.5);
+  CHECK(touching.lane.elastic == Approx(expected).epsilon(1e-12));
+  CHECK(touching.lane.normal == touching.lane.elastic);
+  LaneFixture apart(Vec3::UnitZ(), -delta, Vec3::Zero(), Vec3::Zero(), 1e-5);
+  HertzLaw::apply(c, apart.lane);
+  CHECK(apart.lane.elastic == 0.0);
+}
+
+TEST_CASE("normal damping adds c_n sqrt(6 m* E* sqrt(R* delta)) v_n to the repulsion",
+          "[contact_law]") {
+  ContactParameters params;
+  params.normal_damping = 0.4;
+  const PairCoefficients c = wall_pair(params);
+  const double delta = 2e-6, v_n = 0.3;  // approaching
+  LaneFixture f(Vec3::UnitZ(), delta, Vec3(0, 0, v_n), Vec3::Zero(), 1e-5);
+  HertzLaw::apply(c, f.lane);
+  f.lane.approach();
+  const double elastic = f.lane.elastic;
+  NormalDampingLaw::apply(c, f.lane);
+  const double expected = 0.4 * std::sqrt(6 * kMass * kEstar * std::sqrt(kR * delta)) * v_n;
+  CHECK(f.lane.normal - elastic == Approx(expected).epsilon(1e-12));
+  // the lane turns the repulsion into a force on i away from j
+  f.lane.apply_normal();
+  CHECK(f.force().z() == Approx(-(elastic + expected)).epsilon(1e-12));
+}
+
+TEST_CASE(
+    "tangential damping while sticking is c_t sqrt(6 mu_s m* |f_en| sqrt(1 - x) / delta_t,max)",
+    "[contact_law]") {
+  ContactParameters params;
+  params.sliding_friction = 0.3;
+  params.tangential_damping = 0.5;
+  const PairCoefficients c = wall_pair(params);
+  const double delta = 1e-5, dt = 1e-5;
+  const double limit = c.sliding * c.mindlin * delta;  // delta_t,max
+  const double v_t = 0.25 * limit / dt;                // x = 1/4 after one step from rest
+  LaneFixture f(Vec3::UnitZ(), delta, Vec3(v_t, 0, 0), Vec3::Zero(), dt);
+  HertzLaw::apply(c, f.lane);
+  f.lane.approach();
+  NormalDampingLaw::apply(c, f.lane);
+  MindlinLaw::apply(c, f.lane);
+  REQUIRE_FALSE(f.lane.sliding);
+  const double elastic_part = f.lane.ftx;
+  TangentialDampingLaw::apply(c, f.lane);
+  const double x = 0.25;
+  const double expected =
+      -0.5 * std::sqrt(6 * 0.3 * kMass * f.lane.elastic * std::sqrt(1 - x) / limit) * v_t;
+  CHECK(f.lane.ftx - elastic_part == Approx(expected).epsilon(1e-9));
+  // and none while sliding
+  LaneFixture sliding(Vec3::UnitZ(), delta, Vec3(8 * limit / dt, 0, 0), Vec3::Zero(), dt);
+  HertzLaw::apply(c, sliding.lane);
+  sliding.lane.approach();
+  NormalDampingLaw::apply(c, sliding.lane);
+  MindlinLaw::apply(c, sliding.lane);
+  REQUIRE(sliding.lane.sliding);
+  const double before = sliding.lane.ftx;
+  TangentialDampingLaw::apply(c, sliding.lane);
+  CHECK(sliding.lane.ftx == before);
+}
+
+TEST_CASE("rolling friction alone is mu_r R* |f_en| against the spin and equal and opposite on j",
+          "[contact_law]") {
+  ContactParameters params;
+  params.rolling_friction = 0.05;
+  const PairCoefficients c = wall_pair(params);
+  const Vec3 w(0, 40.0, 0);  // rad/s: the cap (one step's stopping torque) is far above
+  LaneFixture f(Vec3::UnitZ(), 1e-5, Vec3::Zero(), w, 1e-5);
+  HertzLaw::apply(c, f.lane);
+  f.lane.apply_normal();
+  RollingFrictionLaw::apply(c, f.lane);
+  const double expected = 0.05 * kR * f.lane.elastic;
+  REQUIRE(expected < c.spin_cap * w.norm());
+  CHECK(f.torque_i().y() == Approx(-expected).epsilon(1e-12));
+  CHECK(f.torque_i().x() == 0.0);
+  CHECK(f.torque_j() == Vec3(-f.torque_i()));
+  // a slow spin gets the capped torque, which stops it in one step and no more
+  LaneFixture slow(Vec3::UnitZ(), 1e-5, Vec3::Zero(), Vec3(0, 1e-6, 0), 1e-5);
+  HertzLaw::apply(c, slow.lane);
+  slow.lane.apply_normal();
+  RollingFrictionLaw::apply(c, slow.lane);
+  CHECK(slow.torque_i().y() == Approx(-c.spin_cap * 1e-6).epsilon(1e-12));
+}
+
+TEST_CASE("constant cohesion pulls k |m g| toward j up to its range and not beyond",
+          "[contact_law]") {
+  ContactParameters params;
+  params.cohesion = 2.0;
+  params.cohesion_range = 0.01;
+  const PairCoefficients c = wall_pair(params, true);
+  const double range = 0.01 * 2 * kR;
+  CHECK(c.gap == range);
+  CHECK(c.reach2 == (kR + range) * (kR + range));
+  const Vec3 n = Vec3(1, 2, 2).normalized();
+  for (double gap : {0.5 * range, 1.5 * range}) {
+    LaneFixture f(n, -gap, Vec3::Zero(), Vec3::Zero(), 1e-5);
+    HertzLaw::apply(c, f.lane);
+    f.lane.apply_normal();
+    ConstantCohesionLaw::apply(c, f.lane);
+    const double pull = gap < range ? 2.0 * kMass * 9.81 : 0.0;
+    INFO("gap " << gap << " m");
+    CHECK((f.force() - pull * n).norm() < 1e-15);
+  }
+}
+
+TEST_CASE("the composed kernel is the sum of its laws and keeps only the parts its effects name",
+          "[contact_law]") {
+  static_assert(ContactModel<EffectSet<2>>::keeps_history);
+  static_assert(!ContactModel<EffectSet<13>>::keeps_history);
+  static_assert(ContactModel<EffectSet<8>>::acts_across_gap);
+  static_assert(!ContactModel<EffectSet<7>>::acts_across_gap);
+  static_assert(!ContactModel<EffectSet<0>>::any<LawPhase::tangential>);
+  Effects friction, none;
+  none.tangential_friction = false;
+  CHECK(keeps_history(friction));
+  CHECK_FALSE(keeps_history(none));
+
+  ContactParameters params;
+  params.cohesion = 3.0;
+  params.rolling_friction = 0.02;
+  const PairCoefficients c = wall_pair(params, true);
+  const Vec3 n = Vec3(0.2, -0.3, 0.9).normalized(), v(0.05, 0.02, -0.1), w(3.0, -1.0, 2.0);
+  const double delta = 4e-6, dt = 1e-5;
+  // every law by hand, in the composition's order
+  LaneFixture parts(n, delta, v, w, dt);
+  HertzLaw::apply(c, parts.lane);
+  parts.lane.approach();
+  NormalDampingLaw::apply(c, parts.lane);
+  const double repulsion = parts.lane.normal;
+  MindlinLaw::apply(c, parts.lane);
+  TangentialDampingLaw::apply(c, parts.lane);
+  const Vec3 tangential = parts.tangential();
+  // the kernel
+  ContactResult r;
+  Vec3 history = Vec3::Zero();
+  contact_law<EffectSet<15>>(c, n, delta, kR, 0.0, v, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), dt,
+                             history, r);
+  // (contact_law forms the contact point's velocity itself: here v_i = v, w_i = 0)
+  LaneFixture spun(n, delta, v, w, dt);
+  ContactModel<EffectSet<15>>::apply(c, spun.lane);
+  const Vec3 expected = -repulsion * n + tangential + 3.0 * kMass * 9.81 * n;
+  CHECK((spun.force() - expected).norm() < 1e-12 * expected.norm());
+  CHECK((r.force_i - expected).norm() < 1e-12 * expected.norm());
+  // the torques: the tangential force's about each centre, and rolling against the spin
+  const Vec3 t_t = kR * n.cross(tangential);
+  const double t_r = std::min(0.02 * kR * parts.lane.elastic, c.spin_cap * w.norm());
+  CHECK((spun.torque_i() - (t_t - t_r * w.normalized())).norm() < 1e-12 * t_t.norm());
+  // a kernel without friction leaves the history alone
+  LaneFixture frictionless(n, delta, v, w, dt);
+  frictionless.hx = 1e-7;
+  ContactModel<EffectSet<13>>::apply(c, frictionless.lane);
+  CHECK(frictionless.hx == 1e-7);
+  CHECK(frictionless.tangential().isZero(0.0));
 }

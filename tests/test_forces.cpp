@@ -53,18 +53,20 @@ Scene stirred_bed(int combination) {
       "[[walls]]\nname = \"shaft\"\nmaterial = \"glass\"\nshape = \"solid_cylinder\"\n"
       "start = [0.015, 0.015, 0.0]\nend = [0.015, 0.015, 0.05]\nradius = 0.003\n"
       "motion = { type = \"rotation\", origin = [0.015, 0.015, 0], axis = [0, 0, 1], rpm = 600 }\n"
-      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.028, 0.028, 0.025] }\n"
+      "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.028, 0.028, 0.025] "
+      "}\n"
       "count = 110\nvelocity = [0.2, -0.1, -0.3]\n"
-      "[[fill]]\nname = \"pour\"\ntype = \"p\"\nmethod = \"pour\"\nrate = 4000\nstart_time = 0.005\n"
+      "[[fill]]\nname = \"pour\"\ntype = \"p\"\nmethod = \"pour\"\nrate = 4000\nstart_time = "
+      "0.005\n"
       "region = { min = [0.002, 0.002, 0.03], max = [0.028, 0.028, 0.045] }\ncount = 60\n"
       "[[outlets]]\nregion = { min = [-0.01, -0.01, -0.03], max = [0.04, 0.04, -0.006] }\n";
   return test::make_scene(fx, extra);
 }
 
 struct Digests {
-  std::uint64_t run = 0;          // particles after the run on one thread
-  std::uint64_t forces = 0;       // the force stage on three threads from that state
-  std::uint64_t rebuild = 0;      // lists rebuilt on two threads from that state detached
+  std::uint64_t run = 0;      // particles after the run on one thread
+  std::uint64_t forces = 0;   // the force stage on three threads from that state
+  std::uint64_t rebuild = 0;  // lists rebuilt on two threads from that state detached
   std::size_t particles = 0, rebuilds = 0;
   std::size_t particle_contacts = 0, wall_contacts = 0;  // summed over every 100th step
   double time = 0;                                       // s
@@ -190,8 +192,8 @@ TEST_CASE("every effect combination gives the recorded run, forces and lists bit
     INFO("combination " << combination << ": " << d.particles << " particles at " << d.time
                         << " s, " << d.rebuilds << " rebuilds, " << d.particle_contacts
                         << " particle and " << d.wall_contacts
-                        << " wall contacts in every 100th step, " << d.inserted
-                        << " inserted, " << d.discharged << " discharged");
+                        << " wall contacts in every 100th step, " << d.inserted << " inserted, "
+                        << d.discharged << " discharged");
     // the bed really exercises the stages: contacts of both kinds, rebuilds,
     // particles that came and went between them
     CHECK(d.particle_contacts > 150);
@@ -204,9 +206,12 @@ TEST_CASE("every effect combination gives the recorded run, forces and lists bit
       CHECK(d.run == r.run);
       CHECK(d.forces == r.forces);
       CHECK(d.rebuild == r.rebuild);
-      all_recorded = all_recorded && d.run == r.run && d.forces == r.forces && d.rebuild == r.rebuild;
+      all_recorded =
+          all_recorded && d.run == r.run && d.forces == r.forces && d.rebuild == r.rebuild;
     }
   }
-  if (!kRecordedBuild) WARN("not the recorded build: its digests are\n" << table.str());
-  else if (!all_recorded) WARN("this build's digests:\n" << table.str());
+  if (!kRecordedBuild)
+    WARN("not the recorded build: its digests are\n" << table.str());
+  else if (!all_recorded)
+    WARN("this build's digests:\n" << table.str());
 }

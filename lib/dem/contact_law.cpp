@@ -1,47 +1,50 @@
 #include "dem/contact_law.h"
 
+#include <array>
+#include <utility>
+
 namespace screwdem {
 namespace {
-// fraction of the spin-stopping torque the rolling cap allows (see spin_cap)
-constexpr double kSpinCapMargin = 1.0 - 1e-6;
+
+template <class Law>
+void derive_law(const PairInput& in, PairCoefficients& c) {
+  Law::derive(in, c, c);
+  if constexpr (Law::acts_across_gap) c.gap = std::max(c.gap, Law::gap(c));
+}
+
+template <class... Laws>
+void derive_laws(const PairInput& in, PairCoefficients& c, LawList<Laws...>) {
+  (derive_law<Laws>(in, c), ...);
+}
+
+template <std::size_t... I>
+constexpr std::array<bool, sizeof...(I)> history_table(std::index_sequence<I...>) {
+  return {ContactModel<EffectSet<static_cast<int>(I)>>::keeps_history...};
+}
+
 }  // namespace
 
-PairCoefficients pair_coefficients(const Material& a, const Material& b,
-                                   const ContactParameters& p, double radius_i, double mass_i,
-                                   double radius_j, double mass_j, bool cohesion, double weight,
-                                   double diameter, double dt) {
-  const bool wall = radius_j == 0.0;
+PairCoefficients pair_coefficients(const Material& a, const Material& b, const ContactParameters& p,
+                                   double radius_i, double mass_i, double radius_j, double mass_j,
+                                   bool cohesion, double weight, double diameter, double dt) {
+  const PairInput in{a, b, p, radius_i, mass_i, radius_j, mass_j, cohesion, weight, diameter, dt};
+  const bool wall = in.wall();
   PairCoefficients c;
-  c.e_star = effective_modulus(a, b);
-  c.mindlin = mindlin_factor(a, b);
-  c.sliding = p.sliding_friction;
-  c.rolling = p.rolling_friction;
-  c.damping_n = p.normal_damping;
-  c.damping_t = p.tangential_damping;
-  if (cohesion) {
-    c.cohesion_force = p.cohesion * weight;
-    c.cohesion_range = p.cohesion_range * diameter;
-  }
   // geometry: a wall is a partner of infinite radius and mass
   c.r_star = wall ? radius_i : radius_i * radius_j / (radius_i + radius_j);
   c.m_star = wall ? mass_i : mass_i * mass_j / (mass_i + mass_j);
   c.radius_sum = radius_i + radius_j;
-  c.reach2 = (c.radius_sum + c.cohesion_range) * (c.radius_sum + c.cohesion_range);
   c.arm_i = wall ? 1.0 : radius_i / c.radius_sum;
   c.arm_j = wall ? 0.0 : radius_j / c.radius_sum;
-  const double inertia_i = 0.4 * mass_i * radius_i * radius_i;
-  const double inv_inertia_sum = 1.0 / inertia_i + (wall ? 0.0 : 1.0 / (0.4 * mass_j * radius_j * radius_j));
-  // derived products
-  c.hertz = 4.0 / 3.0 * c.e_star;
-  c.damping_base = 6.0 * c.m_star * c.e_star;
-  c.damping_t_factor = c.damping_t * std::sqrt(8.0 / (6.0 * c.mindlin));
-  c.slip_factor = c.sliding * c.mindlin;
-  c.rolling_factor = c.rolling * c.r_star;
-  // a hair under the torque that stops the spin in exactly one step: at that
-  // torque the two half kicks of velocity Verlet land on zero, and rounding
-  // could land just past it, reversing the spin by a few ulp
-  c.spin_cap = kSpinCapMargin / (dt * inv_inertia_sum);
+  // each law its own coefficients, and the largest gap any of them acts across
+  derive_laws(in, c, ContactLaws{});
+  c.reach2 = (c.radius_sum + c.gap) * (c.radius_sum + c.gap);
   return c;
+}
+
+bool keeps_history(const Effects& effects) {
+  static constexpr auto kTable = history_table(std::make_index_sequence<kEffectCombinations>{});
+  return kTable[static_cast<std::size_t>(effects.kernel_index())];
 }
 
 }  // namespace screwdem
@@ -49,6 +52,7 @@ PairCoefficients pair_coefficients(const Material& a, const Material& b,
 namespace screwdem {
 namespace {
 
+// (normal damping's restitution, law_normal_damping.h)
 // the collision in units where the impact speed, the largest-overlap scale and
 // the Hertz time are 1: x'' = -x^(3/2) - a x^(1/4) x', x(0) = 0, x'(0) = 1,
 // with a = c_n sqrt(4.5) whatever the sizes, masses and speed (Tsuji's model

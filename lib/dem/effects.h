@@ -26,7 +26,9 @@ struct Effects {
 };
 
 /// The compile-time twin of Effects: kernels are templates over it, so an
-/// effect that is off is not a branch but absent code.
+/// effect that is off is not a branch but absent code. Each contact law's
+/// `enabled<Fx>` (law_*.h) reads these flags; a new effect is a flag here,
+/// its bit in kernel_index, and its key in Effects.
 template <int Index>
 struct EffectSet {
   static constexpr bool damping = (Index & 1) != 0;

@@ -101,14 +101,16 @@ void wait_for_loop_end(const std::atomic<std::uint64_t>& loop_end, std::uint64_t
   }
 }
 
-// one slot of the block filled from a contact's geometry
+// one slot of the block filled from a contact's geometry, and its history
+// slot where the kernel keeps one (without, the laws never read it)
+template <bool kHistory>
 void put(ContactBlock& b, std::uint32_t i, std::uint32_t j, std::uint32_t coeff, Vec3* history,
          const Vec3& n, double overlap, double arm_i, double arm_j, const Vec3& v, const Vec3& w) {
   const int c = b.size++;
   b.i[c] = i;
   b.j[c] = j;
   b.coeff[c] = coeff;
-  b.history[c] = history;
+  if constexpr (kHistory) b.history[c] = history;
   b.nx[c] = n.x();
   b.ny[c] = n.y();
   b.nz[c] = n.z();
@@ -121,9 +123,11 @@ void put(ContactBlock& b, std::uint32_t i, std::uint32_t j, std::uint32_t coeff,
   b.wz[c] = w.z();
   b.arm_i[c] = arm_i;
   b.arm_j[c] = arm_j;
-  b.hx[c] = history->x();
-  b.hy[c] = history->y();
-  b.hz[c] = history->z();
+  if constexpr (kHistory) {
+    b.hx[c] = history->x();
+    b.hy[c] = history->y();
+    b.hz[c] = history->z();
+  }
 }
 
 template <class Fx>
@@ -177,7 +181,7 @@ void scatter_block(const Scene& scene, ContactBlock& b, const ForceSink& sink) {
       sink.body_force[body] -= f;
       sink.body_torque[body] += arm.cross(Vec3(-f)) + Vec3(b.tjx[c], b.tjy[c], b.tjz[c]);
     }
-    if constexpr (Fx::friction) *b.history[c] = Vec3(b.hx[c], b.hy[c], b.hz[c]);
+    if constexpr (ContactModel<Fx>::keeps_history) *b.history[c] = Vec3(b.hx[c], b.hy[c], b.hz[c]);
   }
   b.size = 0;
 }
@@ -237,187 +241,241 @@ void balance_threads(const State& state, int nt, bool measured, ForceWorkspace& 
   ws.ranges_rebuild = state.rebuilds;
 }
 
-template <class Fx>
-bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int threads,
-                    const ForceStageEnd& end) {
-  Particles& p = state.particles;
-  const std::size_t n_types = scene.particle_types.size();
-  const std::size_t n_bodies = scene.bodies.size();
-  const auto wall_base = static_cast<std::uint32_t>(n_types * n_types);
-  const int nt = std::max(1, threads);
-  const double dt = scene.dt;
-  const PairCoefficients* table = scene.contact_table.data();
-  const PairList& pairs = state.pairs;
+// the lists and the thread count => ranges of equal work, each thread's
+// scratch slot and loop-end flag, the wall entries' free travels (lists
+// from a checkpoint or a detached state query every wall once; a rebuild
+// carries the rooms it had); returns the stage's number
+std::uint64_t prepare_stage(const Scene& scene, State& state, ForceWorkspace& ws, int nt,
+                            bool timed) {
   WallList& walls = state.walls;
-  // lists from a checkpoint or a detached state: every wall is queried once
-  // (a rebuild carries the rooms it had)
-  const bool free_travel = scene.wall_free_travel;
-  if (free_travel && walls.free_travel.size() != walls.part.size()) {
+  if (scene.wall_free_travel && walls.free_travel.size() != walls.part.size()) {
     walls.free_travel.assign(walls.part.size(), 0.0);
     walls.anchor.assign(walls.part.size(), Vec3::Zero());
   }
-
-  // measured balance: each thread times its part of the stage (one thread
-  // has nothing to balance)
-  const bool timed = scene.thread_balance == Scene::ThreadBalance::measured && nt > 1;
   balance_threads(state, nt, timed, ws);
   ws.scratch.resize(static_cast<std::size_t>(nt));
   // atomics do not move: a new vector when the thread count changes
   if (ws.loop_end.size() != static_cast<std::size_t>(nt))
     ws.loop_end = std::vector<ForceWorkspace::LoopEnd>(static_cast<std::size_t>(nt));
-  const std::uint64_t stage = ++ws.stages;
+  return ++ws.stages;
+}
 
-  bool all_ended = true;
-  int team = nt;
-#pragma omp parallel num_threads(nt) reduction(&& : all_ended)
-  {
-    const int t = omp_get_thread_num();
-    // every range needs its thread (OMP_DYNAMIC or a thread limit could give fewer)
-    if (t == 0) team = omp_get_num_threads();
-    const std::size_t lo = ws.ranges.lo(t), hi = ws.ranges.hi(t);
-    std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec3::Zero());
-    std::fill(p.torque.begin() + lo, p.torque.begin() + hi, Vec3::Zero());
-    std::unique_ptr<ThreadScratch>& mine = ws.scratch[static_cast<std::size_t>(t)];
-    if (!mine) mine = std::make_unique<ThreadScratch>();
-    ThreadScratch& scratch = *mine;
-    const std::size_t spills = ws.spill_end[static_cast<std::size_t>(t)] - hi;
-    const ForceSink sink{p.force.data(),
-                         p.torque.data(),
-                         static_cast<std::uint32_t>(hi),
-                         scratch.spill_force.zeroed(spills),
-                         scratch.spill_torque.zeroed(spills),
-                         scratch.body_force.zeroed(n_bodies),
-                         scratch.body_torque.zeroed(n_bodies)};
-    ContactBlock& block = scratch.block;
-    block.size = 0;
-    Vec3 no_history = Vec3::Zero();
-    auto flush_if_full = [&] {
-      if (block.size < kBlock) return;
-      compute_block<Fx>(table, dt, block);
-      scatter_block<Fx>(scene, block, sink);
-    };
+// thread t's particles lo..hi => their forces and torques zeroed, its
+// scratch made (by the thread itself), its spill and body buffers zeroed:
+// where its contacts' results go
+SCREWDEM_HOT ForceSink open_sink(const Scene& scene, State& state, ForceWorkspace& ws, int t) {
+  Particles& p = state.particles;
+  const std::size_t lo = ws.ranges.lo(t), hi = ws.ranges.hi(t);
+  std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec3::Zero());
+  std::fill(p.torque.begin() + lo, p.torque.begin() + hi, Vec3::Zero());
+  std::unique_ptr<ThreadScratch>& mine = ws.scratch[static_cast<std::size_t>(t)];
+  if (!mine) mine = std::make_unique<ThreadScratch>();
+  ThreadScratch& scratch = *mine;
+  scratch.block.size = 0;
+  const std::size_t spills = ws.spill_end[static_cast<std::size_t>(t)] - hi;
+  const std::size_t n_bodies = scene.bodies.size();
+  return {p.force.data(),
+          p.torque.data(),
+          static_cast<std::uint32_t>(hi),
+          scratch.spill_force.zeroed(spills),
+          scratch.spill_torque.zeroed(spills),
+          scratch.body_force.zeroed(n_bodies),
+          scratch.body_torque.zeroed(n_bodies)};
+}
 
-    using Clock = std::chrono::steady_clock;
-    const Clock::time_point loop_start = timed ? Clock::now() : Clock::time_point{};
-    double waited = 0;  // s, for the earlier threads' loops to end
+// One thread's contacts: its particles' list entries => contacts in its
+// block => (a block at a time) forces, torques and histories through its
+// sink. The loops read the pass's fields into locals first: the block's
+// stores could alias the fields, and the compiler would load them again at
+// every entry.
+template <class Fx>
+struct ContactPass {
+  using Model = ContactModel<Fx>;
+  const Scene& scene;
+  State& state;
+  const ForceSink& sink;
+  ContactBlock& block;
+  const PairCoefficients* table = scene.contact_table.data();
+  std::size_t n_types = scene.particle_types.size(), n_bodies = scene.bodies.size();
+  std::uint32_t wall_base = static_cast<std::uint32_t>(n_types * n_types);  // walls' first row
+  bool free_travel = scene.wall_free_travel;
+
+  // what the contacts of one particle share (passed by value)
+  struct Centre {
+    std::uint32_t i;
+    Vec3 x, v, w;
+    std::size_t type;
+  };
+
+  // the particles lo..hi => every contact of theirs computed and scattered
+  SCREWDEM_HOT void run(std::size_t lo, std::size_t hi) {
+    const Particles& p = state.particles;
     for (std::size_t i = lo; i < hi; ++i) {
-      const Vec3 xi = p.position[i];
-      const Vec3 vi = p.velocity[i];
-      const Vec3 wi = p.angular_velocity[i];
-      const std::size_t ti = p.type[i];
-      const auto row = static_cast<std::uint32_t>(ti * n_types);
-
-      // particle-particle contacts (half list: j > i)
-      for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
-        const std::uint32_t j = pairs.partner[k];
-        const Vec3 d = p.position[j] - xi;
-        const double dist2 = d.squaredNorm();
-        const std::uint32_t ci = row + p.type[j];
-        const PairCoefficients& c = table[ci];
-        Vec3* h = Fx::friction ? &state.pairs.history[k] : &no_history;
-        const double reach2 = Fx::cohesion ? c.reach2 : c.radius_sum * c.radius_sum;
-        if (dist2 >= reach2) {
-          if constexpr (Fx::friction) clear_history(*h);
-          continue;
-        }
-        const double dist = std::sqrt(dist2);
-        const Vec3 normal = d * (1.0 / dist);
-        const double arm_i = c.arm_i * dist, arm_j = c.arm_j * dist;
-        const Vec3 wj = p.angular_velocity[j];
-        const Vec3 v = vi - p.velocity[j] + (arm_i * wi + arm_j * wj).cross(normal);
-        put(block, static_cast<std::uint32_t>(i), j, ci, h, normal, c.radius_sum - dist, arm_i,
-            arm_j, v, Vec3(wi - wj));
-        flush_if_full();
-      }
-
-      // particle-wall contacts: a wall is a partner of infinite mass and radius
-      const double ri = p.radius[i];
-      for (std::uint32_t k = walls.offset[i]; k < walls.offset[i + 1]; ++k) {
-        const WallPart& wp = scene.wall_parts[walls.part[k]];
-        const Body& body = scene.bodies[wp.body];
-        const BodyPose& pose = state.poses[wp.body];
-        const auto ci = static_cast<std::uint32_t>(wall_base + ti * n_bodies + wp.body);
-        const PairCoefficients& c = table[ci];
-        double reach = ri;
-        if constexpr (Fx::cohesion) reach += c.cohesion_range;
-        Vec3* h = Fx::friction ? &walls.history[k] : &no_history;
-        const Shape& part = *body.parts[wp.part];
-        WallSample s;
-        bool touching = false;
-        if (free_travel && wp.free_travel) {
-          // skip the query while the particle has not moved (in the body's
-          // frame) as far as its last miss said it could: it still misses,
-          // and its history was cleared then
-          const Vec3 q = to_body_frame(body, pose, xi);
-          double& room = walls.free_travel[k];
-          if (room > 0 && (q - walls.anchor[k]).squaredNorm() < room * room) continue;
-          double travel = 0;
-          touching = query_wall_or_free_travel(body, pose, part, xi, q, reach, s, travel) &&
-                     s.distance < reach;
-          room = touching ? 0.0 : travel;
-          if (!touching) walls.anchor[k] = q;
-        } else {
-          touching = query_wall(body, pose, part, xi, reach, s) && s.distance < reach;
-        }
-        if (!touching) {
-          if constexpr (Fx::friction) clear_history(*h);
-          continue;
-        }
-        const Vec3 normal = -s.normal;
-        const Vec3 v = vi - s.velocity + (ri * wi).cross(normal);
-        const int slot = block.size;
-        put(block, static_cast<std::uint32_t>(i), kWall, ci, h, normal, ri - s.distance, ri, 0.0, v,
-            Vec3(wi - pose.angular_velocity));
-        block.body[slot] = wp.body;
-        block.px[slot] = s.point.x();
-        block.py[slot] = s.point.y();
-        block.pz[slot] = s.point.z();
-        flush_if_full();
-      }
+      const Centre centre{static_cast<std::uint32_t>(i), p.position[i], p.velocity[i],
+                          p.angular_velocity[i], p.type[i]};
+      pair_contacts(centre);
+      wall_contacts(centre);
     }
-    if (block.size > 0) {
-      compute_block<Fx>(table, dt, block);
-      scatter_block<Fx>(scene, block, sink);
-    }
-    if (nt == 1) {
-      if (end) all_ended = end(lo, hi);
-    } else {
-      // No barrier: this thread's spills are complete and it reads no
-      // other thread's particles from here on; the particles that no
-      // earlier thread reads as partners are kicked at once, the others
-      // once those threads' loops have ended (their spills are in then)
-      ws.loop_end[static_cast<std::size_t>(t)].stage.store(stage, std::memory_order_release);
-      std::size_t read_by_earlier = lo;
-      for (int u = 0; u < t; ++u) read_by_earlier = std::max(read_by_earlier, ws.spill_end[u]);
-      const std::size_t shared_end = std::min(hi, read_by_earlier);
-      bool ended = end ? end(shared_end, hi) : true;
-      const Clock::time_point wait_start = timed ? Clock::now() : Clock::time_point{};
-      for (int u = 0; u < t; ++u) wait_for_loop_end(ws.loop_end[static_cast<std::size_t>(u)].stage, stage);
-      if (timed) waited = std::chrono::duration<double>(Clock::now() - wait_start).count();
-      // the earlier threads' spills onto this thread's particles, in thread order
-      for (int u = 0; u < t; ++u) {
-        const std::size_t spill_lo = ws.ranges.hi(u);
-        const std::size_t from = std::max(lo, spill_lo), to = std::min(hi, ws.spill_end[u]);
-        const Vec3* spill_force = ws.scratch[static_cast<std::size_t>(u)]->spill_force.data();
-        const Vec3* spill_torque = ws.scratch[static_cast<std::size_t>(u)]->spill_torque.data();
-        for (std::size_t i = from; i < to; ++i) {
-          p.force[i] += spill_force[i - spill_lo];
-          p.torque[i] += spill_torque[i - spill_lo];
-        }
-      }
-      // complete now: no later thread spills backwards
-      if (end) ended = end(lo, shared_end) && ended;
-      all_ended = ended;
-    }
-    // the whole stage's work, spill sums and kick included, but not the
-    // wait: a thread's wait is the others' lateness, not its own slowness
-    if (timed)
-      ws.stage_time[static_cast<std::size_t>(t)].seconds +=
-          std::chrono::duration<double>(Clock::now() - loop_start).count() - waited;
+    if (block.size > 0) flush(block);
   }
-  if (team != nt)
-    throw Error("forces: OpenMP gave " + std::to_string(team) + " threads of the " +
-                std::to_string(nt) + " asked for (unset OMP_DYNAMIC and OMP_THREAD_LIMIT)");
+
+  // the block => its laws computed, their results scattered; the block emptied
+  SCREWDEM_HOT void flush(ContactBlock& b) {
+    compute_block<Fx>(table, scene.dt, b);
+    scatter_block<Fx>(scene, b, sink);
+  }
+
+  // the centre's pair entries (half list: j > i) => its particle contacts in
+  // the block; an entry out of reach has its history cleared
+  SCREWDEM_HOT void pair_contacts(const Centre centre) {
+    const Particles& p = state.particles;
+    PairList& pairs = state.pairs;
+    const PairCoefficients* const coefficients = table;
+    ContactBlock& b = block;
+    const auto row = static_cast<std::uint32_t>(centre.type * n_types);
+    for (std::uint32_t k = pairs.offset[centre.i]; k < pairs.offset[centre.i + 1]; ++k) {
+      const std::uint32_t j = pairs.partner[k];
+      const Vec3 d = p.position[j] - centre.x;
+      const double dist2 = d.squaredNorm();
+      const std::uint32_t ci = row + p.type[j];
+      const PairCoefficients& c = coefficients[ci];
+      Vec3* h = Model::keeps_history ? &pairs.history[k] : nullptr;
+      const double reach2 = Model::acts_across_gap ? c.reach2 : c.radius_sum * c.radius_sum;
+      if (dist2 >= reach2) {
+        if constexpr (Model::keeps_history) clear_history(*h);
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      const Vec3 normal = d * (1.0 / dist);
+      const double arm_i = c.arm_i * dist, arm_j = c.arm_j * dist;
+      const Vec3 wj = p.angular_velocity[j];
+      const Vec3 v = centre.v - p.velocity[j] + (arm_i * centre.w + arm_j * wj).cross(normal);
+      put<Model::keeps_history>(b, centre.i, j, ci, h, normal, c.radius_sum - dist, arm_i, arm_j, v,
+                                Vec3(centre.w - wj));
+      if (b.size >= kBlock) flush(b);
+    }
+  }
+
+  // the centre's wall entries => its wall contacts in the block (a wall is a
+  // partner of infinite mass and radius); a miss has its history cleared,
+  // and, where the part allows, the room to move before the next query
+  SCREWDEM_HOT void wall_contacts(const Centre centre) {
+    WallList& walls = state.walls;
+    const PairCoefficients* const coefficients = table;
+    ContactBlock& b = block;
+    const std::uint32_t first_row = wall_base;
+    const std::size_t bodies = n_bodies;
+    const bool skip_free = free_travel;
+    const double ri = state.particles.radius[centre.i];
+    for (std::uint32_t k = walls.offset[centre.i]; k < walls.offset[centre.i + 1]; ++k) {
+      const WallPart& wp = scene.wall_parts[walls.part[k]];
+      const Body& body = scene.bodies[wp.body];
+      const BodyPose& pose = state.poses[wp.body];
+      const auto ci = static_cast<std::uint32_t>(first_row + centre.type * bodies + wp.body);
+      const PairCoefficients& c = coefficients[ci];
+      double reach = ri;
+      if constexpr (Model::acts_across_gap) reach += c.gap;
+      Vec3* h = Model::keeps_history ? &walls.history[k] : nullptr;
+      const Shape& part = *body.parts[wp.part];
+      WallSample s;
+      bool touching = false;
+      if (skip_free && wp.free_travel) {
+        // skip the query while the particle has not moved (in the body's
+        // frame) as far as its last miss said it could: it still misses,
+        // and its history was cleared then
+        const Vec3 q = to_body_frame(body, pose, centre.x);
+        double& room = walls.free_travel[k];
+        if (room > 0 && (q - walls.anchor[k]).squaredNorm() < room * room) continue;
+        double travel = 0;
+        touching = query_wall_or_free_travel(body, pose, part, centre.x, q, reach, s, travel) &&
+                   s.distance < reach;
+        room = touching ? 0.0 : travel;
+        if (!touching) walls.anchor[k] = q;
+      } else {
+        touching = query_wall(body, pose, part, centre.x, reach, s) && s.distance < reach;
+      }
+      if (!touching) {
+        if constexpr (Model::keeps_history) clear_history(*h);
+        continue;
+      }
+      const Vec3 normal = -s.normal;
+      const Vec3 v = centre.v - s.velocity + (ri * centre.w).cross(normal);
+      const int slot = b.size;
+      put<Model::keeps_history>(b, centre.i, kWall, ci, h, normal, ri - s.distance, ri, 0.0, v,
+                                Vec3(centre.w - pose.angular_velocity));
+      b.body[slot] = wp.body;
+      b.px[slot] = s.point.x();
+      b.py[slot] = s.point.y();
+      b.pz[slot] = s.point.z();
+      if (b.size >= kBlock) flush(b);
+    }
+  }
+};
+
+// the earlier threads' spills onto thread t's particles lo..hi => added to
+// their forces and torques, in thread order (the earlier loops have ended)
+void add_earlier_spills(ForceWorkspace& ws, Particles& p, int t, std::size_t lo, std::size_t hi) {
+  for (int u = 0; u < t; ++u) {
+    const std::size_t spill_lo = ws.ranges.hi(u);
+    const std::size_t from = std::max(lo, spill_lo), to = std::min(hi, ws.spill_end[u]);
+    const Vec3* spill_force = ws.scratch[static_cast<std::size_t>(u)]->spill_force.data();
+    const Vec3* spill_torque = ws.scratch[static_cast<std::size_t>(u)]->spill_torque.data();
+    for (std::size_t i = from; i < to; ++i) {
+      p.force[i] += spill_force[i - spill_lo];
+      p.torque[i] += spill_torque[i - spill_lo];
+    }
+  }
+}
+
+// thread t's contact loop ended => its end call on its particles, each once
+// their forces are complete; false if a call was. No barrier: this thread's
+// spills are complete and it reads no other thread's particles from here
+// on; the particles that no earlier thread reads as partners are kicked at
+// once, the others once those threads' loops have ended (their spills are
+// in then). `waited`: the seconds spent waiting on them, if timed.
+bool end_thread_stage(ForceWorkspace& ws, Particles& p, int t, int nt, std::uint64_t stage,
+                      const ForceStageEnd& end, bool timed, double& waited) {
+  const std::size_t lo = ws.ranges.lo(t), hi = ws.ranges.hi(t);
+  if (nt == 1) return end ? end(lo, hi) : true;
+  ws.loop_end[static_cast<std::size_t>(t)].stage.store(stage, std::memory_order_release);
+  std::size_t read_by_earlier = lo;
+  for (int u = 0; u < t; ++u) read_by_earlier = std::max(read_by_earlier, ws.spill_end[u]);
+  const std::size_t shared_end = std::min(hi, read_by_earlier);
+  bool ended = end ? end(shared_end, hi) : true;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point wait_start = timed ? Clock::now() : Clock::time_point{};
+  for (int u = 0; u < t; ++u)
+    wait_for_loop_end(ws.loop_end[static_cast<std::size_t>(u)].stage, stage);
+  if (timed) waited = std::chrono::duration<double>(Clock::now() - wait_start).count();
+  add_earlier_spills(ws, p, t, lo, hi);
+  // complete now: no later thread spills backwards
+  if (end) ended = end(lo, shared_end) && ended;
+  return ended;
+}
+
+// thread t's share of the stage => its particles' forces, its spills and
+// body loads, its end call; with `timed`, its time without its waits
+template <class Fx>
+bool thread_stage(const Scene& scene, State& state, ForceWorkspace& ws, int t, int nt,
+                  std::uint64_t stage, bool timed, const ForceStageEnd& end) {
+  const ForceSink sink = open_sink(scene, state, ws, t);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point loop_start = timed ? Clock::now() : Clock::time_point{};
+  ContactPass<Fx>{scene, state, sink, ws.scratch[static_cast<std::size_t>(t)]->block}.run(
+      ws.ranges.lo(t), ws.ranges.hi(t));
+  double waited = 0;  // s, for the earlier threads' loops to end
+  const bool ended = end_thread_stage(ws, state.particles, t, nt, stage, end, timed, waited);
+  // the whole stage's work, spill sums and kick included, but not the
+  // wait: a thread's wait is the others' lateness, not its own slowness
+  if (timed)
+    ws.stage_time[static_cast<std::size_t>(t)].seconds +=
+        std::chrono::duration<double>(Clock::now() - loop_start).count() - waited;
+  return ended;
+}
+
+// every thread's body loads => State::body_force and body_torque, summed in thread order
+void sum_body_loads(const Scene& scene, State& state, const ForceWorkspace& ws) {
+  const std::size_t n_bodies = scene.bodies.size();
   state.body_force.assign(n_bodies, Vec3::Zero());
   state.body_torque.assign(n_bodies, Vec3::Zero());
   for (const auto& scratch : ws.scratch) {
@@ -428,6 +486,31 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
       state.body_torque[b] += body_torque[b];
     }
   }
+}
+
+// The stage, a list of the stages above: prepare, each thread's share in
+// one parallel region, the body loads.
+template <class Fx>
+bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int threads,
+                    const ForceStageEnd& end) {
+  const int nt = std::max(1, threads);
+  // measured balance: each thread times its part of the stage (one thread
+  // has nothing to balance)
+  const bool timed = scene.thread_balance == Scene::ThreadBalance::measured && nt > 1;
+  const std::uint64_t stage = prepare_stage(scene, state, ws, nt, timed);
+  bool all_ended = true;
+  int team = nt;
+#pragma omp parallel num_threads(nt) reduction(&& : all_ended)
+  {
+    const int t = omp_get_thread_num();
+    // every range needs its thread (OMP_DYNAMIC or a thread limit could give fewer)
+    if (t == 0) team = omp_get_num_threads();
+    all_ended = thread_stage<Fx>(scene, state, ws, t, nt, stage, timed, end);
+  }
+  if (team != nt)
+    throw Error("forces: OpenMP gave " + std::to_string(team) + " threads of the " +
+                std::to_string(nt) + " asked for (unset OMP_DYNAMIC and OMP_THREAD_LIMIT)");
+  sum_body_loads(scene, state, ws);
   return all_ended;
 }
 

@@ -95,7 +95,7 @@ void finalize_scene(Scene& s) {
           ta.radius, ta.mass, tb.radius, tb.mass, s.effects.cohesion,
           g * std::min(ta.mass, tb.mass), 2.0 * std::min(ta.radius, tb.radius), s.dt);
       s.particle_pairs[a * nt + b] = c;
-      s.max_cohesion_range = std::max(s.max_cohesion_range, c.cohesion_range);
+      s.max_cohesion_range = std::max(s.max_cohesion_range, c.gap);
     }
     for (std::size_t b = 0; b < nb; ++b) {
       const Body& body = s.bodies[b];
@@ -106,7 +106,7 @@ void finalize_scene(Scene& s) {
           s.parameters(ta.material, body.material), ta.radius, ta.mass, 0.0, 0.0,
           s.effects.cohesion, g * ta.mass, 2.0 * ta.radius, s.dt);
       s.wall_pairs[a * nb + b] = c;
-      s.max_cohesion_range = std::max(s.max_cohesion_range, c.cohesion_range);
+      s.max_cohesion_range = std::max(s.max_cohesion_range, c.gap);
     }
   }
 

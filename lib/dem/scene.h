@@ -136,7 +136,7 @@ struct Scene {
   /// Skip a wall query while the particle cannot have reached the wall since
   /// its last miss (level-set walls; exact: the same forces, bit for bit)
   bool wall_free_travel = true;
-  double max_cohesion_range = 0;  ///< m, largest cohesion gap of any pair (derived)
+  double max_cohesion_range = 0;  ///< m, largest gap a law acts across, of any pair (derived)
   double max_radius = 0;     ///< m (derived)
 
   // phases: fill, settle, then run with bodies moving

@@ -106,7 +106,7 @@ Simulation::Simulation(const Scene& scene, State state, int threads)
             std::to_string(s.particles.type[i]) + ", the scene has " +
             std::to_string(scene.particle_types.size()) + " types";
   if (why.empty() && !s.detached) {
-    const bool history = scene.effects.tangential_friction;
+    const bool history = keeps_history(scene.effects);
     const auto& pl = s.pairs;
     const auto& wl = s.walls;
     if (pl.offset.size() != n + 1 || wl.offset.size() != n + 1 ||

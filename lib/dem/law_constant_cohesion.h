@@ -1,0 +1,36 @@
+// Constant-force cohesion: an attraction k |m g| toward j while the surface
+// gap is below the range (touching or not). [effects] cohesion, with
+// [contact] cohesion (k) and cohesion_range (a fraction of d_p).
+#pragma once
+
+#include "dem/contact_lane.h"
+
+namespace screwdem {
+
+struct ConstantCohesionLaw : LawDefaults {
+  struct Coefficients {
+    double cohesion_force = 0;  ///< F_c = k |m g|, N
+    double cohesion_range = 0;  ///< largest surface gap with cohesion, m
+  };
+  static constexpr LawPhase phase = LawPhase::attraction;
+  template <class Fx>
+  static constexpr bool enabled = Fx::cohesion;
+  static constexpr bool acts_across_gap = true;
+
+  static void derive(const PairInput& in, const PairGeometry&, Coefficients& k) {
+    if (!in.cohesion) return;
+    k.cohesion_force = in.parameters.cohesion * in.weight;
+    k.cohesion_range = in.parameters.cohesion_range * in.diameter;
+  }
+  /// The gap up to which it acts, m.
+  static double gap(const Coefficients& k) { return k.cohesion_range; }
+  template <class Pair>
+  SCREWDEM_HOT static void apply(const Pair& c, ContactLane& l) {
+    const double f_c = -l.overlap < c.cohesion_range ? c.cohesion_force : 0.0;
+    l.fx += f_c * l.nx;
+    l.fy += f_c * l.ny;
+    l.fz += f_c * l.nz;
+  }
+};
+
+}  // namespace screwdem
