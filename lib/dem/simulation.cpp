@@ -79,7 +79,7 @@ std::string saved_state_problem(const Scene& scene, const State& s) {
             std::to_string(s.particles.type[i]) + ", the scene has " +
             std::to_string(scene.particle_types.size()) + " types";
   if (why.empty() && !s.detached) {
-    const bool history = scene.effects.tangential_friction;
+    const bool history = keeps_history(scene.effects);
     const auto& pl = s.pairs;
     const auto& wl = s.walls;
     if (pl.offset.size() != n + 1 || wl.offset.size() != n + 1 ||
