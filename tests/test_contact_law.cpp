@@ -198,7 +198,7 @@ TEST_CASE("normal damping adds c_n sqrt(6 m* E* sqrt(R* delta)) v_n to the repul
 }
 
 TEST_CASE(
-    "tangential damping while sticking is c_t sqrt(6 mu_s m* |f_en| sqrt(1 - x) / delta_t,max)",
+    "tangential damping while sticking is c_t sqrt(6 mu_s m* |f_en| sqrt(1 - x) / delta_t_max)",
     "[contact_law]") {
   ContactParameters params;
   params.sliding_friction = 0.3;

@@ -178,7 +178,7 @@ constexpr int kSteps = 6000;
 
 }  // namespace
 
-TEST_CASE("every effect combination gives the recorded run, forces and lists bit for bit",
+TEST_CASE("every effect combination gives the recorded run and forces and lists bit for bit",
           "[forces]") {
   std::ostringstream table;
   bool all_recorded = true;
