@@ -1,7 +1,5 @@
 #include "app/feeder_verdict.h"
 
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -9,13 +7,17 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "feeder/feeder_pictures.h"
 #include "app/run_summary_file.h"
 
 namespace screwdem {
 
 BedLevel bed_level(const RunRecord& record, const Feeder& feeder) {
   BedLevel bed;
+  bed.particles = record.series("bed_over_screw");
+  if (!bed.particles.empty()) {
+    bed.time = record.series("time");
+    return bed;
+  }
   record.for_each_snapshot([&](const SnapshotParticles& s) {
     bed.time.push_back(s.time);
     bed.particles.push_back(
@@ -24,24 +26,6 @@ BedLevel bed_level(const RunRecord& record, const Feeder& feeder) {
   return bed;
 }
 
-double empty_bin_level(const Feeder& feeder, double particle_diameter) {
-  return std::floor(feeder.dimensions.bin_length * 2 * feeder.dimensions.casing_radius /
-                    (particle_diameter * particle_diameter));
-}
-
-namespace {
-
-// mean drive power over [from, to) from the series, 0 when not measured
-double mean_drive_power(const RunRecord& record, double from, double to) {
-  const std::vector<double> t = record.series("time"), p = record.series("drive_power");
-  double sum = 0, n = 0;
-  for (std::size_t i = 0; i < t.size() && i < p.size(); ++i)
-    if (t[i] >= from && t[i] < to) sum += p[i], n += 1;
-  return n > 0 ? sum / n : 0.0;
-}
-
-}  // namespace
-
 FeederJudgement judge_feeder_run(const SceneSetup& setup, const RunRecord& record,
                                  double run_start, double run_end,
                                  const std::string& picture_dir, const std::string& title) {
@@ -49,45 +33,21 @@ FeederJudgement judge_feeder_run(const SceneSetup& setup, const RunRecord& recor
   const Feeder& feeder = setup.feeder;
   const double d = 2 * setup.scene.particle_types.at(0).radius;
   j.bed = bed_level(record, feeder);
-  j.min_bed = empty_bin_level(feeder, d);
-
-  RegimeCriteria k;
-  k.window = setup.measure.flowrate_window;
-  k.steady_after = setup.measure.steady_after;
-  k.arch_time = setup.measure.arch_time;
-  k.arch_fraction = setup.measure.arch_fraction;
-  k.swept_throughput = feeder.swept_throughput;
-  k.min_bed = j.min_bed;
-  j.regime = classify_discharge(record.discharge_times(), run_start, run_end, j.bed, k);
-
-  // the designer's figures over the judged period
-  DischargeContext c;
-  c.rpm = std::abs(feeder.rpm);
-  c.flights = feeder.design.flights;
-  c.swept_throughput = feeder.swept_throughput;
-  // while it flowed: up to an arch or an emptied bin, the figures of a
-  // feeder running, not of one stopped or empty
-  const double from = run_start + k.steady_after;
-  double to = run_end;
-  for (const double end : {j.regime.stopped_since, j.regime.emptied_at})
-    if (end > from) to = std::min(to, end);
-  c.mean_drive_power = std::abs(mean_drive_power(record, from, to));
-  j.figures = discharge_figures(record.discharge_times(), record.discharge_masses(), from, to, c);
+  const std::vector<double> time = record.series("time"), power = record.series("drive_power");
+  const FeederVerdict v = judge_feeder_discharge(
+      feeder, setup.measure, d,
+      {record.discharge_times(), record.discharge_masses(), j.bed, run_start, run_end, time, power});
+  j.regime = v.regime;
+  j.figures = v.figures;
+  j.min_bed = v.empty_bin_level;
 
   if (picture_dir.empty() || record.snapshot_times().empty()) return j;
   namespace fs = std::filesystem;
-  SlabPicture slab;
   const SnapshotParticles last = record.snapshot(record.snapshot_times().size() - 1);
-  slab.position = last.position;
-  slab.velocity = last.velocity;
-  slab.radius = last.radius;
-  slab.slab_half_width = d;
-  slab.casing_radius = feeder.dimensions.casing_radius;
-  slab.bin_length = feeder.dimensions.bin_length;
-  slab.bin_height = feeder.dimensions.bin_height;
-  slab.casing_length = feeder.dimensions.casing_length;
-  slab.title = title + ": " + regime_name(j.regime.regime) + " at t = " +
-               std::to_string(last.time).substr(0, 5) + " s (slab |y| < d through the axis)";
+  const SlabPicture slab = feeder_slab(
+      feeder, d, last.position, last.velocity, last.radius,
+      title + ": " + regime_name(j.regime.regime) + " at t = " + std::to_string(last.time).substr(0, 5) +
+          " s (slab |y| < d through the axis)");
   const std::string arch = (fs::path(picture_dir) / "arch.png").string();
   plot_slab(arch, slab);
   j.pictures.push_back(arch);

@@ -8,8 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "feeder/discharge_figures.h"
-#include "feeder/discharge_regime.h"
+#include "feeder/feeder_judgement.h"
 #include "io/run_record.h"
 #include "io/scene_file.h"
 
@@ -28,10 +27,6 @@ struct FeederJudgement {
 /// dead zones on the floor beside the trough do not count) in each snapshot
 /// of `record`.
 BedLevel bed_level(const RunRecord& record, const Feeder& feeder);
-
-/// About one layer of particles over the trough's opening (bin length x
-/// casing diameter / d^2): the bed below which a bin counts as empty.
-double empty_bin_level(const Feeder& feeder, double particle_diameter);
 
 /// Judge the run of `setup` recorded in `record` between `run_start` and
 /// `run_end` (s, the screw turning). With `picture_dir` non-empty, writes

@@ -17,9 +17,7 @@
 #include "core/stop_signals.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
-#include "feeder/discharge_figures.h"
-#include "feeder/discharge_regime.h"
-#include "feeder/feeder_pictures.h"
+#include "feeder/feeder_judgement.h"
 #include "feeder/flowrate.h"
 #include "feeder/measurements.h"
 #include "feeder/plots.h"
@@ -364,40 +362,24 @@ void judge_feeder(Run& run) {
   RunSummary& r = run.r;
   const Feeder& feeder = run.setup.feeder;
   const auto bed_column = run.measure->where().bed_over_screw;
-  if (!feeder.present || !bed_column || r.run_start < 0 || r.regime == "too short") return;
+  if (!feeder.present || !bed_column || r.run_start < 0) return;
   const State& s = run.sim->state();
-  const MeasureSpec& m = run.setup.measure;
-  BedLevel bed{run.series[0], run.series[run.base_count + *bed_column]};
-  RegimeCriteria k;
-  k.window = m.flowrate_window;
-  k.steady_after = m.steady_after;
-  k.arch_time = m.arch_time;
-  k.arch_fraction = m.arch_fraction;
-  k.swept_throughput = feeder.swept_throughput;
-  const double d = 2 * run.scene.particle_types.at(0).radius;
-  k.min_bed = std::floor(feeder.dimensions.bin_length * 2 * feeder.dimensions.casing_radius / (d * d));
+  const BedLevel bed{run.series[0], run.series[run.base_count + *bed_column]};
   std::vector<double> times, masses;
   for (const DischargeRecord& rec : s.discharges) times.push_back(rec.time), masses.push_back(rec.mass);
-  const RegimeVerdict v = classify_discharge(times, r.run_start, s.time, bed, k);
-  r.regime = regime_name(v.regime);
-  r.regime_reason = v.reason;
-  r.bed_over_screw_at_end = v.bed_at_end;
-  r.empty_bin_level = k.min_bed;
-  if (v.emptied_at >= 0) r.bin_emptied_at = v.emptied_at;
-  if (v.stopped_since >= 0) r.stopped_since = v.stopped_since;
-
-  // the figures while the feeder ran: to an arch or an emptied bin
-  const double from = r.run_start + k.steady_after;
-  double to = s.time;
-  for (const double end : {v.stopped_since, v.emptied_at})
-    if (end > from) to = std::min(to, end);
-  DischargeContext c;
-  c.rpm = std::abs(feeder.rpm);
-  c.flights = feeder.design.flights;
-  c.swept_throughput = feeder.swept_throughput;
-  if (const auto power = run.measure->where().drive_power)
-    c.mean_drive_power = std::abs(mean_between(run.series[0], run.series[run.base_count + *power], from, to));
-  const DischargeFigures f = discharge_figures(times, masses, from, to, c);
+  const auto power = run.measure->where().drive_power;
+  const std::vector<double> no_power;
+  const FeederVerdict v = judge_feeder_discharge(
+      feeder, run.setup.measure, 2 * run.scene.particle_types.at(0).radius,
+      {times, masses, bed, r.run_start, s.time, run.series[0],
+       power ? run.series[run.base_count + *power] : no_power});
+  r.regime = regime_name(v.regime.regime);
+  r.regime_reason = v.regime.reason;
+  r.bed_over_screw_at_end = v.regime.bed_at_end;
+  r.empty_bin_level = v.empty_bin_level;
+  if (v.regime.emptied_at >= 0) r.bin_emptied_at = v.regime.emptied_at;
+  if (v.regime.stopped_since >= 0) r.stopped_since = v.regime.stopped_since;
+  const DischargeFigures& f = v.figures;
   auto known = [](double x) { return x >= 0 ? x : RunSummary::kUnknown; };
   r.cv_blade_pass = known(f.cv_blade_pass);
   r.cv_revolution = known(f.cv_revolution);
@@ -455,18 +437,12 @@ std::vector<PlotJob> feeder_plots(const Run& run) {
   const std::string arch = (run.dir / "arch.png").string();
   jobs.push_back({arch, [&run, &feeder, arch] {
                     const State& s = run.sim->state();
-                    SlabPicture p;
-                    p.position = s.particles.position;
-                    p.velocity = s.particles.velocity;
-                    p.radius = s.particles.radius;
-                    p.slab_half_width = 2 * run.scene.particle_types.at(0).radius;
-                    p.casing_radius = feeder.dimensions.casing_radius;
-                    p.bin_length = feeder.dimensions.bin_length;
-                    p.bin_height = feeder.dimensions.bin_height;
-                    p.casing_length = feeder.dimensions.casing_length;
-                    p.title = run.scene.name + ": " + run.r.regime + " at t = " +
-                              std::to_string(s.time).substr(0, 5) + " s (slab |y| < d through the axis)";
-                    plot_slab(arch, p);
+                    const Particles& p = s.particles;
+                    plot_slab(arch, feeder_slab(feeder, 2 * run.scene.particle_types.at(0).radius,
+                                                p.position, p.velocity, p.radius,
+                                                run.scene.name + ": " + run.r.regime + " at t = " +
+                                                    std::to_string(s.time).substr(0, 5) +
+                                                    " s (slab |y| < d through the axis)"));
                   }});
   const std::string spectrum = (run.dir / "spectrum.png").string();
   jobs.push_back({spectrum, [&run, spectrum] {

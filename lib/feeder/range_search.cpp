@@ -32,8 +32,6 @@ Bracket bracket_of(const std::vector<RangeProbe>& probes) {
   return b;
 }
 
-std::string label(double k) { return cohesion_label(k); }
-
 }  // namespace
 
 std::string cohesion_label(double cohesion) {
@@ -68,21 +66,21 @@ RangeAnswer range_answer(const RangeSpec& spec, const std::vector<RangeProbe>& p
 
   std::ostringstream s;
   if (lowest->arched && std::abs(lowest->cohesion - spec.low) < 1e-9 && a.monotone) {
-    s << "stable arch already at the lowest cohesion probed, k = " << label(spec.low) << " |mg|";
+    s << "stable arch already at the lowest cohesion probed, k = " << cohesion_label(spec.low) << " |mg|";
     a.done = true;
   } else if (b.arch < 0) {
-    s << "flows at every cohesion probed, up to k = " << label(last_flow) << " |mg|";
+    s << "flows at every cohesion probed, up to k = " << cohesion_label(last_flow) << " |mg|";
     a.done = std::abs(last_flow - spec.high) < 1e-9;
   } else {
-    s << "flows up to k = " << label(a.flows_up_to) << " |mg|, stable arch from "
-      << (a.arch_from < 0 ? "no cohesion probed" : "k = " + label(a.arch_from) + " |mg|");
+    s << "flows up to k = " << cohesion_label(a.flows_up_to) << " |mg|, stable arch from "
+      << (a.arch_from < 0 ? "no cohesion probed" : "k = " + cohesion_label(a.arch_from) + " |mg|");
     if (!a.monotone)
-      s << "; between k = " << label(a.mixed_from) << " and " << label(a.mixed_to)
+      s << "; between k = " << cohesion_label(a.mixed_from) << " and " << cohesion_label(a.mixed_to)
         << " |mg| arches and flows mix (a noisy boundary: the range ends somewhere in "
-        << label(a.flows_up_to) << " to " << label(a.arch_from < 0 ? spec.high : a.arch_from)
+        << cohesion_label(a.flows_up_to) << " to " << cohesion_label(a.arch_from < 0 ? spec.high : a.arch_from)
         << " |mg|)";
     else
-      s << " (bracket " << label(a.arch_from - a.flows_up_to) << " |mg|)";
+      s << " (bracket " << cohesion_label(a.arch_from - a.flows_up_to) << " |mg|)";
   }
   a.summary = s.str();
   if (!a.done) a.done = next_probes(spec, probes).empty();
