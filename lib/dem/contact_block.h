@@ -3,7 +3,6 @@
 // and the block itself. Internal to the force stage.
 #pragma once
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -28,11 +27,30 @@ namespace screwdem {
 inline constexpr int kBlock = 64;
 inline constexpr std::uint32_t kWall = 0xffffffffu;
 
+// The pair entries out of reach, to have their histories cleared
+// (clear_history) in a loop of their own: the reach pass adds every entry
+// and counts it only out of reach, so it has no branch on the reach, and
+// the clearing loop's branch is on a history not zero, rare among entries
+// out of reach (only those that left reach since the last step) and so
+// predicted.
+struct OutOfReach {
+  int size = 0;
+  std::uint32_t entry[kBlock];
+  std::uint64_t counted = 0;  // entries cleared since the stage began
+  void clear_histories(Vec3* history) {
+    for (int o = 0; o < size; ++o) clear_history(history[entry[o]]);
+    counted += static_cast<std::uint64_t>(size);
+    size = 0;
+  }
+};
+
 struct ContactBlockStorage {
   int size = 0;
   // where each contact's results go
   std::uint32_t i[kBlock], j[kBlock], coeff[kBlock];  // j = kWall: a wall part
+  std::uint32_t entry[kBlock];  // pairs: the list entry (its history), for fill_pairs
   Vec3* history[kBlock];
+  OutOfReach out;  // entries out of reach with a history to clear
   int body[kBlock];
   double px[kBlock], py[kBlock], pz[kBlock];  // walls: the contact point, m
   // pairs, as the gather read them (the pair geometry pass forms the
@@ -85,50 +103,70 @@ void put(ContactBlock& b, std::uint32_t i, std::uint32_t j, std::uint32_t coeff,
   }
 }
 
-// A list entry's history: kept within reach, else cleared, as
-// clear_history does (a zero history, of either sign, is left as it is),
-// by a bit mask: the compiler makes a branch of a select here.
-SCREWDEM_HOT void keep_history_within(bool within, Vec3& h) {
-  std::uint64_t bits[3];
-  for (int a = 0; a < 3; ++a) bits[a] = std::bit_cast<std::uint64_t>(h[a]);
-  constexpr std::uint64_t kMagnitude = ~(std::uint64_t{1} << 63);  // all but the sign
-  const bool zero = ((bits[0] | bits[1] | bits[2]) & kMagnitude) == 0;
-  const std::uint64_t keep = -static_cast<std::uint64_t>(within | zero);  // all ones or none
-  for (int a = 0; a < 3; ++a) h[a] = std::bit_cast<double>(bits[a] & keep);
-}
-
-// the next pair slot of the block from the gather: who, the pair's
-// coefficients, what it read of the two particles, and the history
-template <bool kHistory>
-SCREWDEM_HOT void put_pair(ContactBlock& b, std::uint32_t i, std::uint32_t j, std::uint32_t coeff,
-                           const PairCoefficients& k, Vec3* history, const Vec3& d, double dist2,
-                           const Vec3& dv, const Vec3& wi, const Vec3& wj) {
-  const int c = b.size;  // the caller counts the slot if the pair is within reach
+// The gather in two passes. The reach pass (put_reach) writes what the
+// reach test read into the next slot and counts the slot only within
+// reach, with no branch; the fill pass (fill_pairs), at the flush, reads
+// the motion, coefficients and history of the slots counted. An entry out
+// of reach (a third of a cohesive bed's, three quarters of a dry one's)
+// costs the first pass only.
+SCREWDEM_HOT void put_reach(ContactBlock& b, int c, std::uint32_t i, std::uint32_t j,
+                            std::uint32_t coeff, std::uint32_t entry, const Vec3& d, double dist2) {
+  // slot c: the caller counts it if the pair is within reach
   b.i[c] = i;
   b.j[c] = j;
   b.coeff[c] = coeff;
+  b.entry[c] = entry;
   b.dx[c] = d.x();
   b.dy[c] = d.y();
   b.dz[c] = d.z();
   b.dist2[c] = dist2;
-  b.dvx[c] = dv.x();
-  b.dvy[c] = dv.y();
-  b.dvz[c] = dv.z();
-  b.wix[c] = wi.x();
-  b.wiy[c] = wi.y();
-  b.wiz[c] = wi.z();
-  b.wjx[c] = wj.x();
-  b.wjy[c] = wj.y();
-  b.wjz[c] = wj.z();
-  b.fraction_i[c] = k.arm_i;
-  b.fraction_j[c] = k.arm_j;
-  b.radius_sum[c] = k.radius_sum;
-  if constexpr (kHistory) {
-    b.history[c] = history;
-    b.hx[c] = history->x();
-    b.hy[c] = history->y();
-    b.hz[c] = history->z();
+}
+
+// fill_pairs, for one type (kOneType) or many
+template <bool kHistory, bool kOneType>
+void fill_pair_slots(ContactBlock& b, const Vec3* velocity, const Vec3* spin,
+                     const PairCoefficients* table, Vec3* history) {
+  const int size = b.size;
+  for (int c = 0; c < size; ++c) {
+    const std::uint32_t i = b.i[c], j = b.j[c];
+    if (j == kWall) continue;
+    const PairCoefficients& k = table[kOneType ? 0 : b.coeff[c]];
+    const Vec3 dv = velocity[i] - velocity[j];
+    const Vec3& wi = spin[i];
+    const Vec3& wj = spin[j];
+    b.dvx[c] = dv.x();
+    b.dvy[c] = dv.y();
+    b.dvz[c] = dv.z();
+    b.wix[c] = wi.x();
+    b.wiy[c] = wi.y();
+    b.wiz[c] = wi.z();
+    b.wjx[c] = wj.x();
+    b.wjy[c] = wj.y();
+    b.wjz[c] = wj.z();
+    b.fraction_i[c] = k.arm_i;
+    b.fraction_j[c] = k.arm_j;
+    b.radius_sum[c] = k.radius_sum;
+    if constexpr (kHistory) {
+      Vec3* h = &history[b.entry[c]];
+      b.history[c] = h;
+      b.hx[c] = h->x();
+      b.hy[c] = h->y();
+      b.hz[c] = h->z();
+    }
   }
+}
+
+// the block's pair slots (of put_reach) => what the gather reads of their
+// particles: v_i - v_j, w_i, w_j, the arm fractions and R_i + R_j, the
+// history; wall slots keep what the gather wrote. `one_type`: every pair's
+// coefficients are table[0].
+template <bool kHistory>
+void fill_pairs(ContactBlock& b, bool one_type, const Vec3* velocity, const Vec3* spin,
+                const PairCoefficients* table, Vec3* history) {
+  if (one_type)
+    fill_pair_slots<kHistory, true>(b, velocity, spin, table, history);
+  else
+    fill_pair_slots<kHistory, false>(b, velocity, spin, table, history);
 }
 
 // The pairs of the block => their unit normal, overlap, arms, relative

@@ -86,7 +86,6 @@ void wait_for_loop_end(const std::atomic<std::uint64_t>& loop_end, std::uint64_t
   }
 }
 
-
 // Each thread's particles: contiguous ranges of equal estimated work (list
 // entries; a wall entry weighs more, a query being dearer than a pair
 // test), so that no thread waits at the end of the contact loop; and how far
@@ -154,9 +153,10 @@ void index_entries(const State& state, ForceWorkspace& ws) {
   ws.entry_centre.resize(pairs.partner.size());
   ws.wall_centres.clear();
   for (std::size_t i = 0; i < n; ++i) {
-    std::fill(ws.entry_centre.begin() + pairs.offset[i], ws.entry_centre.begin() + pairs.offset[i + 1],
-              static_cast<std::uint32_t>(i));
-    if (walls.offset[i + 1] > walls.offset[i]) ws.wall_centres.push_back(static_cast<std::uint32_t>(i));
+    std::fill(ws.entry_centre.begin() + pairs.offset[i],
+              ws.entry_centre.begin() + pairs.offset[i + 1], static_cast<std::uint32_t>(i));
+    if (walls.offset[i + 1] > walls.offset[i])
+      ws.wall_centres.push_back(static_cast<std::uint32_t>(i));
   }
   ws.entries_rebuild = state.rebuilds;
   ws.entries_particles = n;
@@ -228,6 +228,7 @@ struct ContactPass {
   std::size_t n_types = scene.particle_types.size(), n_bodies = scene.bodies.size();
   std::uint32_t wall_base = static_cast<std::uint32_t>(n_types * n_types);  // walls' first row
   bool free_travel = scene.wall_free_travel;
+  bool one_type = n_types == 1;
 
   // what the contacts of one particle share (passed by value)
   struct Centre {
@@ -244,15 +245,16 @@ struct ContactPass {
     const Particles& p = state.particles;
     const std::vector<std::uint32_t>& with_walls = workspace.wall_centres;
     auto next = std::lower_bound(with_walls.begin(), with_walls.end(), lo);
+    block.out.counted = 0;
     std::uint32_t k = state.pairs.offset[lo];
     for (;; ++next) {
       const bool walls_here = next != with_walls.end() && *next < hi;
       const std::size_t last = walls_here ? *next + std::size_t{1} : hi;  // pairs up to here
       const std::uint32_t k_end = state.pairs.offset[last];
-      if (branch_free)
-        pair_entries<true>(k, k_end);
+      if (one_type)
+        branch_free ? pair_entries<true, true>(k, k_end) : pair_entries<false, true>(k, k_end);
       else
-        pair_entries<false>(k, k_end);
+        branch_free ? pair_entries<true, false>(k, k_end) : pair_entries<false, false>(k, k_end);
       k = k_end;
       if (!walls_here) break;
       const std::size_t i = *next;
@@ -260,10 +262,19 @@ struct ContactPass {
                            p.angular_velocity[i], p.type[i]});
     }
     if (block.size > 0) flush(block);
+    if constexpr (Model::keeps_history) {
+      // the entries out of reach, counted by the branch-free gather
+      block.out.clear_histories(state.pairs.history.data());
+      if (branch_free)
+        within_count += (state.pairs.offset[hi] - state.pairs.offset[lo]) - block.out.counted;
+    }
   }
 
   // the block => its laws computed, their results scattered; the block emptied
   SCREWDEM_HOT void flush(ContactBlock& b) {
+    fill_pairs<Model::keeps_history>(b, one_type, state.particles.velocity.data(),
+                                     state.particles.angular_velocity.data(), table,
+                                     state.pairs.history.data());
     pair_geometry(b);
     compute_block<Fx>(table, scene.dt, b);
     scatter_block<Fx>(scene, b, sink);
@@ -272,55 +283,78 @@ struct ContactPass {
   // pair entries k0..k1 (half list: j > i) => their particle contacts in
   // the block, in order; an entry out of reach has its history cleared.
   // kBranchFree: the same, without a branch on the reach (see below).
-  template <bool kBranchFree>
+  // kOneType: every particle of the scene is of one type (one row of
+  // coefficients for every pair, read once).
+  template <bool kBranchFree, bool kOneType>
   SCREWDEM_HOT void pair_entries(std::uint32_t k0, std::uint32_t k1) {
     const Particles& p = state.particles;
     PairList& pairs = state.pairs;
     const PairCoefficients* const coefficients = table;
     ContactBlock& b = block;
-    // the arrays' addresses in locals: the block's stores (a history
-    // pointer among them) and the flush could otherwise change them, as far
-    // as the compiler can tell, and it would load them again at every entry
+    // the arrays' addresses and the block's counts in locals: the block's
+    // stores and the flush could otherwise change them, as far as the
+    // compiler can tell, and it would load them again at every entry
     const Vec3* const position = p.position.data();
-    const Vec3* const velocity = p.velocity.data();
-    const Vec3* const spin = p.angular_velocity.data();
     const auto* const type = p.type.data();
     const std::uint32_t* const partner = pairs.partner.data();
     const std::uint32_t* const centre_of = workspace.entry_centre.data();
     Vec3* const history = pairs.history.data();
     const auto types = static_cast<std::uint32_t>(n_types);
+    auto reach2_of = [&](std::uint32_t ci) {
+      const PairCoefficients& c = coefficients[ci];
+      return Model::acts_across_gap ? c.reach2 : c.radius_sum * c.radius_sum;
+    };
+    const double one_reach2 = reach2_of(0);
+    int slot = b.size, outs = b.out.size;
     std::uint64_t within_here = 0;
     for (std::uint32_t k = k0; k < k1; ++k) {
       const std::uint32_t i = centre_of[k], j = partner[k];
       const Vec3 d = position[j] - position[i];
       const double dist2 = d.squaredNorm();
-      const std::uint32_t ci = type[i] * types + type[j];
-      const PairCoefficients& c = coefficients[ci];
-      Vec3* h = Model::keeps_history ? &history[k] : nullptr;
-      const double reach2 = Model::acts_across_gap ? c.reach2 : c.radius_sum * c.radius_sum;
-      const bool within = dist2 < reach2;
-      within_here += within ? 1 : 0;
+      const std::uint32_t ci = kOneType ? 0 : type[i] * types + type[j];
+      const bool within = dist2 < (kOneType ? one_reach2 : reach2_of(ci));
       if constexpr (kBranchFree) {
         // Without a branch on the reach: the slot is written either way and
-        // counted only within reach, and a history out of reach is cleared
-        // by a mask. When a third or more of the entries are out of reach,
-        // in no order a predictor could learn, its misses cost more than the
-        // stores this writes for nothing.
-        put_pair<Model::keeps_history>(b, i, j, ci, c, h, d, dist2, Vec3(velocity[i] - velocity[j]),
-                                       spin[i], spin[j]);
-        if constexpr (Model::keeps_history) keep_history_within(within, *h);
-        b.size += within ? 1 : 0;
+        // counted only within reach, and an entry is listed either way and
+        // counted only out of reach (its history to be cleared). When a
+        // third or more of the entries are out of reach, in no order a
+        // predictor could learn, its misses cost more than the stores this
+        // writes for nothing.
+        put_reach(b, slot, i, j, ci, k, d, dist2);
+        slot += within ? 1 : 0;
+        if constexpr (Model::keeps_history) {
+          b.out.entry[outs] = k;
+          outs += within ? 0 : 1;
+        } else {
+          within_here += within ? 1 : 0;
+        }
+        // either is full (both counts are below 2 kBlock, a power of two)
+        static_assert((kBlock & (kBlock - 1)) == 0);
+        if ((slot | outs) >= kBlock) {
+          b.size = slot;
+          b.out.size = outs;
+          if (slot >= kBlock) flush(b);
+          if constexpr (Model::keeps_history)
+            if (outs >= kBlock) b.out.clear_histories(history);
+          slot = b.size;
+          outs = b.out.size;
+        }
       } else {
         if (!within) {
-          if constexpr (Model::keeps_history) clear_history(*h);
+          if constexpr (Model::keeps_history) clear_history(history[k]);
           continue;
         }
-        put_pair<Model::keeps_history>(b, i, j, ci, c, h, d, dist2, Vec3(velocity[i] - velocity[j]),
-                                       spin[i], spin[j]);
-        ++b.size;
+        ++within_here;
+        put_reach(b, slot, i, j, ci, k, d, dist2);
+        if (++slot >= kBlock) {
+          b.size = slot;
+          flush(b);
+          slot = b.size;
+        }
       }
-      if (b.size >= kBlock) flush(b);
     }
+    b.size = slot;
+    b.out.size = outs;
     within_count += within_here;
   }
 
@@ -431,8 +465,8 @@ bool thread_stage(const Scene& scene, State& state, ForceWorkspace& ws, int t, i
   const Clock::time_point loop_start = timed ? Clock::now() : Clock::time_point{};
   ThreadScratch& scratch = *ws.scratch[static_cast<std::size_t>(t)];
   scratch.pairs_within = 0;
-  ContactPass<Fx>{scene, state, sink, scratch.block, ws, scratch.pairs_within}.run(
-      ws.ranges.lo(t), ws.ranges.hi(t));
+  ContactPass<Fx>{scene, state, sink, scratch.block, ws, scratch.pairs_within}.run(ws.ranges.lo(t),
+                                                                                   ws.ranges.hi(t));
   double waited = 0;  // s, for the earlier threads' loops to end
   const bool ended = end_thread_stage(ws, state.particles, t, nt, stage, end, timed, waited);
   // the whole stage's work, spill sums and kick included, but not the
@@ -483,10 +517,10 @@ bool contact_forces(const Scene& scene, State& state, ForceWorkspace& ws, int th
   sum_body_loads(scene, state, ws);
   std::uint64_t within = 0;
   for (const auto& scratch : ws.scratch) within += scratch->pairs_within;
-  ws.within_fraction = state.pairs.partner.empty()
-                           ? 1.0
-                           : static_cast<double>(within) /
-                                 static_cast<double>(state.pairs.partner.size());
+  ws.within_fraction =
+      state.pairs.partner.empty()
+          ? 1.0
+          : static_cast<double>(within) / static_cast<double>(state.pairs.partner.size());
   return all_ended;
 }
 
