@@ -10,14 +10,34 @@
 namespace screwdem {
 namespace {
 
-// v += dt/2 (F/m + g), w += dt/2 T/I for particle i
-template <bool Gravity>
-inline void half_kick(Particles& p, std::size_t i, double half, const Vec3& g) {
-  Vec3 a = p.force[i] * p.inv_mass[i];
-  if constexpr (Gravity) a += g;
-  p.velocity[i] += half * a;
-  p.angular_velocity[i] += (half * p.inv_inertia[i]) * p.torque[i];
-}
+// What a kick reads and writes, the arrays' addresses held in locals: the
+// stores to the velocities could otherwise change the vectors' own
+// pointers, as far as the compiler can tell, and it loaded them again for
+// every particle (a seventh of the drift's instructions).
+struct KickArrays {
+  explicit KickArrays(Particles& p)
+      : force(p.force.data()),
+        torque(p.torque.data()),
+        inv_mass(p.inv_mass.data()),
+        inv_inertia(p.inv_inertia.data()),
+        velocity(p.velocity.data()),
+        spin(p.angular_velocity.data()) {}
+  const Vec3* force;
+  const Vec3* torque;
+  const double* inv_mass;
+  const double* inv_inertia;
+  Vec3* velocity;
+  Vec3* spin;
+
+  // v += dt/2 (F/m + g), w += dt/2 T/I for particle i
+  template <bool Gravity>
+  void half_kick(std::size_t i, double half, const Vec3& g) const {
+    Vec3 a = force[i] * inv_mass[i];
+    if constexpr (Gravity) a += g;
+    velocity[i] += half * a;
+    spin[i] += (half * inv_inertia[i]) * torque[i];
+  }
+};
 
 template <bool Gravity>
 DriftResult kick_drift_impl(const Scene& scene, Particles& p, const ThreadRanges& r) {
@@ -29,12 +49,17 @@ DriftResult kick_drift_impl(const Scene& scene, Particles& p, const ThreadRanges
 #pragma omp parallel num_threads(r.threads()) reduction(max : max_d2) reduction(+ : check, leaving)
   {
     const int t = omp_get_thread_num();
-    for (std::size_t i = r.lo(t); i < r.hi(t); ++i) {
-      half_kick<Gravity>(p, i, half, g);
-      p.position[i] += dt * p.velocity[i];
-      max_d2 = std::max(max_d2, (p.position[i] - p.position_at_rebuild[i]).squaredNorm());
-      check += 0.0 * (p.position[i].sum() + p.velocity[i].sum() + p.angular_velocity[i].sum());
-      leaving += leaves(scene, p.position[i]) ? 1 : 0;
+    const KickArrays k(p);
+    const Leaves leaves(scene);
+    Vec3* const position = p.position.data();
+    const Vec3* const position_at_rebuild = p.position_at_rebuild.data();
+    const std::size_t lo = r.lo(t), hi = r.hi(t);
+    for (std::size_t i = lo; i < hi; ++i) {
+      k.half_kick<Gravity>(i, half, g);
+      position[i] += dt * k.velocity[i];
+      max_d2 = std::max(max_d2, (position[i] - position_at_rebuild[i]).squaredNorm());
+      check += 0.0 * (position[i].sum() + k.velocity[i].sum() + k.spin[i].sum());
+      leaving += leaves(position[i]) ? 1 : 0;
     }
   }
   return {max_d2, std::isfinite(check), leaving};
@@ -44,10 +69,11 @@ template <bool Gravity>
 bool kick_impl(const Scene& scene, Particles& p, std::size_t lo, std::size_t hi) {
   const double half = 0.5 * scene.dt;
   const Vec3 g = scene.gravity;
+  const KickArrays k(p);
   double check = 0;  // non-finite if any velocity is
   for (std::size_t i = lo; i < hi; ++i) {
-    half_kick<Gravity>(p, i, half, g);
-    check += 0.0 * (p.velocity[i].sum() + p.angular_velocity[i].sum());
+    k.half_kick<Gravity>(i, half, g);
+    check += 0.0 * (k.velocity[i].sum() + k.spin[i].sum());
   }
   return std::isfinite(check);
 }

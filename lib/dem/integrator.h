@@ -13,7 +13,7 @@ namespace screwdem {
 struct DriftResult {
   double max_displacement2 = 0;  ///< largest squared displacement since the last rebuild, m^2
   bool finite = true;            ///< every position and velocity is still finite
-  std::size_t leaving = 0;       ///< particles now outside the domain or in an outlet (leaves())
+  std::size_t leaving = 0;       ///< particles now outside the domain or in an outlet (Leaves)
 };
 
 /// First half of a step: v += dt/2 (F/m + g), w += dt/2 T/I, then
@@ -21,7 +21,7 @@ struct DriftResult {
 /// leave it out). Thread t of `threads` integrates range t of `ranges` (the
 /// force stage's, so that a particle's data stays on the core that computed
 /// its forces); ranges that do not fit are replaced by even ones. Each thread
-/// also counts its particles that leaves() (the sinks then skip their scan
+/// also counts its particles that leave (Leaves; the sinks then skip their scan
 /// when none does: a serial scan of every position made the next drift's
 /// writes cross between cores). A non-finite position must stop the step
 /// before the sinks, which would count it as lost, and before the cell grid,
