@@ -12,14 +12,15 @@
 
 namespace screwdem {
 
-// Contacts go through four passes: gather (each list entry's reach test,
-// without a branch, and what the entries within reach read of their
-// particles into a block; a wall's whole geometry), pair geometry (each
+// Contacts go through five passes: reach (each list entry's reach test,
+// without a branch, and what it read, x_j - x_i, into the block's next
+// slot, counted within reach; a wall's whole geometry), fill (the motion,
+// coefficients and history of the pairs counted), pair geometry (each
 // pair's normal, overlap and relative motion, SIMD over the block), compute
 // (the laws over the whole block, SIMD: the laws are long chains of roots
 // and divisions, so running several contacts side by side is what makes
 // them fast), scatter (forces, torques and histories back to the
-// particles). A block is 368 bytes a contact; 64 contacts (23 kB) stay in
+// particles). A block is 372 bytes a contact; 64 contacts (24 kB) stay in
 // the first-level data cache (48 kB) beside the particles the gather
 // reads, where blocks of twice the bytes were evicted between the passes
 // (docs/log/2026-12-24-speed-at-scale.md). The size does not change a
