@@ -7,9 +7,12 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <set>
 
 #include "app/run_job.h"
+#include "dem/contact_law.h"
+#include "dem/forces.h"
 #include "dem/mixtures.h"
 #include "dem/neighbours.h"
 #include "dem/sources.h"
@@ -212,6 +215,100 @@ TEST_CASE("a 3 to 1 mixture: time step of the smallest, lists as brute force, co
     for (std::uint32_t k = state.pairs.offset[i]; k < state.pairs.offset[i + 1]; ++k)
       unlike += state.particles.type[i] != state.particles.type[state.pairs.partner[k]];
   CHECK(unlike > 50);
+}
+
+// The force stage on a mixture (several rows of coefficients, read per
+// pair; a scene of one type reads its one row once) against the law summed
+// over every pair of particles, found by brute force: a state compressed
+// so that unlike pairs touch, moving and spinning at random, its histories
+// those of a first stage.
+TEST_CASE(
+    "a 3 to 1 mixture's forces are the contact law summed over all pairs found by brute force",
+    "[size_distribution][forces]") {
+  test::TestEffects fx;
+  fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
+  const std::string mix =
+      "{ kind = \"discrete\", basis = \"number\", diameters = [0.002, 0.006], "
+      "fractions = [0.8, 0.2] }";
+  std::string text = test::scene_text(fx, powder_scene(mix, 2000, "[contact]\ncohesion = 5\n"));
+  text.replace(text.find("max = [0.3, 0.3, 0.3]"), 21, "max = [0.1, 0.1, 0.1]");
+  text.replace(text.find("max = [0.29, 0.29, 0.29]"), 24, "max = [0.09, 0.09, 0.09]");
+  const Scene scene = read_scene_text(text, "test.toml");
+  using Fx = EffectSet<15>;  // damping, friction, rolling, constant cohesion
+  REQUIRE(scene.effects.kernel_index() == 15);
+  REQUIRE(scene.particle_types.size() > 1);
+  State state;
+  insert_particles(scene, state);
+  Particles& p = state.particles;
+  REQUIRE(p.size() == 2000);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Vec3 centre(0.05, 0.05, 0.05);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.position[i] = centre + 0.7 * (p.position[i] - centre);
+    p.velocity[i] = 0.1 * Vec3(unit(random), unit(random), unit(random));           // m/s
+    p.angular_velocity[i] = 50.0 * Vec3(unit(random), unit(random), unit(random));  // rad/s
+  }
+  state.rebuild_needed = true;
+  CellGrid grid(scene.domain, 2 * scene.max_radius + list_margin(scene));
+  REQUIRE(update_neighbours(scene, state, grid, 1));
+  const ForceKernel kernel = select_force_kernel(scene.effects);
+  ForceWorkspace ws;
+  REQUIRE(kernel(scene, state, ws, 1, {}));  // histories for the touching pairs
+  const State before = state;
+  REQUIRE(kernel(scene, state, ws, 2, {}));  // two threads: spills too
+
+  // the reference: every pair i < j within reach, in no list's order
+  const std::size_t n = p.size();
+  std::vector<Vec3> force(n, Vec3::Zero()), torque(n, Vec3::Zero());
+  std::vector<Vec3> history(before.pairs.history.size(), Vec3::Zero());
+  int within = 0, touching = 0, unlike = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Particles& b = before.particles;
+      const PairCoefficients& c = scene.pair(b.type[i], b.type[j]);
+      const Vec3 d = b.position[j] - b.position[i];
+      if (d.squaredNorm() >= c.reach2) continue;
+      // its list entry (the lists are half lists: j > i, from i)
+      std::uint32_t k = before.pairs.offset[i];
+      while (k < before.pairs.offset[i + 1] && before.pairs.partner[k] != j) ++k;
+      REQUIRE(k < before.pairs.offset[i + 1]);
+      const double dist = d.norm();
+      Vec3 h = before.pairs.history[k];
+      ContactResult out;
+      contact_law<Fx>(c, d / dist, c.radius_sum - dist, c.arm_i * dist, c.arm_j * dist,
+                      b.velocity[i], b.velocity[j], b.angular_velocity[i], b.angular_velocity[j],
+                      scene.dt, h, out);
+      history[k] = h;
+      force[i] += out.force_i;
+      force[j] -= out.force_i;
+      torque[i] += out.torque_i;
+      torque[j] += out.torque_j;
+      ++within;
+      touching += dist < c.radius_sum ? 1 : 0;
+      unlike += b.type[i] != b.type[j] ? 1 : 0;
+    }
+  INFO(within << " pairs within reach, " << touching << " touching, " << unlike << " unlike");
+  REQUIRE(touching > 200);
+  REQUIRE(unlike > 50);
+  // the same to rounding: the sums run in another order
+  auto largest = [](const std::vector<Vec3>& v) {
+    double m = 0;
+    for (const Vec3& x : v) m = std::max(m, x.norm());
+    return m;
+  };
+  const double f_scale = largest(force), t_scale = largest(torque), h_scale = largest(history);
+  REQUIRE(h_scale > 0);
+  double f_error = 0, t_error = 0, h_error = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    f_error = std::max(f_error, (p.force[i] - force[i]).norm());
+    t_error = std::max(t_error, (p.torque[i] - torque[i]).norm());
+  }
+  for (std::size_t k = 0; k < history.size(); ++k)
+    h_error = std::max(h_error, (state.pairs.history[k] - history[k]).norm());
+  CHECK(f_error <= 1e-10 * f_scale);
+  CHECK(t_error <= 1e-10 * t_scale);
+  CHECK(h_error <= 1e-10 * h_scale);
 }
 
 TEST_CASE("a size distribution's errors name the key", "[size_distribution]") {
