@@ -35,6 +35,19 @@ std::string powder_scene(const std::string& distribution, int count, const std::
          std::to_string(count) + "\n" + extra;
 }
 
+// 2000 particles, 80 % of 2 mm and 20 % of 6 mm by number, cohesion 5
+// |mg|, in a denser box than powder_scene's (a solid fraction of 0.07), so
+// that unlike pairs are near
+Scene mixture_3_to_1(const test::TestEffects& fx) {
+  const std::string mix =
+      "{ kind = \"discrete\", basis = \"number\", diameters = [0.002, 0.006], "
+      "fractions = [0.8, 0.2] }";
+  std::string text = test::scene_text(fx, powder_scene(mix, 2000, "[contact]\ncohesion = 5\n"));
+  text.replace(text.find("max = [0.3, 0.3, 0.3]"), 21, "max = [0.1, 0.1, 0.1]");
+  text.replace(text.find("max = [0.29, 0.29, 0.29]"), 24, "max = [0.09, 0.09, 0.09]");
+  return read_scene_text(text, "test.toml");
+}
+
 const std::string kSieve =
     "{ kind = \"discrete\", basis = \"mass\", diameters = [0.0015, 0.002, 0.003, 0.0045], "
     "fractions = [0.05, 0.30, 0.45, 0.20] }";
@@ -166,14 +179,7 @@ TEST_CASE("a 3 to 1 mixture: time step of the smallest, lists as brute force, co
           "[size_distribution]") {
   test::TestEffects fx;
   fx.cohesion = fx.friction = true;
-  const std::string mix =
-      "{ kind = \"discrete\", basis = \"number\", diameters = [0.002, 0.006], "
-      "fractions = [0.8, 0.2] }";
-  std::string text = test::scene_text(fx, powder_scene(mix, 2000, "[contact]\ncohesion = 5\n"));
-  // a denser box than the default's (a solid fraction of 0.07), so that unlike pairs are near
-  text.replace(text.find("max = [0.3, 0.3, 0.3]"), 21, "max = [0.1, 0.1, 0.1]");
-  text.replace(text.find("max = [0.29, 0.29, 0.29]"), 24, "max = [0.09, 0.09, 0.09]");
-  const Scene scene = read_scene_text(text, "test.toml");
+  const Scene scene = mixture_3_to_1(fx);
   const SizeMixture& m = scene.mixtures.front();
   REQUIRE(m.types.size() == 2);
   const int small = m.types[0], large = m.types[1];
@@ -227,13 +233,7 @@ TEST_CASE(
     "[size_distribution][forces]") {
   test::TestEffects fx;
   fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
-  const std::string mix =
-      "{ kind = \"discrete\", basis = \"number\", diameters = [0.002, 0.006], "
-      "fractions = [0.8, 0.2] }";
-  std::string text = test::scene_text(fx, powder_scene(mix, 2000, "[contact]\ncohesion = 5\n"));
-  text.replace(text.find("max = [0.3, 0.3, 0.3]"), 21, "max = [0.1, 0.1, 0.1]");
-  text.replace(text.find("max = [0.29, 0.29, 0.29]"), 24, "max = [0.09, 0.09, 0.09]");
-  const Scene scene = read_scene_text(text, "test.toml");
+  const Scene scene = mixture_3_to_1(fx);
   using Fx = EffectSet<15>;  // damping, friction, rolling, constant cohesion
   REQUIRE(scene.effects.kernel_index() == 15);
   REQUIRE(scene.particle_types.size() > 1);
