@@ -2,7 +2,8 @@
 # Two screwdem binaries' rates on the beds of `screwdem bench scale`,
 # interleaved: for each round, each bed, cohesion and thread count, OLD
 # runs and then NEW, one timing each; the table gives each one's median
-# over the rounds and their ratio. On a shared machine only such a ratio,
+# over the rounds, their ratio, and the median of the rounds' own ratios
+# (paired). On a shared machine only such a ratio,
 # taken within one run, says which is faster (docs/performance.md, "How to
 # measure"); the medians themselves move with the machine's load.
 # --pinned (one thread only): OLD and NEW run at the same time, each pinned
@@ -69,10 +70,14 @@ rates = {}
 for line in open(sys.argv[1]):
     size, case, threads, which, value = line.split()
     rates.setdefault((size, case, int(threads)), {}).setdefault(which, []).append(float(value))
-print("| bed | cohesion | threads | old M p-steps/s | new M p-steps/s | new / old | rounds (old; new) |")
-print("| --- | --- | --- | --- | --- | --- | --- |")
+# "paired": the median of each round's new / old, the two timed next to
+# each other, which a drift of the host between rounds moves less than the
+# ratio of the medians
+print("| bed | cohesion | threads | old M p-steps/s | new M p-steps/s | new / old | paired | rounds (old; new) |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- |")
 for (size, case, threads), r in rates.items():
     o, n = statistics.median(r["old"]), statistics.median(r["new"])
+    paired = statistics.median(b / a for a, b in zip(r["old"], r["new"]))
     cases = " ".join(f"{v:.2f}" for v in r["old"]) + "; " + " ".join(f"{v:.2f}" for v in r["new"])
-    print(f"| {size} | {case} | {threads} | {o:.2f} | {n:.2f} | {n / o:.3f} | {cases} |")
+    print(f"| {size} | {case} | {threads} | {o:.2f} | {n:.2f} | {n / o:.3f} | {paired:.3f} | {cases} |")
 PY
