@@ -39,6 +39,17 @@ std::string named(const std::string& name) {
   return t.replace(t.find("NAME"), 4, name);
 }
 
+// a heap's scene: 2 mm particles, the disc, `middle` (walls, fill), the
+// outlet under the disc, then `tail` ([run]), and the repose measurement
+// over the disc
+std::string heap_scene(const std::string& name, const std::string& middle,
+                       const std::string& tail = "") {
+  std::string text = named(name);
+  text.replace(text.find("diameter = 0.004"), 16, "diameter = 0.002");
+  return text + kDisc + middle + kCatch + tail +
+         "[bulk]\ntest = \"repose\"\ncentre = [0, 0, 0]\nradius = 0.02\nsectors = 4\n";
+}
+
 std::string slurp(const std::string& path) {
   std::ifstream f(path);
   std::ostringstream s;
@@ -52,15 +63,10 @@ TEST_CASE("a heap poured on a disc gives an angle of repose in summary.json and 
           "[bulk_test]") {
   // 2 mm particles poured onto a 20 mm disc: a heap ten diameters in radius
   // (about 700 particles), what does not fit runs off into the outlet
-  std::string text = named("heap");
-  text.replace(text.find("diameter = 0.004"), 16, "diameter = 0.002");
   const RunSummary r = run_bulk_scene(
-      text +
-          kDisc +
-          "[[fill]]\ntype = \"p\"\nmethod = \"pour\"\nregion = { min = [-0.003, -0.003, 0.02], max = [0.003, 0.003, 0.03] }\n"
-          "count = 900\nrate = 3000\nvelocity = [0, 0, -0.3]\n" +
-          kCatch +
-          "[bulk]\ntest = \"repose\"\ncentre = [0, 0, 0]\nradius = 0.02\nsectors = 4\n",
+      heap_scene("heap",
+                 "[[fill]]\ntype = \"p\"\nmethod = \"pour\"\nregion = { min = [-0.003, -0.003, 0.02], max = [0.003, 0.003, 0.03] }\n"
+                 "count = 900\nrate = 3000\nvelocity = [0, 0, -0.3]\n"),
       "heap");
   REQUIRE(r.status == RunStatus::completed);
   REQUIRE(r.bulk_test == "angle_of_repose");
@@ -126,20 +132,15 @@ TEST_CASE("a cylinder lifted off a column leaves a heap wider and lower than the
   // data/scenes/repose-cylinder.toml in small: 300 particles of 2 mm poured
   // into an open tube of 6 mm radius on a 20 mm disc (a column about 18 mm
   // high), the tube lifted 30 mm in the run phase
-  std::string text = named("lifted");
-  text.replace(text.find("diameter = 0.004"), 16, "diameter = 0.002");
   const RunSummary r = run_bulk_scene(
-      text +
-          kDisc +
-          "[[walls]]\nname = \"tube\"\nmaterial = \"powder\"\nshape = \"cylinder\"\n"
-          "start = [0, 0, 0.0005]\nend = [0, 0, 0.04]\nradius = 0.006\n"
-          "motion = { type = \"translation\", segments = [{ until = 0.3, velocity = [0, 0, 0.1] }, "
-          "{ until = 0.6, velocity = [0, 0, 0] }] }\n"
-          "[[fill]]\ntype = \"p\"\nmethod = \"pour\"\nregion = { min = [-0.003, -0.003, 0.002], max = [0.003, 0.003, 0.035] }\n"
-          "count = 300\nrate = 20000\nvelocity = [0, 0, -0.2]\n" +
-          kCatch +
-          "[run]\nduration = 0.6\n"
-          "[bulk]\ntest = \"repose\"\ncentre = [0, 0, 0]\nradius = 0.02\nsectors = 4\n",
+      heap_scene("lifted",
+                 "[[walls]]\nname = \"tube\"\nmaterial = \"powder\"\nshape = \"cylinder\"\n"
+                 "start = [0, 0, 0.0005]\nend = [0, 0, 0.04]\nradius = 0.006\n"
+                 "motion = { type = \"translation\", segments = [{ until = 0.3, velocity = [0, 0, 0.1] }, "
+                 "{ until = 0.6, velocity = [0, 0, 0] }] }\n"
+                 "[[fill]]\ntype = \"p\"\nmethod = \"pour\"\nregion = { min = [-0.003, -0.003, 0.002], max = [0.003, 0.003, 0.035] }\n"
+                 "count = 300\nrate = 20000\nvelocity = [0, 0, -0.2]\n",
+                 "[run]\nduration = 0.6\n"),
       "lifted");
   REQUIRE(r.status == RunStatus::completed);
   REQUIRE(r.bulk_test == "angle_of_repose");
