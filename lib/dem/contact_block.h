@@ -12,21 +12,23 @@
 
 namespace screwdem {
 
-// Contacts go through five passes: reach (each list entry's reach test,
-// without a branch, and what it read, x_j - x_i, into the block's next
-// slot, counted within reach; a wall's whole geometry), fill (the motion,
-// coefficients and history of the pairs counted), pair geometry (each
-// pair's normal, overlap and relative motion, SIMD over the block), compute
-// (the laws over the whole block, SIMD: the laws are long chains of roots
-// and divisions, so running several contacts side by side is what makes
-// them fast), scatter (forces, torques and histories back to the
-// particles). A block is 372 bytes a contact; 64 contacts (24 kB) stay in
-// the first-level data cache (48 kB) beside the particles the gather
-// reads, where blocks of twice the bytes were evicted between the passes
-// (docs/log/2026-12-24-speed-at-scale.md). The size does not change a
-// result: contacts are scattered in the same order whatever the blocks.
+// Pair contacts go through five passes: reach (each list entry's reach
+// test, without a branch, and what it read, x_j - x_i, into the block's
+// next slot, counted within reach), fill (the motion, coefficients and
+// history of the pairs counted), pair geometry (each pair's normal, overlap
+// and relative motion, SIMD over the block), compute (the laws over the
+// whole block, SIMD: the laws are long chains of roots and divisions, so
+// running several contacts side by side is what makes them fast), scatter
+// (forces, torques and histories back to the particles). Wall contacts
+// have a block of their own: the gather writes a wall's whole geometry,
+// then compute and scatter. A block is 372 bytes a contact; 64 contacts
+// (24 kB) stay in the first-level data cache (48 kB) beside the particles
+// the gather reads, where blocks of twice the bytes were evicted between
+// the passes (docs/log/2026-12-24-speed-at-scale.md). The size does not
+// change a result: contacts are scattered in the same order whatever the
+// blocks (the wall block's flush scatters the pairs gathered before it
+// first; forces.cpp).
 inline constexpr int kBlock = 64;
-inline constexpr std::uint32_t kWall = 0xffffffffu;
 
 // The pair entries out of reach, to have their histories cleared
 // (clear_history) in a loop of their own: the reach pass adds every entry
@@ -45,13 +47,15 @@ struct OutOfReach {
   }
 };
 
+// A block of pair contacts or of wall contacts (a thread has one of each):
+// the fields the laws read and write are common, the others are one kind's.
 struct ContactBlockStorage {
   int size = 0;
   // where each contact's results go
-  std::uint32_t i[kBlock], j[kBlock], coeff[kBlock];  // j = kWall: a wall part
-  std::uint32_t entry[kBlock];  // pairs: the list entry (its history), for fill_pairs
-  Vec3* history[kBlock];
-  OutOfReach out;  // entries out of reach with a history to clear
+  std::uint32_t i[kBlock], j[kBlock], coeff[kBlock];  // walls: j unused
+  std::uint32_t entry[kBlock];  // pairs: the list entry (its history)
+  Vec3* history[kBlock];        // walls: the entry's history
+  OutOfReach out;  // pairs: entries out of reach with a history to clear
   int body[kBlock];
   double px[kBlock], py[kBlock], pz[kBlock];  // walls: the contact point, m
   // pairs, as the gather read them (the pair geometry pass forms the
@@ -63,7 +67,8 @@ struct ContactBlockStorage {
   double wix[kBlock], wiy[kBlock], wiz[kBlock], wjx[kBlock], wjy[kBlock], wjz[kBlock];
   double fraction_i[kBlock], fraction_j[kBlock], radius_sum[kBlock];
   // geometry and relative motion (walls: the gather's; pairs: the pair
-  // geometry pass's)
+  // geometry pass's; a one-type scene's pairs leave fraction_i, fraction_j
+  // and radius_sum unwritten, as every pair's are the same)
   double nx[kBlock], ny[kBlock], nz[kBlock], overlap[kBlock];
   double vx[kBlock], vy[kBlock], vz[kBlock], wx[kBlock], wy[kBlock], wz[kBlock];
   double arm_i[kBlock], arm_j[kBlock];
@@ -75,14 +80,13 @@ struct ContactBlockStorage {
 
 using ContactBlock = ContactBlockStorage;
 
-// one slot of the block filled from a contact's geometry, and its history
-// slot where the kernel keeps one (without, the laws never read it)
+// one slot of the wall block filled from a contact's geometry, and its
+// history slot where the kernel keeps one (without, the laws never read it)
 template <bool kHistory>
-void put(ContactBlock& b, std::uint32_t i, std::uint32_t j, std::uint32_t coeff, Vec3* history,
-         const Vec3& n, double overlap, double arm_i, double arm_j, const Vec3& v, const Vec3& w) {
+void put_wall(ContactBlock& b, std::uint32_t i, std::uint32_t coeff, Vec3* history, const Vec3& n,
+              double overlap, double arm_i, double arm_j, const Vec3& v, const Vec3& w) {
   const int c = b.size++;
   b.i[c] = i;
-  b.j[c] = j;
   b.coeff[c] = coeff;
   if constexpr (kHistory) b.history[c] = history;
   b.nx[c] = n.x();
@@ -123,15 +127,15 @@ SCREWDEM_HOT void put_reach(ContactBlock& b, int c, std::uint32_t i, std::uint32
   b.dist2[c] = dist2;
 }
 
-// fill_pairs, for one type (kOneType) or many
+// The block's pair slots (of put_reach) => what the gather reads of their
+// particles: v_i - v_j, w_i, w_j, the history; with many types, the arm
+// fractions and R_i + R_j (one type: pair_geometry takes its one row's).
 template <bool kHistory, bool kOneType>
-void fill_pair_slots(ContactBlock& b, const Vec3* velocity, const Vec3* spin,
-                     const PairCoefficients* table, Vec3* history) {
+void fill_pairs(ContactBlock& b, const Vec3* velocity, const Vec3* spin,
+                const PairCoefficients* table, const Vec3* history) {
   const int size = b.size;
   for (int c = 0; c < size; ++c) {
     const std::uint32_t i = b.i[c], j = b.j[c];
-    if (j == kWall) continue;
-    const PairCoefficients& k = table[kOneType ? 0 : b.coeff[c]];
     const Vec3 dv = velocity[i] - velocity[j];
     const Vec3& wi = spin[i];
     const Vec3& wj = spin[j];
@@ -144,46 +148,42 @@ void fill_pair_slots(ContactBlock& b, const Vec3* velocity, const Vec3* spin,
     b.wjx[c] = wj.x();
     b.wjy[c] = wj.y();
     b.wjz[c] = wj.z();
-    b.fraction_i[c] = k.arm_i;
-    b.fraction_j[c] = k.arm_j;
-    b.radius_sum[c] = k.radius_sum;
+    if constexpr (!kOneType) {
+      const PairCoefficients& k = table[b.coeff[c]];
+      b.fraction_i[c] = k.arm_i;
+      b.fraction_j[c] = k.arm_j;
+      b.radius_sum[c] = k.radius_sum;
+    }
     if constexpr (kHistory) {
-      Vec3* h = &history[b.entry[c]];
-      b.history[c] = h;
-      b.hx[c] = h->x();
-      b.hy[c] = h->y();
-      b.hz[c] = h->z();
+      const Vec3& h = history[b.entry[c]];
+      b.hx[c] = h.x();
+      b.hy[c] = h.y();
+      b.hz[c] = h.z();
     }
   }
 }
 
-// the block's pair slots (of put_reach) => what the gather reads of their
-// particles: v_i - v_j, w_i, w_j, the arm fractions and R_i + R_j, the
-// history; wall slots keep what the gather wrote. `one_type`: every pair's
-// coefficients are table[0].
-template <bool kHistory>
-void fill_pairs(ContactBlock& b, bool one_type, const Vec3* velocity, const Vec3* spin,
-                const PairCoefficients* table, Vec3* history) {
-  if (one_type)
-    fill_pair_slots<kHistory, true>(b, velocity, spin, table, history);
-  else
-    fill_pair_slots<kHistory, false>(b, velocity, spin, table, history);
-}
-
-// The pairs of the block => their unit normal, overlap, arms, relative
-// velocity of the contact points v = v_i - v_j + (a_i w_i + a_j w_j) x n and
-// relative spin w_i - w_j in the geometry arrays; wall slots keep theirs.
-// SIMD over the block, from contiguous arrays only: the square root and the
-// division, a long chain in the scalar gather, run side by side here.
-inline void pair_geometry(ContactBlock& b) {
+// The pair block => its unit normal, overlap, arms, relative velocity of
+// the contact points v = v_i - v_j + (a_i w_i + a_j w_j) x n and relative
+// spin w_i - w_j in the geometry arrays. SIMD over the block, from
+// contiguous arrays only: the square root and the division, a long chain
+// in the scalar gather, run side by side here. kOneType: every pair's arm
+// fractions and R_i + R_j are `one`'s. Inlined: as a call of its own (the
+// release build's choice) the x86-64-v3 build ran 8 % more instructions a
+// particle-step.
+template <bool kOneType>
+SCREWDEM_HOT void pair_geometry(ContactBlock& b, const PairCoefficients& one) {
   const int size = b.size;
+  const double one_fraction_i = one.arm_i, one_fraction_j = one.arm_j;
+  const double one_radius_sum = one.radius_sum;
 #pragma omp simd
   for (int c = 0; c < size; ++c) {
-    if (b.j[c] == kWall) continue;  // a wall slot keeps what the gather wrote
     const double dist = std::sqrt(b.dist2[c]);
     const double inverse = 1.0 / dist;
     const double nx = b.dx[c] * inverse, ny = b.dy[c] * inverse, nz = b.dz[c] * inverse;
-    const double arm_i = b.fraction_i[c] * dist, arm_j = b.fraction_j[c] * dist;
+    const double fraction_i = kOneType ? one_fraction_i : b.fraction_i[c];
+    const double fraction_j = kOneType ? one_fraction_j : b.fraction_j[c];
+    const double arm_i = fraction_i * dist, arm_j = fraction_j * dist;
     // a = a_i w_i + a_j w_j, then a x n; the fused multiply-adds spelt out
     // as the compiler fused them in the scalar gather this pass replaced,
     // so that a run's bits stay those of tests/test_forces.cpp's digests
@@ -193,7 +193,7 @@ inline void pair_geometry(ContactBlock& b) {
     b.nx[c] = nx;
     b.ny[c] = ny;
     b.nz[c] = nz;
-    b.overlap[c] = b.radius_sum[c] - dist;
+    b.overlap[c] = (kOneType ? one_radius_sum : b.radius_sum[c]) - dist;
     b.arm_i[c] = arm_i;
     b.arm_j[c] = arm_j;
     b.vx[c] = b.dvx[c] + std::fma(ay, nz, -(az * ny));
@@ -240,22 +240,36 @@ struct ForceSink {
   }
 };
 
+// The pair block => its forces and torques onto both particles, its
+// histories back to the list entries; the block emptied.
 template <class Fx>
-void scatter_block(const Scene& scene, ContactBlock& b, const ForceSink& sink) {
+void scatter_pairs(ContactBlock& b, const ForceSink& sink, Vec3* history) {
   for (int c = 0; c < b.size; ++c) {
     const Vec3 f(b.fx[c], b.fy[c], b.fz[c]);
-    const std::uint32_t i = b.i[c], j = b.j[c];
+    const std::uint32_t i = b.i[c];
     sink.force[i] += f;
     sink.torque[i] += Vec3(b.tix[c], b.tiy[c], b.tiz[c]);
-    if (j != kWall) {
-      sink.add_partner(j, f, Vec3(b.tjx[c], b.tjy[c], b.tjz[c]));
-    } else {
-      // load on the body: -f at the contact point about its axis origin, and the rolling reaction
-      const int body = b.body[c];
-      const Vec3 arm = Vec3(b.px[c], b.py[c], b.pz[c]) - scene.bodies[body].motion.axis_origin;
-      sink.body_force[body] -= f;
-      sink.body_torque[body] += arm.cross(Vec3(-f)) + Vec3(b.tjx[c], b.tjy[c], b.tjz[c]);
-    }
+    sink.add_partner(b.j[c], f, Vec3(b.tjx[c], b.tjy[c], b.tjz[c]));
+    if constexpr (ContactModel<Fx>::keeps_history)
+      history[b.entry[c]] = Vec3(b.hx[c], b.hy[c], b.hz[c]);
+  }
+  b.size = 0;
+}
+
+// The wall block => its forces and torques onto the particles, the load on
+// each body (-f at the contact point about the body's axis origin, and the
+// rolling reaction), its histories; the block emptied.
+template <class Fx>
+void scatter_walls(const Scene& scene, ContactBlock& b, const ForceSink& sink) {
+  for (int c = 0; c < b.size; ++c) {
+    const Vec3 f(b.fx[c], b.fy[c], b.fz[c]);
+    const std::uint32_t i = b.i[c];
+    sink.force[i] += f;
+    sink.torque[i] += Vec3(b.tix[c], b.tiy[c], b.tiz[c]);
+    const int body = b.body[c];
+    const Vec3 arm = Vec3(b.px[c], b.py[c], b.pz[c]) - scene.bodies[body].motion.axis_origin;
+    sink.body_force[body] -= f;
+    sink.body_torque[body] += arm.cross(Vec3(-f)) + Vec3(b.tjx[c], b.tjy[c], b.tjz[c]);
     if constexpr (ContactModel<Fx>::keeps_history) *b.history[c] = Vec3(b.hx[c], b.hy[c], b.hz[c]);
   }
   b.size = 0;

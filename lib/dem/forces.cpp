@@ -62,7 +62,8 @@ class GuardedVec3s {
 // (its own malloc arena, first touched on its own core).
 struct alignas(64) ThreadScratch {
   char guard_before[kGuardBytes];
-  ContactBlock block;
+  ContactBlock block;       // pair contacts
+  ContactBlock wall_block;  // wall contacts
   char guard_after[kGuardBytes];
   GuardedVec3s spill_force, spill_torque;  // [particle - ranges.hi(t)]
   GuardedVec3s body_force, body_torque;    // [body]
@@ -194,6 +195,7 @@ SCREWDEM_HOT ForceSink open_sink(const Scene& scene, State& state, ForceWorkspac
   if (!mine) mine = std::make_unique<ThreadScratch>();
   ThreadScratch& scratch = *mine;
   scratch.block.size = 0;
+  scratch.wall_block.size = 0;
   const std::size_t spills = ws.spill_end[static_cast<std::size_t>(t)] - hi;
   const std::size_t n_bodies = scene.bodies.size();
   return {p.force.data(),
@@ -206,17 +208,18 @@ SCREWDEM_HOT ForceSink open_sink(const Scene& scene, State& state, ForceWorkspac
 }
 
 // One thread's contacts: its particles' list entries => contacts in its
-// block => (a block at a time) forces, torques and histories through its
-// sink. The loops read the pass's fields into locals first: the block's
-// stores could alias the fields, and the compiler would load them again at
-// every entry.
+// blocks, one of pairs and one of walls => (a block at a time) forces,
+// torques and histories through its sink. The loops read the pass's fields
+// into locals first: the block's stores could alias the fields, and the
+// compiler would load them again at every entry.
 template <class Fx>
 struct ContactPass {
   using Model = ContactModel<Fx>;
   const Scene& scene;
   State& state;
   const ForceSink& sink;
-  ContactBlock& block;
+  ContactBlock& block;       // pairs
+  ContactBlock& wall_block;  // walls
   const ForceWorkspace& workspace;
   std::uint64_t& within_count;  // the pair entries within reach, counted as they pass
   // the gather without a branch on the reach when the last stage had
@@ -240,7 +243,11 @@ struct ContactPass {
   // the particles lo..hi => every contact of theirs computed and scattered,
   // in the order of the particles: each one's pairs, then its walls. The
   // pair entries of the particles up to the next one with walls run as one
-  // flat loop over the entries.
+  // flat loop over the entries. The walls wait in their block; since a
+  // particle's partners come after it, no later pair adds to a particle
+  // whose walls wait, so scattering the pairs gathered so far before the
+  // walls (flush_walls) adds every particle's terms in the order of the
+  // gather, as a single block in that order would.
   SCREWDEM_HOT void run(std::size_t lo, std::size_t hi) {
     const Particles& p = state.particles;
     const std::vector<std::uint32_t>& with_walls = workspace.wall_centres;
@@ -261,7 +268,10 @@ struct ContactPass {
       wall_contacts(Centre{static_cast<std::uint32_t>(i), p.position[i], p.velocity[i],
                            p.angular_velocity[i], p.type[i]});
     }
-    if (block.size > 0) flush(block);
+    if (wall_block.size > 0)
+      flush_walls();
+    else if (block.size > 0)
+      flush_pairs(block);
     if constexpr (Model::keeps_history) {
       // the entries out of reach, counted by the branch-free gather
       block.out.clear_histories(state.pairs.history.data());
@@ -270,14 +280,28 @@ struct ContactPass {
     }
   }
 
-  // the block => its laws computed, their results scattered; the block emptied
-  SCREWDEM_HOT void flush(ContactBlock& b) {
-    fill_pairs<Model::keeps_history>(b, one_type, state.particles.velocity.data(),
-                                     state.particles.angular_velocity.data(), table,
-                                     state.pairs.history.data());
-    pair_geometry(b);
+  // the pair block => its laws computed, their results scattered; the block emptied
+  SCREWDEM_HOT void flush_pairs(ContactBlock& b) {
+    const Vec3* velocity = state.particles.velocity.data();
+    const Vec3* spin = state.particles.angular_velocity.data();
+    Vec3* history = state.pairs.history.data();
+    if (one_type) {
+      fill_pairs<Model::keeps_history, true>(b, velocity, spin, table, history);
+      pair_geometry<true>(b, table[0]);
+    } else {
+      fill_pairs<Model::keeps_history, false>(b, velocity, spin, table, history);
+      pair_geometry<false>(b, table[0]);
+    }
     compute_block<Fx>(table, scene.dt, b);
-    scatter_block<Fx>(scene, b, sink);
+    scatter_pairs<Fx>(b, sink, history);
+  }
+
+  // the pairs gathered so far, then the wall block => computed and
+  // scattered, in that order (see run); both blocks emptied
+  SCREWDEM_HOT void flush_walls() {
+    if (block.size > 0) flush_pairs(block);
+    compute_block<Fx>(table, scene.dt, wall_block);
+    scatter_walls<Fx>(scene, wall_block, sink);
   }
 
   // pair entries k0..k1 (half list: j > i) => their particle contacts in
@@ -344,7 +368,7 @@ struct ContactPass {
         if ((slot | outs) >= kBlock) {
           b.size = slot;
           b.out.size = outs;
-          if (slot >= kBlock) flush(b);
+          if (slot >= kBlock) flush_pairs(b);
           if constexpr (Model::keeps_history)
             if (outs >= kBlock) b.out.clear_histories(history);
           slot = b.size;
@@ -360,7 +384,7 @@ struct ContactPass {
         prefetch_fill(j, k);
         if (++slot >= kBlock) {
           b.size = slot;
-          flush(b);
+          flush_pairs(b);
           slot = b.size;
         }
       }
@@ -370,13 +394,14 @@ struct ContactPass {
     within_count += within_here;
   }
 
-  // the centre's wall entries => its wall contacts in the block (a wall is a
-  // partner of infinite mass and radius); a miss has its history cleared,
-  // and, where the part allows, the room to move before the next query
+  // the centre's wall entries => its wall contacts in the wall block (a wall
+  // is a partner of infinite mass and radius); a miss has its history
+  // cleared, and, where the part allows, the room to move before the next
+  // query
   SCREWDEM_HOT void wall_contacts(const Centre centre) {
     WallList& walls = state.walls;
     const PairCoefficients* const coefficients = table;
-    ContactBlock& b = block;
+    ContactBlock& b = wall_block;
     const std::uint32_t first_row = wall_base;
     const std::size_t bodies = n_bodies;
     const bool skip_free = free_travel;
@@ -415,13 +440,13 @@ struct ContactPass {
       const Vec3 normal = -s.normal;
       const Vec3 v = centre.v - s.velocity + (ri * centre.w).cross(normal);
       const int slot = b.size;
-      put<Model::keeps_history>(b, centre.i, kWall, ci, h, normal, ri - s.distance, ri, 0.0, v,
-                                Vec3(centre.w - pose.angular_velocity));
+      put_wall<Model::keeps_history>(b, centre.i, ci, h, normal, ri - s.distance, ri, 0.0, v,
+                                     Vec3(centre.w - pose.angular_velocity));
       b.body[slot] = wp.body;
       b.px[slot] = s.point.x();
       b.py[slot] = s.point.y();
       b.pz[slot] = s.point.z();
-      if (b.size >= kBlock) flush(b);
+      if (b.size >= kBlock) flush_walls();
     }
   }
 };
@@ -477,8 +502,8 @@ bool thread_stage(const Scene& scene, State& state, ForceWorkspace& ws, int t, i
   const Clock::time_point loop_start = timed ? Clock::now() : Clock::time_point{};
   ThreadScratch& scratch = *ws.scratch[static_cast<std::size_t>(t)];
   scratch.pairs_within = 0;
-  ContactPass<Fx>{scene, state, sink, scratch.block, ws, scratch.pairs_within}.run(ws.ranges.lo(t),
-                                                                                   ws.ranges.hi(t));
+  ContactPass<Fx>{scene, state, sink, scratch.block, scratch.wall_block, ws, scratch.pairs_within}
+      .run(ws.ranges.lo(t), ws.ranges.hi(t));
   double waited = 0;  // s, for the earlier threads' loops to end
   const bool ended = end_thread_stage(ws, state.particles, t, nt, stage, end, timed, waited);
   // the whole stage's work, spill sums and kick included, but not the

@@ -4,14 +4,16 @@
 # cannot move: callgrind's instructions and simulated cache misses (D1: the
 # first-level data cache; LL: the last level, a miss there goes to memory,
 # 64 bytes a line) per particle-step, collected only inside
-# Simulation::step(), on one thread. Parts: the step, the neighbours
-# (rebuilds), the force stage and within it the laws (compute_block), the
-# scatter (scatter_block), the walls (query_wall*, the level-set and
-# analytic samples) and the gather (the rest of the force stage: the loop
-# over the list entries that fills the blocks), the integrator (kick_drift:
-# the first half and the drift; kick: the second half, which the force
-# stage runs, and which the gather leaves out), and what
-# runs outside the parallel regions (serial: on P threads it does not split).
+# Simulation::step(), on one thread. Parts (tools/bench/callgrind_parts.py:
+# each function's own instructions, inlined code included, counted once):
+# the gather (the force stage's loop over the list entries, the reach
+# pass, and its bookkeeping), the fill (fill_pairs: the motion, coefficients
+# and history of the pairs within reach), the pair geometry, the laws
+# (compute_block), the scatter (scatter_block), the walls (the queries and
+# the level-set and analytic samples), the neighbours (rebuilds), the
+# integrator (both halves of the kick and the drift), other (what no part
+# claims: libc's memset and memcpy, for example) and serial: what runs
+# outside the parallel regions (on P threads it does not split).
 #   tools/bench/scale_profile.sh [--size 50k] [--steps 100] [--cohesion 17|0] [--no-cache-sim]
 #                                [--binary BIN] [--beds build/bench-beds]
 # The binary defaults to build/callgrind/bin/screwdem, built here for
@@ -57,59 +59,28 @@ nice valgrind --tool=callgrind "${sim[@]}" --toggle-collect='screwdem::Simulatio
   --scenes "$root/data/scenes" > "$work/bench.txt" 2> "$work/valgrind.txt"
 particles=$(awk -F'|' -v s="$size" '$2 ~ "^ *" s " *$" { gsub(/ /, "", $3); print $3; exit }' "$work/bench.txt")
 cases=1
-python3 - "$work/cg" "$particles" "$steps" "$cases" "$size" "$cohesion" <<'EOF'
-import re, subprocess, sys
+PYTHONPATH="$root/tools/bench" python3 - "$work/cg" "$particles" "$steps" "$cases" "$size" "$cohesion" <<'EOF'
+import sys
+from callgrind_parts import parts, self_costs
 path, n, steps, cases, size, k = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5], sys.argv[6]
-out = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", path],
-                     capture_output=True, text=True, check=True).stdout
-events = None
-for line in out.splitlines():
-    if line.startswith("Events shown:"):
-        events = line.split(":", 1)[1].split()
-# each part: the function's name from its start (after an optional return type)
-ret = r"(?:[\w:<>, ]+ )?"
-parts = [("step", r"screwdem::Simulation::step\(\)"), ("neighbours", r"screwdem::update_neighbours\("),
-         ("forces", ret + r"screwdem::\(anonymous namespace\)::contact_forces<"),
-         ("laws", ret + r"screwdem::\(anonymous namespace\)::compute_block<"),
-         ("scatter", ret + r"screwdem::\(anonymous namespace\)::scatter_block<"),
-         ("walls", ret + r"screwdem::query_wall"),
-         ("kick_drift", r"screwdem::kick_drift\("), ("kick", r"screwdem::kick\(")]
-sums = {name: [0] * len(events) for name, _ in parts}
-regions = [0] * len(events)  # inside parallel regions (the outlined ._omp_fn. bodies)
-cell = re.compile(r"\s*(?:([\d,]+)(?:\s+\([^)]*\))?|(\.))(?=\s)")
-for line in out.splitlines():
-    nums, pos = [], 0
-    for _ in events:
-        m = cell.match(line, pos)
-        if not m: break
-        nums.append(int(m.group(1).replace(",", "")) if m.group(1) else 0)
-        pos = m.end()
-    if len(nums) != len(events): continue
-    rest = line[pos:].strip()
-    if ":" not in rest: continue
-    name = rest.split(":", 1)[1] if rest.startswith("???:") else rest.split(":", 1)[-1]
-    if "._omp_fn." in name:
-        regions = [a + b for a, b in zip(regions, nums)]
-        continue
-    for part, pattern in parts:
-        if re.match(pattern, name):
-            sums[part] = [a + b for a, b in zip(sums[part], nums)]
-            break
+events, costs, called = self_costs(path)
+sums = parts(costs, len(events))
+total = [sum(row[e] for row in costs.values()) for e in range(len(events))]  # the steps
+# inside the parallel regions: the outlined ._omp_fn. bodies and what they call
+region = [0] * len(events)
+for fn, row in costs.items():
+    if "._omp_fn." in fn:
+        region = [r + a + b for r, a, b in zip(region, row, called[fn])]
+sums["step"] = total
+sums["serial"] = [t - r for t, r in zip(total, region)]
 ps = n * (steps + 20) * cases
 def ev(name, *keys):
-    return sum(sums[name][events.index(k)] for k in keys if k in events) / ps
-rows = [name for name, _ in parts]
-# the force stage also runs the second half kick (inside its region)
-gather = [f - l - s - w - k for f, l, s, w, k in
-          zip(sums["forces"], sums["laws"], sums["scatter"], sums["walls"], sums["kick"])]
-sums["gather"] = gather
-rows.insert(3, "gather")
-sums["serial"] = [s - r for s, r in zip(sums["step"], regions)]
-rows.append("serial")
+    return sum(sums[name][events.index(key)] for key in keys if key in events) / ps
+rows = ["step", "gather", "fill", "pair geometry", "laws", "scatter", "walls", "neighbours",
+        "integrate", "other", "serial"]
 cache = "D1mr" in events
 print(f"bed {size}, {n} particles, cohesion {k}, 1 thread, {steps} + 20 steps; per particle-step:")
-hdr = f"| part | instructions |" + (" D1 misses | LL misses | LL bytes |" if cache else "")
-print(hdr)
+print("| part | instructions |" + (" D1 misses | LL misses | LL bytes |" if cache else ""))
 print("| --- | --- |" + (" --- | --- | --- |" if cache else ""))
 for name in rows:
     line = f"| {name} | {ev(name, 'Ir'):.0f} |"
