@@ -205,12 +205,18 @@ SCREWDEM_HOT void pair_geometry(ContactBlock& b, const PairCoefficients& one) {
   }
 }
 
-template <class Fx>
+// The block's laws, SIMD over its contacts. Each lane reads its pair's row
+// of coefficients, table[coeff]: the compiler gathers every coefficient
+// the laws read, lane by lane, a third of the laws' instructions. kOneRow:
+// every contact's row is table[0] (a one-type scene's pairs), read once for
+// the whole block.
+template <class Fx, bool kOneRow>
 void compute_block(const PairCoefficients* table, double dt, ContactBlock& b) {
   const int size = b.size;
+  const PairCoefficients& one = table[0];
 #pragma omp simd
   for (int c = 0; c < size; ++c)
-    contact_lane<Fx>(table[b.coeff[c]], b.nx[c], b.ny[c], b.nz[c], b.overlap[c], b.vx[c], b.vy[c],
+    contact_lane<Fx>(kOneRow ? one : table[b.coeff[c]], b.nx[c], b.ny[c], b.nz[c], b.overlap[c], b.vx[c], b.vy[c],
                      b.vz[c], b.wx[c], b.wy[c], b.wz[c], b.arm_i[c], b.arm_j[c], dt, b.hx[c],
                      b.hy[c], b.hz[c], b.fx[c], b.fy[c], b.fz[c], b.tix[c], b.tiy[c], b.tiz[c],
                      b.tjx[c], b.tjy[c], b.tjz[c]);

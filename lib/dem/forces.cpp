@@ -288,11 +288,12 @@ struct ContactPass {
     if (one_type) {
       fill_pairs<Model::keeps_history, true>(b, velocity, spin, table, history);
       pair_geometry<true>(b, table[0]);
+      compute_block<Fx, true>(table, scene.dt, b);
     } else {
       fill_pairs<Model::keeps_history, false>(b, velocity, spin, table, history);
       pair_geometry<false>(b, table[0]);
+      compute_block<Fx, false>(table, scene.dt, b);
     }
-    compute_block<Fx>(table, scene.dt, b);
     scatter_pairs<Fx>(b, sink, history);
   }
 
@@ -300,7 +301,7 @@ struct ContactPass {
   // scattered, in that order (see run); both blocks emptied
   SCREWDEM_HOT void flush_walls() {
     if (block.size > 0) flush_pairs(block);
-    compute_block<Fx>(table, scene.dt, wall_block);
+    compute_block<Fx, false>(table, scene.dt, wall_block);
     scatter_walls<Fx>(scene, wall_block, sink);
   }
 

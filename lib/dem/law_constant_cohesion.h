@@ -3,6 +3,8 @@
 // [contact] cohesion (k) and cohesion_range (a fraction of d_p).
 #pragma once
 
+#include <cmath>
+
 #include "dem/contact_lane.h"
 
 namespace screwdem {
@@ -27,9 +29,13 @@ struct ConstantCohesionLaw : LawDefaults {
   template <class Pair>
   SCREWDEM_HOT static void apply(const Pair& c, ContactLane& l) {
     const double f_c = -l.overlap < c.cohesion_range ? c.cohesion_force : 0.0;
-    l.fx += f_c * l.nx;
-    l.fy += f_c * l.ny;
-    l.fz += f_c * l.nz;
+    // the multiply-adds spelt out: which of two products the compiler fuses
+    // into a sum depends on the code around it (the loop's remainder
+    // fused the other one once the block's coefficients were one row),
+    // and a run's bits with it
+    l.fx = std::fma(f_c, l.nx, l.fx);
+    l.fy = std::fma(f_c, l.ny, l.fy);
+    l.fz = std::fma(f_c, l.nz, l.fz);
   }
 };
 

@@ -38,12 +38,13 @@ struct RollingFrictionLaw : LawDefaults {
     const double spin = std::sqrt(l.wx * l.wx + l.wy * l.wy + l.wz * l.wz);
     const double inv_spin = spin > 0.0 ? 1.0 / spin : 0.0;
     const double t_r = std::min(c.rolling_factor * l.elastic, c.spin_cap * spin) * inv_spin;
-    l.tix -= t_r * l.wx;
-    l.tiy -= t_r * l.wy;
-    l.tiz -= t_r * l.wz;
-    l.tjx += t_r * l.wx;
-    l.tjy += t_r * l.wy;
-    l.tjz += t_r * l.wz;
+    // the multiply-adds spelt out (see law_constant_cohesion.h)
+    l.tix = std::fma(-t_r, l.wx, l.tix);
+    l.tiy = std::fma(-t_r, l.wy, l.tiy);
+    l.tiz = std::fma(-t_r, l.wz, l.tiz);
+    l.tjx = std::fma(t_r, l.wx, l.tjx);
+    l.tjy = std::fma(t_r, l.wy, l.tjy);
+    l.tjz = std::fma(t_r, l.wz, l.tjz);
   }
 };
 
