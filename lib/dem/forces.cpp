@@ -320,20 +320,10 @@ struct ContactPass {
     // stores and the flush could otherwise change them, as far as the
     // compiler can tell, and it would load them again at every entry
     const Vec3* const position = p.position.data();
-    const Vec3* const velocity = p.velocity.data();
-    const Vec3* const spin = p.angular_velocity.data();
     const auto* const type = p.type.data();
     const std::uint32_t* const partner = pairs.partner.data();
     const std::uint32_t* const centre_of = workspace.entry_centre.data();
     Vec3* const history = pairs.history.data();
-    // what fill_pairs will read of an entry at the flush, asked for now: the
-    // partner's motion and the entry's history are lines the reach test
-    // does not touch, and the flush comes up to a block later
-    auto prefetch_fill = [&](std::uint32_t j, std::uint32_t k) {
-      __builtin_prefetch(&velocity[j]);
-      __builtin_prefetch(&spin[j]);
-      if constexpr (Model::keeps_history) __builtin_prefetch(&history[k]);
-    };
     const auto types = static_cast<std::uint32_t>(n_types);
     auto reach2_of = [&](std::uint32_t ci) {
       const PairCoefficients& c = coefficients[ci];
@@ -356,7 +346,6 @@ struct ContactPass {
         // predictor could learn, its misses cost more than the stores this
         // writes for nothing.
         put_reach(b, slot, i, j, ci, k, d, dist2);
-        prefetch_fill(j, k);
         slot += within ? 1 : 0;
         if constexpr (Model::keeps_history) {
           b.out.entry[outs] = k;
@@ -382,7 +371,6 @@ struct ContactPass {
         }
         ++within_here;
         put_reach(b, slot, i, j, ci, k, d, dist2);
-        prefetch_fill(j, k);
         if (++slot >= kBlock) {
           b.size = slot;
           flush_pairs(b);
