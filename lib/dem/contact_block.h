@@ -53,8 +53,8 @@ struct ContactBlockStorage {
   int size = 0;
   // where each contact's results go
   std::uint32_t i[kBlock], j[kBlock], coeff[kBlock];  // walls: j unused
-  std::uint32_t entry[kBlock];  // pairs: the list entry (its history)
-  Vec3* history[kBlock];        // walls: the entry's history
+  std::uint32_t entry[kBlock];                        // pairs: the list entry (its history)
+  Vec3* history[kBlock];                              // walls: the entry's history
   OutOfReach out;  // pairs: entries out of reach with a history to clear
   int body[kBlock];
   double px[kBlock], py[kBlock], pz[kBlock];  // walls: the contact point, m
@@ -216,10 +216,10 @@ void compute_block(const PairCoefficients* table, double dt, ContactBlock& b) {
   const PairCoefficients& one = table[0];
 #pragma omp simd
   for (int c = 0; c < size; ++c)
-    contact_lane<Fx>(kOneRow ? one : table[b.coeff[c]], b.nx[c], b.ny[c], b.nz[c], b.overlap[c], b.vx[c], b.vy[c],
-                     b.vz[c], b.wx[c], b.wy[c], b.wz[c], b.arm_i[c], b.arm_j[c], dt, b.hx[c],
-                     b.hy[c], b.hz[c], b.fx[c], b.fy[c], b.fz[c], b.tix[c], b.tiy[c], b.tiz[c],
-                     b.tjx[c], b.tjy[c], b.tjz[c]);
+    contact_lane<Fx>(kOneRow ? one : table[b.coeff[c]], b.nx[c], b.ny[c], b.nz[c], b.overlap[c],
+                     b.vx[c], b.vy[c], b.vz[c], b.wx[c], b.wy[c], b.wz[c], b.arm_i[c], b.arm_j[c],
+                     dt, b.hx[c], b.hy[c], b.hz[c], b.fx[c], b.fy[c], b.fz[c], b.tix[c], b.tiy[c],
+                     b.tiz[c], b.tjx[c], b.tjy[c], b.tjz[c]);
 }
 
 // Where a thread's forces go: its own particles' straight into the

@@ -19,13 +19,13 @@ import sys
 # first pattern that matches wins.
 PARTS = [
     ("laws", r"\bcompute_block<|\bcontact_lane<"),
-    ("pair geometry", r"\bpair_geometry\b"),
     ("fill", r"\bfill_pair(s|_slots)\b"),
     ("scatter", r"\bscatter_(block|pairs|walls)<"),
     ("walls", r"\bquery_wall|\bsample|\bto_body_frame|\bto_world|PartReach|Shape::|"
               r"\bwall_contacts\b|free_travel"),
-    # the loop over the list entries (the reach pass) and the stage's own bookkeeping
-    ("gather", r"\bthread_stage<|\bcontact_forces<|ContactPass|\bput_reach|\bclear_histor|"
+    # the loop over the list entries (the reach pass), the pair geometry pass
+    # inlined into it (contact_block.h), and the stage's own bookkeeping
+    ("gather", r"\bpair_geometry\b|\bthread_stage<|\bcontact_forces<|ContactPass|\bput_reach|\bclear_histor|"
                r"\bopen_sink|\bend_thread_stage|\badd_earlier_spills|\bprepare_stage|"
                r"\bindex_entries|\bbalance_threads|\bsum_body_loads"),
     ("neighbours", r"\bupdate_neighbours|neighbours|CellGrid|\bsearch\b|\bplace_lists|"

@@ -7,13 +7,14 @@
 # Simulation::step(), on one thread. Parts (tools/bench/callgrind_parts.py:
 # each function's own instructions, inlined code included, counted once):
 # the gather (the force stage's loop over the list entries, the reach
-# pass, and its bookkeeping), the fill (fill_pairs: the motion, coefficients
-# and history of the pairs within reach), the pair geometry, the laws
-# (compute_block), the scatter (scatter_block), the walls (the queries and
-# the level-set and analytic samples), the neighbours (rebuilds), the
-# integrator (both halves of the kick and the drift), other (what no part
-# claims: libc's memset and memcpy, for example) and serial: what runs
-# outside the parallel regions (on P threads it does not split).
+# pass, with the pair geometry pass inlined into it, and its bookkeeping),
+# the fill (fill_pairs: the motion, coefficients and history of the pairs
+# within reach), the laws (compute_block), the scatter (scatter_pairs and
+# scatter_walls), the walls (the queries and the level-set and analytic
+# samples), the neighbours (rebuilds), the integrator (both halves of the
+# kick and the drift), other (what no part claims: libc's memset and
+# memcpy, for example) and serial: what runs outside the parallel regions
+# (on P threads it does not split).
 #   tools/bench/scale_profile.sh [--size 50k] [--steps 100] [--cohesion 17|0] [--no-cache-sim]
 #                                [--binary BIN] [--beds build/bench-beds]
 # The binary defaults to build/callgrind/bin/screwdem, built here for
@@ -76,8 +77,8 @@ sums["serial"] = [t - r for t, r in zip(total, region)]
 ps = n * (steps + 20) * cases
 def ev(name, *keys):
     return sum(sums[name][events.index(key)] for key in keys if key in events) / ps
-rows = ["step", "gather", "fill", "pair geometry", "laws", "scatter", "walls", "neighbours",
-        "integrate", "other", "serial"]
+rows = ["step", "gather", "fill", "laws", "scatter", "walls", "neighbours", "integrate", "other",
+        "serial"]
 cache = "D1mr" in events
 print(f"bed {size}, {n} particles, cohesion {k}, 1 thread, {steps} + 20 steps; per particle-step:")
 print("| part | instructions |" + (" D1 misses | LL misses | LL bytes |" if cache else ""))
