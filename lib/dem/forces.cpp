@@ -271,7 +271,7 @@ struct ContactPass {
     if (wall_block.size > 0)
       flush_walls();
     else if (block.size > 0)
-      flush_pairs(block);
+      flush_pairs();
     if constexpr (Model::keeps_history) {
       // the entries out of reach, counted by the branch-free gather
       block.out.clear_histories(state.pairs.history.data());
@@ -281,7 +281,8 @@ struct ContactPass {
   }
 
   // the pair block => its laws computed, their results scattered; the block emptied
-  SCREWDEM_HOT void flush_pairs(ContactBlock& b) {
+  SCREWDEM_HOT void flush_pairs() {
+    ContactBlock& b = block;
     const Vec3* velocity = state.particles.velocity.data();
     const Vec3* spin = state.particles.angular_velocity.data();
     Vec3* history = state.pairs.history.data();
@@ -300,7 +301,7 @@ struct ContactPass {
   // the pairs gathered so far, then the wall block => computed and
   // scattered, in that order (see run); both blocks emptied
   SCREWDEM_HOT void flush_walls() {
-    if (block.size > 0) flush_pairs(block);
+    if (block.size > 0) flush_pairs();
     compute_block<Fx, false>(table, scene.dt, wall_block);
     scatter_walls<Fx>(scene, wall_block, sink);
   }
@@ -358,7 +359,7 @@ struct ContactPass {
         if ((slot | outs) >= kBlock) {
           b.size = slot;
           b.out.size = outs;
-          if (slot >= kBlock) flush_pairs(b);
+          if (slot >= kBlock) flush_pairs();
           if constexpr (Model::keeps_history)
             if (outs >= kBlock) b.out.clear_histories(history);
           slot = b.size;
@@ -373,7 +374,7 @@ struct ContactPass {
         put_reach(b, slot, i, j, ci, k, d, dist2);
         if (++slot >= kBlock) {
           b.size = slot;
-          flush_pairs(b);
+          flush_pairs();
           slot = b.size;
         }
       }
