@@ -25,6 +25,11 @@ namespace screwdem {
 // is faster without the branch; a dry one, about 0.25 within, with it;
 // docs/log/2026-12-24-gather-branches.md)
 inline constexpr double kBranchFreeWithin = 0.4;
+// the particles of a thread's range from which its gather asks ahead for
+// the lines the flush of its block reads and writes (prefetch_pair): on
+// fewer, their fields stay in the core's caches, and the requests cost
+// more than they save (docs/log/2026-12-25-prefetch-in-one-process.md)
+inline constexpr std::size_t kPrefetchFrom = 20000;
 // the work of a particle, a pair entry and a wall entry in balance_threads
 // (measured in the turning feeder: with these both threads end the contact
 // loop together)
@@ -232,6 +237,7 @@ struct ContactPass {
   std::uint32_t wall_base = static_cast<std::uint32_t>(n_types * n_types);  // walls' first row
   bool free_travel = scene.wall_free_travel;
   bool one_type = n_types == 1;
+  bool prefetch = false;  // set by run for its range (kPrefetchFrom)
 
   // what the contacts of one particle share (passed by value)
   struct Centre {
@@ -251,6 +257,7 @@ struct ContactPass {
   SCREWDEM_HOT void run(std::size_t lo, std::size_t hi) {
     const Particles& p = state.particles;
     const std::vector<std::uint32_t>& with_walls = workspace.wall_centres;
+    prefetch = hi - lo >= kPrefetchFrom;
     auto next = std::lower_bound(with_walls.begin(), with_walls.end(), lo);
     block.out.counted = 0;
     std::uint32_t k = state.pairs.offset[lo];
@@ -306,6 +313,24 @@ struct ContactPass {
     scatter_walls<Fx>(scene, wall_block, sink);
   }
 
+  // entry k's pair (partner j) => a request for the lines its block's flush
+  // reads and writes: the partner's velocity and spin, the entry's history
+  // (fill_pairs), the partner's force and torque (scatter_pairs; the spill's
+  // for a partner past the thread's range, so no line of another thread's is
+  // asked for). Between here and the flush lie up to a block of entries.
+  [[gnu::always_inline]] inline void prefetch_pair(std::uint32_t j, std::uint32_t k,
+                                                   const Vec3* velocity, const Vec3* spin,
+                                                   const Vec3* history) const {
+    __builtin_prefetch(velocity + j);
+    __builtin_prefetch(spin + j);
+    if constexpr (Model::keeps_history) __builtin_prefetch(history + k);
+    const std::uint32_t own = sink.own_end;
+    const Vec3* force = j < own ? sink.force + j : sink.spill_force + (j - own);
+    const Vec3* torque = j < own ? sink.torque + j : sink.spill_torque + (j - own);
+    __builtin_prefetch(force, 1);
+    __builtin_prefetch(torque, 1);
+  }
+
   // pair entries k0..k1 (half list: j > i) => their particle contacts in
   // the block, in order; an entry out of reach has its history cleared.
   // kBranchFree: the same, without a branch on the reach (see below).
@@ -325,6 +350,9 @@ struct ContactPass {
     const std::uint32_t* const partner = pairs.partner.data();
     const std::uint32_t* const centre_of = workspace.entry_centre.data();
     Vec3* const history = pairs.history.data();
+    const Vec3* const velocity = p.velocity.data();
+    const Vec3* const spin = p.angular_velocity.data();
+    const bool ask_ahead = prefetch;
     const auto types = static_cast<std::uint32_t>(n_types);
     auto reach2_of = [&](std::uint32_t ci) {
       const PairCoefficients& c = coefficients[ci];
@@ -335,6 +363,7 @@ struct ContactPass {
     std::uint64_t within_here = 0;
     for (std::uint32_t k = k0; k < k1; ++k) {
       const std::uint32_t i = centre_of[k], j = partner[k];
+      if (kBranchFree && ask_ahead) prefetch_pair(j, k, velocity, spin, history);
       const Vec3 d = position[j] - position[i];
       const double dist2 = d.squaredNorm();
       const std::uint32_t ci = kOneType ? 0 : type[i] * types + type[j];
@@ -371,6 +400,7 @@ struct ContactPass {
           continue;
         }
         ++within_here;
+        if (ask_ahead) prefetch_pair(j, k, velocity, spin, history);
         put_reach(b, slot, i, j, ci, k, d, dist2);
         if (++slot >= kBlock) {
           b.size = slot;
