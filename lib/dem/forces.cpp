@@ -30,6 +30,9 @@ inline constexpr double kBranchFreeWithin = 0.4;
 // fewer, their fields stay in the core's caches, and the requests cost
 // more than they save (docs/log/2026-12-25-prefetch-in-one-process.md)
 inline constexpr std::size_t kPrefetchFrom = 20000;
+// how many entries ahead the reach pass asks for its partner's position,
+// with the same threshold (8 entries ahead gained less; 32 and 64 the same)
+inline constexpr std::uint32_t kPositionAhead = 32;
 // the work of a particle, a pair entry and a wall entry in balance_threads
 // (measured in the turning feeder: with these both threads end the contact
 // loop together)
@@ -353,6 +356,7 @@ struct ContactPass {
     const Vec3* const velocity = p.velocity.data();
     const Vec3* const spin = p.angular_velocity.data();
     const bool ask_ahead = prefetch;
+    const auto last_entry = static_cast<std::uint32_t>(pairs.partner.size()) - 1;
     const auto types = static_cast<std::uint32_t>(n_types);
     auto reach2_of = [&](std::uint32_t ci) {
       const PairCoefficients& c = coefficients[ci];
@@ -363,7 +367,12 @@ struct ContactPass {
     std::uint64_t within_here = 0;
     for (std::uint32_t k = k0; k < k1; ++k) {
       const std::uint32_t i = centre_of[k], j = partner[k];
-      if (kBranchFree && ask_ahead) prefetch_pair(j, k, velocity, spin, history);
+      if (ask_ahead) {
+        // the reach test's own load, a partner's position, kPositionAhead
+        // entries on (the last entry's for the last ones)
+        __builtin_prefetch(position + partner[std::min(k + kPositionAhead, last_entry)]);
+        if constexpr (kBranchFree) prefetch_pair(j, k, velocity, spin, history);
+      }
       const Vec3 d = position[j] - position[i];
       const double dist2 = d.squaredNorm();
       const std::uint32_t ci = kOneType ? 0 : type[i] * types + type[j];
