@@ -268,6 +268,14 @@ struct ContactPass {
       const bool walls_here = next != with_walls.end() && *next < hi;
       const std::size_t last = walls_here ? *next + std::size_t{1} : hi;  // pairs up to here
       const std::uint32_t k_end = state.pairs.offset[last];
+      // what wall_contacts reads first of the particle with walls, read
+      // nowhere else in the loop (in a one-type scene), asked for while
+      // the pairs before it run
+      if (prefetch && walls_here) {
+        __builtin_prefetch(p.type.data() + *next);
+        __builtin_prefetch(p.radius.data() + *next);
+        __builtin_prefetch(state.walls.offset.data() + *next);
+      }
       if (one_type)
         branch_free ? pair_entries<true, true>(k, k_end) : pair_entries<false, true>(k, k_end);
       else
