@@ -240,7 +240,6 @@ struct ContactPass {
   std::uint32_t wall_base = static_cast<std::uint32_t>(n_types * n_types);  // walls' first row
   bool free_travel = scene.wall_free_travel;
   bool one_type = n_types == 1;
-  bool prefetch = false;  // set by run for its range (kPrefetchFrom)
 
   // what the contacts of one particle share (passed by value)
   struct Centre {
@@ -260,7 +259,7 @@ struct ContactPass {
   SCREWDEM_HOT void run(std::size_t lo, std::size_t hi) {
     const Particles& p = state.particles;
     const std::vector<std::uint32_t>& with_walls = workspace.wall_centres;
-    prefetch = hi - lo >= kPrefetchFrom;
+    const bool ask_ahead = hi - lo >= kPrefetchFrom;
     auto next = std::lower_bound(with_walls.begin(), with_walls.end(), lo);
     block.out.counted = 0;
     std::uint32_t k = state.pairs.offset[lo];
@@ -271,15 +270,17 @@ struct ContactPass {
       // what wall_contacts reads first of the particle with walls, read
       // nowhere else in the loop (in a one-type scene), asked for while
       // the pairs before it run
-      if (prefetch && walls_here) {
+      if (ask_ahead && walls_here) {
         __builtin_prefetch(p.type.data() + *next);
         __builtin_prefetch(p.radius.data() + *next);
         __builtin_prefetch(state.walls.offset.data() + *next);
       }
       if (one_type)
-        branch_free ? pair_entries<true, true>(k, k_end) : pair_entries<false, true>(k, k_end);
+        branch_free ? pair_entries<true, true>(k, k_end, ask_ahead)
+                    : pair_entries<false, true>(k, k_end, ask_ahead);
       else
-        branch_free ? pair_entries<true, false>(k, k_end) : pair_entries<false, false>(k, k_end);
+        branch_free ? pair_entries<true, false>(k, k_end, ask_ahead)
+                    : pair_entries<false, false>(k, k_end, ask_ahead);
       k = k_end;
       if (!walls_here) break;
       const std::size_t i = *next;
@@ -346,9 +347,10 @@ struct ContactPass {
   // the block, in order; an entry out of reach has its history cleared.
   // kBranchFree: the same, without a branch on the reach (see below).
   // kOneType: every particle of the scene is of one type (one row of
-  // coefficients for every pair, read once).
+  // coefficients for every pair, read once). ask_ahead: prefetch what the
+  // reach test and the flush will read (kPrefetchFrom).
   template <bool kBranchFree, bool kOneType>
-  SCREWDEM_HOT void pair_entries(std::uint32_t k0, std::uint32_t k1) {
+  SCREWDEM_HOT void pair_entries(std::uint32_t k0, std::uint32_t k1, bool ask_ahead) {
     const Particles& p = state.particles;
     PairList& pairs = state.pairs;
     const PairCoefficients* const coefficients = table;
@@ -363,7 +365,6 @@ struct ContactPass {
     Vec3* const history = pairs.history.data();
     const Vec3* const velocity = p.velocity.data();
     const Vec3* const spin = p.angular_velocity.data();
-    const bool ask_ahead = prefetch;
     const auto last_entry = static_cast<std::uint32_t>(pairs.partner.size()) - 1;
     const auto types = static_cast<std::uint32_t>(n_types);
     auto reach2_of = [&](std::uint32_t ci) {
