@@ -248,9 +248,14 @@ struct ForceSink {
 
 // The pair block => its forces and torques onto both particles, its
 // histories back to the list entries; the block emptied.
+// The sink and the block's size are copied into locals: the stores to the
+// forces could otherwise change them, as far as the compiler can tell, and
+// it loaded the sink's pointers and the size again at every contact.
 template <class Fx>
-void scatter_pairs(ContactBlock& b, const ForceSink& sink, Vec3* history) {
-  for (int c = 0; c < b.size; ++c) {
+void scatter_pairs(ContactBlock& b, const ForceSink& to, Vec3* history) {
+  const ForceSink sink = to;
+  const int size = b.size;
+  for (int c = 0; c < size; ++c) {
     const Vec3 f(b.fx[c], b.fy[c], b.fz[c]);
     const std::uint32_t i = b.i[c];
     sink.force[i] += f;
@@ -266,8 +271,10 @@ void scatter_pairs(ContactBlock& b, const ForceSink& sink, Vec3* history) {
 // each body (-f at the contact point about the body's axis origin, and the
 // rolling reaction), its histories; the block emptied.
 template <class Fx>
-void scatter_walls(const Scene& scene, ContactBlock& b, const ForceSink& sink) {
-  for (int c = 0; c < b.size; ++c) {
+void scatter_walls(const Scene& scene, ContactBlock& b, const ForceSink& to) {
+  const ForceSink sink = to;  // in locals, as in scatter_pairs
+  const int size = b.size;
+  for (int c = 0; c < size; ++c) {
     const Vec3 f(b.fx[c], b.fy[c], b.fz[c]);
     const std::uint32_t i = b.i[c];
     sink.force[i] += f;
