@@ -114,12 +114,15 @@ void put_wall(ContactBlock& b, std::uint32_t i, std::uint32_t coeff, Vec3* histo
 // the motion, coefficients and history of the slots counted. An entry out
 // of reach (a third of a cohesive bed's, three quarters of a dry one's)
 // costs the first pass only.
+// kOneType: the block's coefficient rows are not written (every pass
+// reads the scene's one row).
+template <bool kOneType>
 SCREWDEM_HOT void put_reach(ContactBlock& b, int c, std::uint32_t i, std::uint32_t j,
                             std::uint32_t coeff, std::uint32_t entry, const Vec3& d, double dist2) {
   // slot c: the caller counts it if the pair is within reach
   b.i[c] = i;
   b.j[c] = j;
-  b.coeff[c] = coeff;
+  if constexpr (!kOneType) b.coeff[c] = coeff;
   b.entry[c] = entry;
   b.dx[c] = d.x();
   b.dy[c] = d.y();

@@ -393,13 +393,16 @@ struct ContactPass {
         // third or more of the entries are out of reach, in no order a
         // predictor could learn, its misses cost more than the stores this
         // writes for nothing.
-        put_reach(b, slot, i, j, ci, k, d, dist2);
-        slot += within ? 1 : 0;
+        put_reach<kOneType>(b, slot, i, j, ci, k, d, dist2);
+        // one comparison for both counts (a count of !within would be a
+        // second, as it must also hold for a NaN)
+        const int in = within ? 1 : 0;
+        slot += in;
         if constexpr (Model::keeps_history) {
           b.out.entry[outs] = k;
-          outs += within ? 0 : 1;
+          outs += 1 - in;
         } else {
-          within_here += within ? 1 : 0;
+          within_here += static_cast<std::uint64_t>(in);
         }
         // either is full (both counts are below 2 kBlock, a power of two)
         static_assert((kBlock & (kBlock - 1)) == 0);
@@ -419,7 +422,7 @@ struct ContactPass {
         }
         ++within_here;
         if (ask_ahead) prefetch_pair(j, k, velocity, spin, history);
-        put_reach(b, slot, i, j, ci, k, d, dist2);
+        put_reach<kOneType>(b, slot, i, j, ci, k, d, dist2);
         if (++slot >= kBlock) {
           b.size = slot;
           flush_pairs();

@@ -44,7 +44,9 @@ DriftResult kick_drift_impl(const Scene& scene, Particles& p, const ThreadRanges
   const double dt = scene.dt, half = 0.5 * dt;
   const Vec3 g = scene.gravity;
   double max_d2 = 0;
-  double check = 0;  // non-finite if any position or velocity is
+  // non-finite if any position, velocity or spin is: a non-finite velocity
+  // makes the position so, and that its displacement
+  double check = 0;
   std::size_t leaving = 0;
 #pragma omp parallel num_threads(r.threads()) reduction(max : max_d2) reduction(+ : check, leaving)
   {
@@ -57,8 +59,9 @@ DriftResult kick_drift_impl(const Scene& scene, Particles& p, const ThreadRanges
     for (std::size_t i = lo; i < hi; ++i) {
       k.half_kick<Gravity>(i, half, g);
       position[i] += dt * k.velocity[i];
-      max_d2 = std::max(max_d2, (position[i] - position_at_rebuild[i]).squaredNorm());
-      check += 0.0 * (position[i].sum() + k.velocity[i].sum() + k.spin[i].sum());
+      const double d2 = (position[i] - position_at_rebuild[i]).squaredNorm();
+      max_d2 = std::max(max_d2, d2);
+      check += d2 + 0.0 * k.spin[i].sum();
       leaving += leaves(position[i]) ? 1 : 0;
     }
   }
