@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Two screwdem binaries' rates on the beds of `screwdem bench scale`,
 # interleaved: for each round, each bed, cohesion and thread count, OLD
-# runs and then NEW, one timing each; the table gives each one's median
+# and NEW run one timing each, OLD first in odd rounds and NEW first in
+# even ones; the table gives each one's median
 # over the rounds, their ratio, and the median of the rounds' own ratios
 # (paired). On a shared machine only such a ratio,
 # taken within one run, says which is faster (docs/performance.md, "How to
@@ -13,8 +14,7 @@
 # --old-tree DIR: OLD reads its scenes from the checkout DIR of its own
 # commit (an old binary may not know today's keys) and its beds from
 # DIR/build/bench-beds-old (copied from --beds when absent; OLD makes them
-# again if its scene differs). Each round then turns the order (OLD first
-# in odd rounds, NEW first in even ones).
+# again if its scene differs).
 #
 #   tools/bench/ab_scale.sh OLD NEW [--sizes "16k 50k 100k"] [--threads "1 2"]
 #                           [--cases "cohesive dry"] [--rounds 3] [--steps 300]
@@ -40,22 +40,23 @@ while [[ $# -gt 0 ]]; do
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-old_scenes=$root/data/scenes old_beds=$beds
+# each build's binary, the checkout it runs in (its scenes) and its beds
+declare -A binary=([old]=$old [new]=$new) tree=([old]=$root [new]=$root) bed_dir=([old]=$beds [new]=$beds)
 if [[ -n $old_tree ]]; then
-  old_scenes=$old_tree/data/scenes old_beds=$old_tree/build/bench-beds-old
-  mkdir -p "$old_beds"
+  tree[old]=$old_tree bed_dir[old]=$old_tree/build/bench-beds-old
+  mkdir -p "${bed_dir[old]}"
   for size in $sizes; do
-    [[ -f $old_beds/$size.h5 || ! -f $beds/$size.h5 ]] || cp "$beds/$size.h5" "$old_beds/"
+    [[ -f ${bed_dir[old]}/$size.h5 || ! -f $beds/$size.h5 ]] || cp "$beds/$size.h5" "${bed_dir[old]}/"
   done
 fi
-rate() {  # [taskset -c CORE] binary size threads case => M particle-steps/s of one timing
-  local pin=()
+rate() {  # old|new [taskset -c CORE] size threads case => M particle-steps/s of one timing
+  local who=$1 pin=()
+  shift
   [[ $1 == taskset ]] && { pin=(taskset -c "$3"); shift 3; }
-  local scenes=$root/data/scenes bed_dir=$beds dir=$root
-  [[ $1 == "$old" && -n $old_tree ]] && { scenes=$old_scenes bed_dir=$old_beds dir=$old_tree; }
-  (cd "$dir" && OMP_WAIT_POLICY=active "${pin[@]}" "$1" bench scale --sizes "$2" --threads "$3" --cases "$4" \
-    --steps "$steps" --repeats 1 --beds "$bed_dir" --scenes "$scenes" --plot "$(mktemp -p "$work" XXXX.png)" |
-    awk -F'|' -v s="$2" '$2 ~ "^ *" s " *$" { gsub(/ /, "", $6); print $6; exit }')
+  (cd "${tree[$who]}" && OMP_WAIT_POLICY=active "${pin[@]}" "${binary[$who]}" bench scale --sizes "$1" \
+    --threads "$2" --cases "$3" --steps "$steps" --repeats 1 --beds "${bed_dir[$who]}" \
+    --scenes "${tree[$who]}/data/scenes" --plot "$(mktemp -p "$work" XXXX.png)" |
+    awk -F'|' -v s="$1" '$2 ~ "^ *" s " *$" { gsub(/ /, "", $6); print $6; exit }')
 }
 for ((r = 1; r <= rounds; ++r)); do
   for size in $sizes; do
@@ -63,18 +64,17 @@ for ((r = 1; r <= rounds; ++r)); do
       for c in $cases; do
         if [[ $pinned == yes ]]; then
           a=$((r % 2)) b=$(((r + 1) % 2))
-          rate taskset -c $a "$old" "$size" 1 "$c" > "$work/a" &
-          rate taskset -c $b "$new" "$size" 1 "$c" > "$work/b" &
+          rate old taskset -c $a "$size" 1 "$c" > "$work/a" &
+          rate new taskset -c $b "$size" 1 "$c" > "$work/b" &
           wait
           echo "$size $c 1 old $(cat "$work/a")" >> "$work/rates"
           echo "$size $c 1 new $(cat "$work/b")" >> "$work/rates"
-        elif [[ -n $old_tree && $((r % 2)) == 0 ]]; then
-          n=$(rate "$new" "$size" "$t" "$c")
-          echo "$size $c $t old $(rate "$old" "$size" "$t" "$c")" >> "$work/rates"
-          echo "$size $c $t new $n" >> "$work/rates"
         else
-          echo "$size $c $t old $(rate "$old" "$size" "$t" "$c")" >> "$work/rates"
-          echo "$size $c $t new $(rate "$new" "$size" "$t" "$c")" >> "$work/rates"
+          first=old second=new
+          ((r % 2 == 0)) && { first=new second=old; }
+          x=$(rate $first "$size" "$t" "$c") y=$(rate $second "$size" "$t" "$c")
+          echo "$size $c $t $first $x" >> "$work/rates"
+          echo "$size $c $t $second $y" >> "$work/rates"
         fi
       done
     done
