@@ -15,11 +15,12 @@ inline State settled_bed(const SceneSetup& setup) {
 }
 
 // the scene turned from the bed on 2 threads => its discharge analysed
-// (0.1 s windows, steady from 0.3 s)
-inline FlowAnalysis run_from(const SceneSetup& setup, const State& bed) {
+// (0.1 s windows, steady from 0.3 s); the state at the end in `end`, if given
+inline FlowAnalysis run_from(const SceneSetup& setup, const State& bed, State* end = nullptr) {
   Simulation sim(setup.scene, bed, 2);
   const double start = sim.state().time;
   while (!sim.done()) sim.step();
+  if (end) *end = sim.state();
   FlowCriteria k;
   k.window = 0.1;
   k.steady_after = 0.3;

@@ -3,6 +3,7 @@
 // and a stable arch at high cohesion.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -148,6 +149,12 @@ TEST_CASE("without cohesion the flowrate rises with speed and stays below the sw
   double last = 0;
   for (double rpm : {300.0, 600.0, 900.0}) {
     const SceneSetup setup = feeder(rpm, 0.0, true);
+    // the bound itself, Q = (pi/4)(D^2 - d^2) p N phi over a particle's
+    // volume (paper-model.md): screw A, D = 38 mm, d = 12 mm, p = 36 mm,
+    // phi = 0.55, d_p = 4 mm, about 603 particles a revolution
+    const double per_turn = M_PI / 4 * (0.038 * 0.038 - 0.012 * 0.012) * 0.036 * 0.55 /
+                            (M_PI / 6 * 0.004 * 0.004 * 0.004);
+    CHECK(setup.feeder.swept_throughput == Approx(per_turn * rpm / 60).epsilon(1e-6));
     const FlowAnalysis flow = run_from(setup, bed);
     INFO(rpm << " rpm: " << flow.mean_particles_per_s << " particles/s, swept "
              << setup.feeder.swept_throughput << ", " << flow.regime);
@@ -162,9 +169,57 @@ TEST_CASE("with cohesion high enough the flow stops and the regime says stable a
           "[feeder][slow]") {
   // the screw below the floor in a U trough; no refill falling on the arch
   const SceneSetup setup = feeder(600, 2000.0, false, 0.02);
-  const FlowAnalysis flow = run_from(setup, settled_bed(setup));
-  INFO(flow.reason);
+  State end;
+  const FlowAnalysis flow = run_from(setup, settled_bed(setup), &end);
+  INFO(flow.reason << "; " << end.ledger.discharged << " of " << end.ledger.inserted
+                   << " particles discharged, " << end.ledger.lost << " lost");
   CHECK(flow.regime == "stable arch");
+  // stopped with the bin full, not emptied: a bin that ran empty also ends
+  // with no discharge, and the regime alone cannot tell the two apart
+  REQUIRE(end.ledger.inserted == 1000);
+  CHECK(end.ledger.discharged < 50);
+  CHECK(end.ledger.lost == 0);  // the trough closed where it meets the tube
+  // and the same bin without cohesion flows: the arch is the cohesion's
+  // doing, not the geometry's (a screw that cannot reach the powder, or
+  // turns it back into the bin, stops both)
+  const SceneSetup dry = feeder(600, 0.0, false, 0.02);
+  Simulation sim(dry.scene, settled_bed(dry), 2);
+  const double start = sim.state().time;
+  while (sim.state().time < start + 0.4) sim.step();
+  INFO("without cohesion: " << sim.state().ledger.discharged << " discharged in 0.4 s, "
+                             << sim.state().ledger.lost << " lost");
+  CHECK(sim.state().ledger.discharged > 200);
+  CHECK(sim.state().ledger.lost == 0);
+}
+
+TEST_CASE("with a floor above the axis the front wall closes the trough above the tube",
+          "[feeder]") {
+  // the floor 20 mm above the axis, at the tube's top: the trough's straight
+  // sides rise above the tube, and between the tube and the floor the front
+  // wall (x = 0) is all that keeps the trough's particles out of the space
+  // around the tube (a wall from the floor up left it open: particles leaked)
+  const SceneSetup setup = feeder(600, 0.0, false, 0.02);
+  const Scene& scene = setup.scene;
+  const Body& bin = scene.bodies[setup.feeder.bin_body];
+  const double rc = setup.feeder.dimensions.casing_radius, hf = 0.02;
+  for (double y : {-0.75 * rc, 0.5 * rc, 0.9 * rc}) {
+    // halfway between the tube's top and the floor, 1 mm behind the front wall
+    const double z = 0.5 * (std::sqrt(rc * rc - y * y) + hf);
+    const Vec3 p(-0.001, y, z);
+    double nearest = 1;
+    std::string which;
+    for (std::size_t k = 0; k < bin.parts.size(); ++k) {
+      WallSample w;
+      if (query_wall(bin, BodyPose{}, *bin.parts[k], p, 0.01, w) && w.distance < nearest) {
+        nearest = w.distance;
+        which = bin.part_names[k];
+      }
+    }
+    INFO("at y = " << y << " m, z = " << z << " m: nearest bin part " << which << " at "
+                   << nearest << " m");
+    CHECK(which == "front");
+    CHECK(nearest == Approx(0.001).margin(1e-9));
+  }
 }
 
 TEST_CASE("a feeder voxel too coarse for the blade level set names the file and line and key",

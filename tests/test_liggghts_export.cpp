@@ -209,7 +209,8 @@ TEST_CASE("the walls have no slivers that LIGGGHTS refuses, from the reduced bin
   const double rc = 0.02;  // the casing's radius
   for (const Bin& b : {Bin{0.072, 0.060, 0.100, 0.0}, Bin{0.144, 0.090, 0.200, 0.0},
                        Bin{0.150, 0.150, 0.300, 0.0}, Bin{0.150, 0.150, 0.300, 0.010},
-                       Bin{0.150, 0.150, 0.300, 0.0205}, Bin{0.150, 0.150, 0.300, 0.025}})
+                       Bin{0.150, 0.150, 0.300, 0.0197}, Bin{0.150, 0.150, 0.300, 0.0205},
+                       Bin{0.150, 0.150, 0.300, 0.025}})
     for (const Cut& c : {Cut{128, 0.001}, Cut{32, 0.001}, Cut{128, 0.00025}}) {
       CAPTURE(b.length, b.width, b.height, b.floor, c.facets, c.thickness);
       const SceneSetup setup = feeder_with_bin(b.length, b.width, b.height, b.floor);
@@ -226,12 +227,23 @@ TEST_CASE("the walls have no slivers that LIGGGHTS refuses, from the reduced bin
           const double t = c.thickness, yw = b.width / 2 + t, zb = std::min(b.floor, 0.0) - rc;
           CHECK(signed_volume(m.mesh) == Approx(t * 2 * yw * (b.height - zb + t)).epsilon(1e-9));
         }
+        // the front wall from the axis up whatever the floor, the tube's upper
+        // half open and widening at 45 degrees through the slab: a floor
+        // above the axis leaves no gap between the trough's sides and the tube
+        if (m.name == "bin_front") {
+          const double t = c.thickness, yw = b.width / 2 + t;
+          double lowest = 1;
+          for (const Vec3& v : m.mesh.vertices) lowest = std::min(lowest, v.z());
+          CHECK(lowest == Approx(0).margin(1e-12));
+          // the half circle as the mesh's half polygon of facets / 2 sides
+          const int half = c.facets / 2;
+          const double opening = 0.5 * half * std::sin(M_PI / half) *
+                                 (std::pow(rc + t, 3) - std::pow(rc, 3)) / 3;
+          CHECK(signed_volume(m.mesh) ==
+                Approx(t * 2 * yw * b.height - opening).margin(2e-3 * opening));
+        }
       }
     }
-  // a floor just under the casing's top leaves an opening too thin to mesh:
-  // refused by name, not folded
-  CHECK_THROWS_WITH(feeder_meshes(feeder_with_bin(0.150, 0.150, 0.300, 0.0197), 0.001, 128),
-                    Contains("floor height 0.0197 m"));
   // and a wall far too thin for its bin is refused, not cut into millions
   CHECK_THROWS_WITH(feeder_meshes(feeder_with_bin(0.150, 0.150, 0.300, 0.0), 1e-7, 128),
                     Contains("give a thicker wall"));

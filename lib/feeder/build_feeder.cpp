@@ -32,7 +32,11 @@ std::shared_ptr<const Shape> rect(const Vec3& corner, const Vec3& u, const Vec3&
 }
 
 // the bin: floor with the slot over the trough, four walls; the back wall
-// closes the trough's end, the front wall has the casing's opening
+// closes the trough's end, the front wall has the casing's opening. The
+// front wall reaches down to the axis, not only to the floor: with a floor
+// above the axis the trough's straight sides rise above the tube, and
+// between the tube's top and the floor the trough would be open into the
+// space outside the tube (particles leaked there, even without cohesion)
 Body make_bin(const FeederDimensions& d, int material) {
   const double L = d.bin_length, W = d.bin_width, H = d.bin_height;
   const double rc = d.casing_radius, hf = d.floor_height, zb = d.trough_bottom;
@@ -43,8 +47,8 @@ Body make_bin(const FeederDimensions& d, int material) {
       rect(Vec3(-L, -W / 2, hf), Vec3(L, 0, 0), Vec3(0, W, 0),
            RectangleHole{0.0, L, W / 2 - rc, W / 2 + rc}),
       rect(Vec3(-L, -W / 2, zb), Vec3(0, W, 0), Vec3(0, 0, H - zb)),  // back, down to the trough
-      rect(Vec3(0, -W / 2, hf), Vec3(0, W, 0), Vec3(0, 0, H - hf), std::nullopt,
-           DiscHole{W / 2, -hf, rc}),  // front, with the casing's opening
+      rect(Vec3(0, -W / 2, 0), Vec3(0, W, 0), Vec3(0, 0, H), std::nullopt,
+           DiscHole{W / 2, 0, rc}),  // front, from the axis up, with the tube's upper half open
       rect(Vec3(-L, -W / 2, hf), Vec3(L, 0, 0), Vec3(0, 0, H - hf)),
       rect(Vec3(-L, W / 2, hf), Vec3(L, 0, 0), Vec3(0, 0, H - hf))};
   bin.part_names = {"floor", "back", "front", "side_y_min", "side_y_max"};

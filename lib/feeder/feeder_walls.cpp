@@ -264,29 +264,27 @@ TriangleMesh floor_mesh(const WallFrame& w) {
   return m;
 }
 
-// the front wall with the casing's opening above the floor, widening at 45
-// degrees through the slab: the circle from its left to its right crossing
-// of the floor, joined to the wall's outline by rays from the axis (strips
-// from the circle straight up would be too thin near the floor for LIGGGHTS,
+// the front wall from the axis up with the tube's upper half open, whatever
+// the floor's height, as the simulation's (build_feeder.cpp, make_bin): with
+// a floor above the axis the trough's straight sides rise above the tube,
+// and a wall from the floor up left the trough open into the space outside
+// the tube. The opening widens at 45 degrees through the slab: the half
+// circle, joined to the wall's outline by rays from the axis (strips from
+// the circle straight up would be too thin near the axis for LIGGGHTS,
 // which aborts on slivers); the two rays nearest the top corners are moved
 // onto them, the same two in both caps
-TriangleMesh front_wall_with_opening(const WallFrame& w) {
-  const double H = w.H, hf = w.hf, rc = w.rc, t = w.t, yw = w.yw;
+TriangleMesh front_wall_mesh(const WallFrame& w) {
+  const double H = w.H, rc = w.rc, t = w.t, yw = w.yw;
   const int half = w.half;
-  const auto angles = [&](double r) {
-    const double phi0 = std::asin(hf / r);
-    std::vector<double> phi(half + 1);
-    for (int k = 0; k <= half; ++k) phi[k] = (M_PI - phi0) - (M_PI - 2 * phi0) * k / half;
-    return phi;
-  };
   const double corner_l = std::atan2(H, -yw), corner_r = std::atan2(H, yw);
-  const std::vector<double> front_phi = angles(rc);
+  // the rays' angles about the axis, from -y over the top to +y
+  std::vector<double> front_phi(half + 1);
+  for (int k = 0; k <= half; ++k) front_phi[k] = M_PI - M_PI * k / half;
   // the corners must lie inside the fan, a ray or more from its ends
   if (!(corner_r > front_phi[half - 1] && corner_l < front_phi[1]))
-    throw Error("floor height " + number(hf) + " m: the casing's opening above the floor is " +
-                "too thin for the LIGGGHTS export's front wall; give a floor at most " +
-                number(0.9 * rc * std::sin(corner_r)) +
-                " m above the axis, or at the casing's top (" + number(rc) + " m) or above");
+    throw Error("bin height " + number(H) + " m against a width of " + number(2 * yw) +
+                " m: the front wall is too low for the LIGGGHTS export's rays (give more "
+                "facets per turn or a taller bin)");
   const auto nearest = [&front_phi](double a, int lo, int hi) {
     int best = lo;
     for (int k = lo; k <= hi; ++k)
@@ -296,14 +294,14 @@ TriangleMesh front_wall_with_opening(const WallFrame& w) {
   const int kl = nearest(corner_l, 1, half - 2);
   const int kr = nearest(corner_r, kl + 1, half - 1);
   auto rays = [&](double x, double r, Chain& bottom, Chain& top) {
-    std::vector<double> phi = angles(r);
+    std::vector<double> phi = front_phi;
     phi[kl] = corner_l;
     phi[kr] = corner_r;
     for (int k = 0; k <= half; ++k) {
       const double c = std::cos(phi[k]), sn = std::sin(phi[k]);
       bottom.emplace_back(x, r * c, r * sn);
       if (k == 0 || k == half)
-        top.emplace_back(x, k == 0 ? -yw : yw, hf);
+        top.emplace_back(x, k == 0 ? -yw : yw, 0.0);
       else if (k == kl || k == kr)
         top.emplace_back(x, k == kl ? -yw : yw, H);
       else if (k < kl || k > kr)
@@ -311,10 +309,11 @@ TriangleMesh front_wall_with_opening(const WallFrame& w) {
       else
         top.emplace_back(x, H * c / sn, H);  // on the top edge
     }
-    return (M_PI - 2 * std::asin(hf / r)) / half;  // the rays' spacing, rad
   };
   Chain fb, ft, bb, bt;
-  const double spacing = std::min(rays(0.0, rc, fb, ft), rays(t, rc + t, bb, bt));
+  rays(0.0, rc, fb, ft);
+  rays(t, rc + t, bb, bt);
+  const double spacing = M_PI / half;  // between the rays, rad
   // where rays meet the sides at a grazing angle, the outline between two
   // of them is long against the slab's thickness: points between them
   // there, on every ring (on the circle they fall on its chords)
@@ -363,14 +362,6 @@ TriangleMesh front_wall_with_opening(const WallFrame& w) {
   return layered_solid(cap(fb, ft), cap(bb, bt), 1);
 }
 
-// the front wall: plain when the opening is under the floor
-TriangleMesh front_wall_mesh(const WallFrame& w) {
-  if (w.hf >= w.rc) {
-    const UvChain bottom{{-w.yw, w.hf}, {w.yw, w.hf}}, top{{-w.yw, w.H}, {w.yw, w.H}};
-    return prism(x_prism, 0, w.t, bottom, top);
-  }
-  return front_wall_with_opening(w);
-}
 
 // the bin: floor, back wall (down past the trough's bottom, behind every wall
 // it meets), front wall, the sides past back and front and below the floor,
