@@ -203,8 +203,11 @@ TEST_CASE("a slow sphere sticks to a wall with JKR and rebounds without it", "[a
   };
   const auto [gap_jkr, v_jkr] = final_state(true);
   const auto [gap_hertz, v_hertz] = final_state(false);
-  // Hertz with c_n = 0.3 gives back 0.39 of the speed; JKR holds it within its snap gap
-  CHECK(v_hertz == Approx(0.0039).epsilon(0.05));
+  // Hertz with c_n = 0.3 gives back e(c_n) = 0.39 of the 0.01 m/s (the
+  // damping law's restitution, checked against head-on collisions in
+  // test_contact_law.cpp and LIGGGHTS's rebound in test_liggghts_export.cpp);
+  // JKR holds it within its snap gap
+  CHECK(v_hertz == Approx(0.01 * restitution_of_damping(0.3)).epsilon(0.02));
   CHECK(gap_hertz > 1e-5);
   CHECK(std::abs(v_jkr) < 1e-4);
   CHECK(gap_jkr < 0.75 * std::cbrt(M_PI * M_PI * 0.25 * 0.002 / (kEstar * kEstar)));

@@ -118,7 +118,11 @@ TEST_CASE("the Mindlin force reaches the Coulomb limit continuously", "[contact_
   // displace tangentially in small steps; force grows monotonically to mu |f_en|
   Vec3 h = Vec3::Zero();
   double last = 0;
-  const double limit_disp = c.sliding * overlap * c.mindlin;
+  // delta_t,max = mu_s delta (2 - nu) / (2 (1 - nu)), from the material, not
+  // the library's coefficient (a wrong Mindlin factor moves the limit)
+  const double mindlin = (2 - kNu) / (2 * (1 - kNu));
+  CHECK(c.mindlin == Approx(mindlin).epsilon(1e-14));
+  const double limit_disp = 0.3 * overlap * mindlin;
   ContactResult r;
   const Vec3 v(limit_disp / 100 / dt, 0, 0);
   for (int k = 1; k <= 200; ++k) {
@@ -205,7 +209,7 @@ TEST_CASE(
   params.tangential_damping = 0.5;
   const PairCoefficients c = wall_pair(params);
   const double delta = 1e-5, dt = 1e-5;
-  const double limit = c.sliding * c.mindlin * delta;  // delta_t,max
+  const double limit = 0.3 * (2 - kNu) / (2 * (1 - kNu)) * delta;  // delta_t,max
   const double v_t = 0.25 * limit / dt;                // x = 1/4 after one step from rest
   LaneFixture f(Vec3::UnitZ(), delta, Vec3(v_t, 0, 0), Vec3::Zero(), dt);
   HertzLaw::apply(c, f.lane);
@@ -246,12 +250,19 @@ TEST_CASE("rolling friction alone is mu_r R* |f_en| against the spin and equal a
   CHECK(f.torque_i().y() == Approx(-expected).epsilon(1e-12));
   CHECK(f.torque_i().x() == 0.0);
   CHECK(f.torque_j() == Vec3(-f.torque_i()));
-  // a slow spin gets the capped torque, which stops it in one step and no more
-  LaneFixture slow(Vec3::UnitZ(), 1e-5, Vec3::Zero(), Vec3(0, 1e-6, 0), 1e-5);
+  // a slow spin gets the capped torque, which stops it in one step and no
+  // more: against a wall (j of infinite inertia) the cap is a hair under
+  // I_i / dt, I_i = 2/5 m R^2, so one step's change of spin, T dt / I_i,
+  // lands between zero and a millionth of the spin, never past zero
+  const double w_slow = 1e-6, dt = 1e-5, inertia = 0.4 * kMass * kR * kR;
+  CHECK(c.spin_cap == Approx(inertia / dt * (1 - 1e-6)).epsilon(1e-12));
+  LaneFixture slow(Vec3::UnitZ(), 1e-5, Vec3::Zero(), Vec3(0, w_slow, 0), dt);
   HertzLaw::apply(c, slow.lane);
   slow.lane.apply_normal();
   RollingFrictionLaw::apply(c, slow.lane);
-  CHECK(slow.torque_i().y() == Approx(-c.spin_cap * 1e-6).epsilon(1e-12));
+  const double w_after = w_slow + slow.torque_i().y() * dt / inertia;
+  CHECK(w_after >= 0.0);
+  CHECK(w_after <= 1.01e-6 * w_slow);
 }
 
 TEST_CASE("constant cohesion pulls k |m g| toward j up to its range and not beyond",

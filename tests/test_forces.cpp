@@ -38,7 +38,9 @@ struct Digest {
 // A cohesive bed stirred by a turning shaft in a bin whose floor slot
 // drains into an outlet, topped up by a pour: particle and wall contacts
 // that form, slide, roll and break, removals and insertions between
-// rebuilds, and free travels carried across them.
+// rebuilds, and free travels carried across them. The fill spins, so that
+// rolling friction acts without tangential friction too (combinations 4
+// and 12 would otherwise give the digests of 0 and 8).
 Scene stirred_bed(int combination) {
   test::TestEffects fx;
   fx.gravity = true;
@@ -56,7 +58,7 @@ Scene stirred_bed(int combination) {
       "motion = { type = \"rotation\", origin = [0.015, 0.015, 0], axis = [0, 0, 1], rpm = 600 }\n"
       "[[fill]]\ntype = \"p\"\nregion = { min = [0.002, 0.002, 0.002], max = [0.028, 0.028, 0.025] "
       "}\n"
-      "count = 110\nvelocity = [0.2, -0.1, -0.3]\n"
+      "count = 110\nvelocity = [0.2, -0.1, -0.3]\nangular_velocity = [30, -20, 10]\n"
       "[[fill]]\nname = \"pour\"\ntype = \"p\"\nmethod = \"pour\"\nrate = 4000\nstart_time = "
       "0.005\n"
       "region = { min = [0.002, 0.002, 0.03], max = [0.028, 0.028, 0.045] }\ncount = 60\n"
@@ -158,22 +160,22 @@ struct Recorded {
 };
 // [combination]: bit 0 damping, 1 tangential friction, 2 rolling friction, 3 cohesion
 constexpr Recorded kRecorded[kStudyEffectCombinations] = {
-    {0x0d15334d6ae0de3full, 0xb07be737b46c0707ull, 0xffee31973c07c404ull},  // 0
-    {0x62447fde0c6f01d7ull, 0xd764fe741b1ffd88ull, 0x73ba1b55690f4984ull},  // 1
-    {0xaf6e4bad9004b841ull, 0x1b335219794c6af4ull, 0xd812fdbec5b47a4bull},  // 2
-    {0xebbfdcaba230c1adull, 0x3262bf97b052da92ull, 0xc4e1484cd006256eull},  // 3
-    {0x0d15334d6ae0de3full, 0xb07be737b46c0707ull, 0xffee31973c07c404ull},  // 4
-    {0xd8fb1f56169b4264ull, 0xcb81857937428274ull, 0x73ba1b55690f4984ull},  // 5
-    {0x7016ed02be77d504ull, 0xbb9686e8da9fb3cbull, 0x0df32611879ede70ull},  // 6
-    {0x82f1979b908779e4ull, 0xe376fcf6666233b2ull, 0x2e692c162fd0f591ull},  // 7
-    {0xd8f6a8f1ee6d5b20ull, 0x75b0ab21d4e6b91dull, 0x8e020b462c3cc6e7ull},  // 8
-    {0x3cc44b6f1ace1b55ull, 0x2be393e4e3c05f29ull, 0x5affcf9909f6c2efull},  // 9
-    {0x31c5c01992f400c9ull, 0x3f3a6b5dcc719e0cull, 0xe5943fd59ec36fa5ull},  // 10
-    {0x37da077ba75c67c1ull, 0xd57d2b4c3a150428ull, 0x5eb13440468da255ull},  // 11
-    {0xd8f6a8f1ee6d5b20ull, 0x75b0ab21d4e6b91dull, 0x8e020b462c3cc6e7ull},  // 12
-    {0x0a7c110ec079a2e1ull, 0x9f2ccdb518be3585ull, 0x5affcf9909f6c2efull},  // 13
-    {0xea85b5ed3e55ce66ull, 0x32b82d209ea3fa8bull, 0x05a1e4739e5baa3eull},  // 14
-    {0xd2ddc37cbb950558ull, 0xc9179ea98657bc19ull, 0xa2c124b5ec024833ull},  // 15
+    {0x055f40f799215e3full, 0xb07be737b46c0707ull, 0xffee31973c07c404ull},  // 0
+    {0x3c63d2c1815424a2ull, 0x14df719522f8c722ull, 0x73ba1b55690f4984ull},  // 1
+    {0xa5017121192b6942ull, 0x6566ae495c30d430ull, 0xe14199319395c336ull},  // 2
+    {0x2ee176cccde61960ull, 0x95d0cd6468c789faull, 0x5b55313e1d9b755dull},  // 3
+    {0x13d9fca2385610cdull, 0xd7cdac7008d32af7ull, 0xffee31973c07c404ull},  // 4
+    {0xe590d89a3fb0ded7ull, 0xa19b28f61409e294ull, 0x73ba1b55690f4984ull},  // 5
+    {0xd538e21e0ae92cd9ull, 0xc520c0d42121055cull, 0xd15440b1c496fd87ull},  // 6
+    {0x9270319378893376ull, 0x91c8c1a0dcf3fa77ull, 0x79dd29da28bc444dull},  // 7
+    {0x57b0eaaa17318da0ull, 0x75b0ab21d4e6b91dull, 0x8e020b462c3cc6e7ull},  // 8
+    {0x8820ae04444221d3ull, 0x3d5ea7b5739cee8full, 0x5affcf9909f6c2efull},  // 9
+    {0x90a1fb7527b41e95ull, 0xe54ebc5cfe33c003ull, 0xdc620e35b73fa2ccull},  // 10
+    {0x0818ba2e9f174153ull, 0xaebae17445ffa4f6ull, 0x5192bf96d5fc1e78ull},  // 11
+    {0xdb47ec5cd97d8de3ull, 0xfdd08d03dfa35265ull, 0x8e020b462c3cc6e7ull},  // 12
+    {0x47c5bd973f0602cfull, 0x1eeb9d3a69304dc0ull, 0x5affcf9909f6c2efull},  // 13
+    {0x346a72a4b5ed48e6ull, 0x3228e939765004afull, 0x8ce300aaa3572f19ull},  // 14
+    {0xe46b3cd4c92eaeb9ull, 0xdf1351e8d619a984ull, 0xa12675f176ad2986ull},  // 15
 };
 constexpr int kSteps = 6000;
 

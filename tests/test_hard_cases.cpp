@@ -17,6 +17,7 @@
 #include "io/design_file.h"
 #include "dem/diagnostics.h"
 #include "dem/simulation.h"
+#include "dem/time_step.h"
 #include "io/checkpoint.h"
 #include "io/hdf5_file.h"
 #include "app/run_job.h"
@@ -85,6 +86,35 @@ Vec3 world_of(const Scene& scene, const State& st, const ScrewDesign& d, double 
 
 double wrap_pi(double a) { return std::remainder(a, 2 * M_PI); }
 
+// The deepest overlap of a sphere meeting a flat wall head-on under Hertz
+// with the normal damping law of paper-model.md (c_n = 0.3, the default),
+// as a share of the undamped Hertz overlap (time_step.h, hertz_max_overlap):
+// m delta'' = -4/3 E* sqrt(R) delta^(3/2) - c_n sqrt(6 m E* sqrt(R delta))
+// delta', integrated in 1D by RK4 with 20 000 steps to the turning point. In
+// units of the undamped overlap and its time scale the equation has no other
+// parameter, so the share depends on c_n alone (0.7375 at 0.3).
+double damped_overlap_share(double c_n) {
+  const double v0 = 1.0, k = 4.0 / 3.0 * kEstar * std::sqrt(kR);
+  const double scale = hertz_max_overlap(kEstar, kR, kMass, v0);
+  const double dt = 2.5 * scale / v0 / 20000;
+  const auto accel = [&](double d, double u) {
+    return d <= 0 ? 0.0
+                  : -(k * d * std::sqrt(d) + c_n * std::sqrt(6 * kMass * kEstar * std::sqrt(kR * d)) * u) /
+                        kMass;
+  };
+  double d = 0, u = v0;
+  while (u > 0) {
+    const double a1 = accel(d, u), d1 = u;
+    const double a2 = accel(d + 0.5 * dt * d1, u + 0.5 * dt * a1), d2 = u + 0.5 * dt * a1;
+    const double a3 = accel(d + 0.5 * dt * d2, u + 0.5 * dt * a2), d3 = u + 0.5 * dt * a2;
+    const double a4 = accel(d + dt * d3, u + dt * a3), d4 = u + dt * a3;
+    d += dt / 6 * (d1 + 2 * d2 + 2 * d3 + d4);
+    u += dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+  }
+  return d / scale;
+}
+const double kDampedShare = damped_overlap_share(0.3);
+
 // overlap (m; -R beyond reach) of a particle at x with part `part` (0 blade,
 // 1 shaft) of the screw: the scene's own wall query, as the force kernel sees it
 double part_overlap(const Scene& scene, const State& st, int part, const Vec3& x) {
@@ -112,7 +142,7 @@ TEST_CASE("a 5 m/s particle hitting the blade rim of a screw at 900 rpm never pa
   const BladeProfile blade = blade_profiles(d).front();
   const double tip = 0.019;
   INFO("dt " << cased.dt << " s (" << cased.dt / cased.rayleigh_time << " t_R)");
-  int shots = 0, over_the_rim = 0;
+  int over_the_rim = 0;
   const auto shoot = [&](const Scene& scene, double side, double r, double phi, double slant) {
     Simulation sim(scene, 1);
     const State& st = sim.state();
@@ -146,11 +176,31 @@ TEST_CASE("a 5 m/s particle hitting the blade rim of a screw at 900 rpm never pa
       }
     }
     INFO("deepest blade overlap " << deepest * 1e3 << " mm");
-    // it did hit the blade, with a Hertz overlap (about 0.25 mm at 5 m/s, less
-    // on the slant), and bounced away
+    // it did hit the blade (about 0.2 mm at 5 m/s, less on the slant)
     CHECK(deepest > 0.02e-3);
     CHECK(deepest < 0.5e-3);
-    ++shots;
+    if (&scene == &cased) {
+      // and bounced back off the face it was shot at (the casing keeps it off the rim)
+      CHECK(side * st.particles.velocity[0].x() > 0);
+      if (slant == 0) {
+        // straight shots: the damped Hertz overlap of the normal approach.
+        // The face's normal n makes the helix angle with the axis, n_x = r /
+        // sqrt(r^2 + (p / 2 pi)^2); turning at w the face moves along the
+        // axis at -hand (p / 2 pi) w, so the approach is n_x (5 m/s + side
+        // times that). With the damping the deepest overlap is
+        // kDampedShare of the undamped one, at any speed (a 1D integration
+        // of the damped Hertz law, below). Measured: 0.93 to 0.99 of it (the
+        // 0.2 mm voxels of the level set, against a 0.15 mm overlap); a
+        // stiffness off by a factor 2 would move it by 30 %, no damping by 35 %.
+        const double rate = blade.axial_rate(phi), omega = -900 * 2 * M_PI / 60;
+        const double n_x = r / std::hypot(r, rate);
+        const double approach = n_x * (5.0 + side * -d.hand() * rate * omega);
+        const double expected = kDampedShare * hertz_max_overlap(kEstar, kR, kMass, approach);
+        INFO("normal approach " << approach << " m/s: damped Hertz overlap " << expected * 1e3
+                                << " mm");
+        CHECK(deepest == Approx(expected).epsilon(0.1));
+      }
+    }
   };
   // into both faces, 2 mm and 1 mm inside the rim (the casing allows 18 mm at
   // most), at several places along the turn, straight and slanted
@@ -162,7 +212,6 @@ TEST_CASE("a 5 m/s particle hitting the blade rim of a screw at 900 rpm never pa
       for (double r : {0.0195, 0.020, 0.0205}) shoot(open, side, r, phi, 0.0);
     }
   INFO(over_the_rim << " times a shot went over the rim");
-  CHECK(shots == 42);
 }
 
 // (b) What it catches: a level set whose value or gradient jumps near the

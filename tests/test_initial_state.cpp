@@ -69,7 +69,11 @@ TEST_CASE("two particles stacked on a wall at their Hertz static overlaps stay s
   // weights: the closed form to its rounding
   for (std::size_t i = 0; i < 2; ++i)
     CHECK((p.force[i] + kMass * Vec3(0, 0, -kG)).norm() < 1e-9 * kMass * kG);
+  // and the floor (body 0) carries both weights: the particles' load on it
+  const Vec3 weights = 2 * kMass * Vec3(0, 0, -kG);
+  CHECK((sim.state().body_force[0] - weights).norm() < 1e-9 * kMass * kG);
   sim.run_until(0.05);
+  CHECK((sim.state().body_force[0] - weights).norm() < 1e-4 * kMass * kG);
   // a start a hundredth of the overlap off would swing by that much; this one stays
   CHECK(std::abs(p.position[0].z() - z1) < 1e-4 * pair);
   CHECK(std::abs(p.position[1].z() - z2) < 1e-4 * pair);
@@ -178,6 +182,7 @@ TEST_CASE("a fill without a spread gives every particle exactly its velocity and
           "[[fill]]\ntype = \"p\"\nregion = { min = [0.01, 0.01, 0.01], max = [0.09, 0.09, 0.09] }\n"
           "count = 100\nvelocity = [0, 0.5, 0]\nangular_velocity = [0, 0, -20]\n");
   Simulation sim(scene, 1);
+  REQUIRE(sim.state().particles.size() == 100);
   for (std::size_t i = 0; i < sim.state().particles.size(); ++i) {
     CHECK(sim.state().particles.velocity[i] == Vec3(0, 0.5, 0));
     CHECK(sim.state().particles.angular_velocity[i] == Vec3(0, 0, -20));

@@ -313,7 +313,10 @@ TEST_CASE("a corrupt or mismatched cache file is rebuilt with a warning, never t
 
 TEST_CASE("renormalisation and the exact band are options of the conversion", "[level_set]") {
   // OpenVDB alone leaves distance errors of a tenth of a voxel a few voxels
-  // out; the exact band brings them to float rounding (see the shape tests)
+  // out; the exact band brings them to float rounding. Each variant against
+  // the exact distance to the mesh's circle (the 256-gon is 3.8e-7 m inside
+  // it at most) on the cylinder's side, away from its rims, a voxel and more
+  // inside both bands (nearer their ends the clamped values dominate).
   const TriangleMesh mesh = small_cylinder();
   LevelSetSettings s = small_settings();
   s.exact_band = false;
@@ -321,18 +324,40 @@ TEST_CASE("renormalisation and the exact band are options of the conversion", "[
   s.renormalize = true;
   const LevelSet renormalised = LevelSet::from_mesh(mesh, s);
   CHECK(renormalised.settings().renormalize);
-  // renormalised values differ from the raw ones, but not by more than a voxel
-  const LevelSetShape a(raw), b(renormalised);
-  double largest = 0;
-  int differ = 0;
+  s.renormalize = false;
+  s.exact_band = true;
+  const LevelSet exact = LevelSet::from_mesh(mesh, s);
+  const LevelSetShape a(raw), b(renormalised), e(exact);
+  double raw_error = 0, renormalised_error = 0, exact_error = 0, largest_change = 0;
+  int sampled = 0, differ = 0;
   for (const Vec3& p : points_in(a.bounds(), 20000)) {
-    SurfaceSample sa, sb;
-    if (!a.sample(p, 1, sa) || !b.sample(p, 1, sb)) continue;
-    largest = std::max(largest, std::abs(sa.distance - sb.distance));
+    if (std::abs(p.x()) > 0.008) continue;  // the side only
+    const double truth = test::cylinder_sdf(p, -0.01, 0.01, 0.005);
+    if (std::abs(truth) > 0.3e-3) continue;  // a voxel and more inside both bands
+    SurfaceSample sa, sb, se;
+    REQUIRE(a.sample(p, 1, sa));
+    REQUIRE(b.sample(p, 1, sb));
+    REQUIRE(e.sample(p, 1, se));
+    ++sampled;
+    raw_error = std::max(raw_error, std::abs(sa.distance - truth));
+    renormalised_error = std::max(renormalised_error, std::abs(sb.distance - truth));
+    exact_error = std::max(exact_error, std::abs(se.distance - truth));
+    largest_change = std::max(largest_change, std::abs(sa.distance - sb.distance));
     differ += sa.distance != sb.distance;
   }
+  INFO(sampled << " points within 0.3 mm of the side: largest errors raw " << raw_error / kH
+                << ", renormalised " << renormalised_error / kH << ", exact band " << exact_error / kH
+                << " voxel");
+  REQUIRE(sampled > 1000);
+  // measured: 0.018, 0.019 and 0.007 voxel (the exact band's is the
+  // trilinear interpolation's, h^2 / (8 R) = 0.005 voxel, and the polygon's)
+  CHECK(raw_error < 0.05 * kH);
+  CHECK(renormalised_error < 0.05 * kH);
+  CHECK(exact_error < 0.01 * kH);
+  CHECK(exact_error < 0.5 * raw_error);
+  // renormalisation moves the values, but not by more than a voxel
   CHECK(differ > 0);
-  CHECK(largest < kH);
+  CHECK(largest_change < kH);
 }
 
 TEST_CASE("a level set sampled from a function matches OpenVDB's sphere", "[level_set]") {

@@ -45,6 +45,31 @@ TEST_CASE("screwdem range prints a working range with its evidence and resumes",
   const std::string json = slurp(out / "range.json");
   CHECK_THAT(json, Contains("\"done\": true"));
   CHECK_THAT(json, Contains("\"probes\": ["));
+  // the answer is the probes' judgements: each end's regime in range.json is
+  // the one its judgement.json gives, and the bracket follows from them
+  const auto regime_of = [](const std::string& text, std::size_t from) {
+    const std::string key = "\"regime\": \"";
+    const std::size_t at = text.find(key, from) + key.size();
+    return text.substr(at, text.find('"', at) - at);
+  };
+  std::string regime[2];
+  for (int e = 0; e < 2; ++e) {
+    const std::string k = e == 0 ? "0" : "40";
+    regime[e] = regime_of(slurp(out / "cases" / ("cohesion=" + k) / "judgement.json"), 0);
+    CAPTURE(k, regime[e]);
+    CHECK(regime_of(json, json.find("\"cohesion\": " + k + ".0,")) == regime[e]);
+  }
+  // no cohesion flows in any bin (this tiny one runs empty within 0.15 s)
+  CHECK(regime[0] != "stable arch");
+  if (regime[1] != "stable arch") {
+    // no arch at the top either: the range reaches it
+    CHECK_THAT(json, Contains("\"flows_up_to\": 40.0"));
+    CHECK_THAT(json, Contains("\"arch_from\": -1.0"));
+    CHECK_THAT(log, Contains("flows at every cohesion probed, up to k = 40 |mg|"));
+  } else {
+    // an arch at the top: a bracket of the resolution, 20 |mg|, between the ends
+    CHECK_THAT(log, Contains("(bracket 20 |mg|)"));
+  }
 
   // a second call runs nothing new and gives the same answer
   REQUIRE(wait_command(start_command(range, dir / "second.log"), 120) == 0);

@@ -109,6 +109,31 @@ TEST_CASE("rolling friction stops a rolling sphere at the predicted distance, ne
   CHECK(std::abs(p.velocity[0].x()) < 1e-3 * v0);
 }
 
+TEST_CASE("a sphere sliding on a turning disc loads it with the torque mu m g r",
+          "[simulation]") {
+  // the floor turns about z at 60 rpm under a sphere at rest 20 mm from the
+  // axis: the sphere slides (its contact point catches up with the disc's
+  // 0.13 m/s after about 12 ms, at (1 + 5/2) mu g), pulled along at mu m g;
+  // the disc feels the opposite force at the contact, a torque -mu m g r
+  // about its axis, and the weight m g down (what a drive torque measures)
+  TestEffects fx;
+  fx.gravity = fx.damping = fx.friction = true;
+  const double mu = 0.3, r = 0.02;
+  const Scene scene = test::make_scene(
+      fx, kFloor + "[walls.motion]\ntype = \"rotation\"\naxis = [0, 0, 1]\nrpm = 60\n"
+                  "[run]\nduration = 1\n");  // walls move in the run phase
+  Simulation sim(scene, 1);
+  sim.add_particle(0, Vec3(r, 0, kR - static_overlap()), Vec3::Zero());
+  sim.refresh();
+  sim.run_until(0.003);
+  const Vec3 torque = sim.state().body_torque[0], force = sim.state().body_force[0];
+  INFO("disc torque " << torque.transpose() << " N m, force " << force.transpose() << " N");
+  CHECK(torque.z() == Approx(-mu * kMass * kG * r).epsilon(0.01));
+  CHECK(force.z() == Approx(-kMass * kG).epsilon(0.01));
+  // the pull is along the disc's motion there (+y at (r, 0)): -mu m g on the disc
+  CHECK(force.y() == Approx(-mu * kMass * kG).epsilon(0.01));
+}
+
 TEST_CASE("rolling friction brings a spinning sphere to rest and never reverses it",
           "[simulation]") {
   // no tangential friction: only the rolling torque acts on the spin
@@ -139,16 +164,31 @@ TEST_CASE("cohesion holds a particle under a ceiling for k > 1 and lets it fall 
       "[[walls]]\nname = \"ceiling\"\nmaterial = \"glass\"\nshape = \"plane\"\npoint = [0, 0, 0]\nnormal = [0, 0, -1]\n";
   TestEffects fx;
   fx.gravity = fx.damping = fx.friction = fx.cohesion = true;
-  for (double k : {1.5, 0.5}) {
+  // k = 1 +- 5 %: each side of the balance k |m g| = |m g|, close to it
+  for (double k : {1.05, 0.95}) {
     const Scene scene = test::make_scene(fx, ceiling + "[contact]\ncohesion = " + std::to_string(k) + "\n");
     Simulation sim(scene, 1);
-    sim.add_particle(0, Vec3(0, 0, -kR), Vec3::Zero());
+    sim.add_particle(0, Vec3(0, 0, -kR), Vec3::Zero());  // touching, no overlap
     sim.refresh();
-    sim.run_until(0.2);
+    const double t_end = 0.15;
+    sim.run_until(t_end);
     const double z = sim.state().particles.position[0].z();
-    INFO("k = " << k);
-    if (k > 1) CHECK(z > -kR - 1e-5);
-    else CHECK(z < -kR - 0.1);  // 0.5 g for 0.2 s: about 0.1 m
+    INFO("k = " << k << ": centre at " << z << " m");
+    if (k > 1) {
+      // held, pressed into the ceiling by (k - 1) m g: the Hertz overlap of
+      // that load, (3 (k - 1) m g / (4 E* sqrt(R)))^(2/3), i.e. the floor's
+      // static overlap times (k - 1)^(2/3) (a force off by 10 % moves it 7 %)
+      const double overlap = static_overlap() * std::pow(k - 1, 2.0 / 3.0);
+      CHECK(z + kR == Approx(overlap).epsilon(0.02));
+      CHECK(std::abs(sim.state().particles.velocity[0].z()) < 1e-6);
+    } else {
+      // falls: at (1 - k) g across the cohesion range (1 % of d_p), then
+      // freely at g; without the range's slow start it would be 18 % lower
+      const double range = 0.01 * 2 * kR, a1 = (1 - k) * kG;
+      const double t1 = std::sqrt(2 * range / a1), v1 = a1 * t1, t2 = t_end - t1;
+      const double drop = range + v1 * t2 + 0.5 * kG * t2 * t2;
+      CHECK(-kR - z == Approx(drop).epsilon(0.001));
+    }
   }
 }
 
@@ -164,6 +204,8 @@ TEST_CASE("1000 particles in a closed box without damping or friction conserve e
       "count = 1000\nvelocity = [0.3, -0.2, 0.0]\n");
   Simulation sim(scene, 2);
   REQUIRE(sim.state().particles.size() == 1000);
+  // the potential energy counts from the box's floor (z = 0): e0 is the
+  // energy the particles can exchange, kinetic and the height they can fall
   const double e0 = contact_census(scene, sim.state()).energies.total();
   double worst = 0;
   for (int chunk = 0; chunk < 100; ++chunk) {

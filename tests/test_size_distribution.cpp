@@ -9,6 +9,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <utility>
 
 #include "app/run_job.h"
 #include "dem/contact_law.h"
@@ -223,20 +224,18 @@ TEST_CASE("a 3 to 1 mixture: time step of the smallest, lists as brute force, co
   CHECK(unlike > 50);
 }
 
-// The force stage on a mixture (several rows of coefficients, read per
-// pair; a scene of one type reads its one row once) against the law summed
-// over every pair of particles, found by brute force: a state compressed
-// so that unlike pairs touch, moving and spinning at random, its histories
-// those of a first stage.
-TEST_CASE(
-    "a 3 to 1 mixture's forces are the contact law summed over all pairs found by brute force",
-    "[size_distribution][forces]") {
-  test::TestEffects fx;
-  fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
-  const Scene scene = mixture_3_to_1(fx);
-  using Fx = EffectSet<15>;  // damping, friction, rolling, constant cohesion
-  REQUIRE(scene.effects.kernel_index() == 15);
-  REQUIRE(scene.particle_types.size() > 1);
+namespace {
+
+// The force stage against the law summed over every pair of particles,
+// found by brute force: a state compressed so that pairs touch (unlike pairs
+// too in a mixture), moving and spinning at random (so that rolling
+// friction acts without tangential friction), its histories those of a
+// first stage. Kernel C of the study's laws (EffectSet<C>).
+template <int C>
+void check_forces_against_brute_force(const Scene& scene, bool mixture) {
+  using Fx = EffectSet<C>;
+  CAPTURE(C, mixture);
+  REQUIRE(scene.effects.kernel_index() == C);
   State state;
   insert_particles(scene, state);
   Particles& p = state.particles;
@@ -274,12 +273,14 @@ TEST_CASE(
       while (k < before.pairs.offset[i + 1] && before.pairs.partner[k] != j) ++k;
       REQUIRE(k < before.pairs.offset[i + 1]);
       const double dist = d.norm();
-      Vec3 h = before.pairs.history[k];
+      // (a kernel without Mindlin keeps no histories: the lists hold none)
+      const bool kept = !before.pairs.history.empty();
+      Vec3 h = kept ? before.pairs.history[k] : Vec3::Zero();
       ContactResult out;
       contact_law<Fx>(c, d / dist, c.radius_sum - dist, c.arm_i * dist, c.arm_j * dist,
                       b.velocity[i], b.velocity[j], b.angular_velocity[i], b.angular_velocity[j],
                       scene.dt, h, out);
-      history[k] = h;
+      if (kept) history[k] = h;
       force[i] += out.force_i;
       force[j] -= out.force_i;
       torque[i] += out.torque_i;
@@ -290,7 +291,7 @@ TEST_CASE(
     }
   INFO(within << " pairs within reach, " << touching << " touching, " << unlike << " unlike");
   REQUIRE(touching > 200);
-  REQUIRE(unlike > 50);
+  if (mixture) REQUIRE(unlike > 50);
   // the same to rounding: the sums run in another order
   auto largest = [](const std::vector<Vec3>& v) {
     double m = 0;
@@ -298,7 +299,12 @@ TEST_CASE(
     return m;
   };
   const double f_scale = largest(force), t_scale = largest(torque), h_scale = largest(history);
-  REQUIRE(h_scale > 0);
+  // every kernel pushes touching pairs apart; only those with a torque law
+  // turn them, only Mindlin keeps a history
+  REQUIRE(f_scale > 0);
+  CHECK((t_scale > 0) == (Fx::friction || Fx::rolling));
+  CHECK((h_scale > 0) == Fx::friction);
+  CHECK(before.pairs.history.empty() == !Fx::friction);
   double f_error = 0, t_error = 0, h_error = 0;
   for (std::size_t i = 0; i < n; ++i) {
     f_error = std::max(f_error, (p.force[i] - force[i]).norm());
@@ -309,6 +315,39 @@ TEST_CASE(
   CHECK(f_error <= 1e-10 * f_scale);
   CHECK(t_error <= 1e-10 * t_scale);
   CHECK(h_error <= 1e-10 * h_scale);
+}
+
+// the effects of kernel `c` of the study's laws
+test::TestEffects effects_of(int c) {
+  test::TestEffects fx;
+  fx.damping = (c & 1) != 0;
+  fx.friction = (c & 2) != 0;
+  fx.rolling = (c & 4) != 0;
+  fx.cohesion = (c & 8) != 0;
+  return fx;
+}
+
+// 2000 particles of 4 mm, cohesion 5 |mg|, in mixture_3_to_1's box: a
+// scene of one type, whose kernels read its one row of coefficients once
+Scene one_type(const test::TestEffects& fx) {
+  const std::string one = "{ kind = \"discrete\", diameters = [0.004], fractions = [1] }";
+  std::string text = test::scene_text(fx, powder_scene(one, 2000, "[contact]\ncohesion = 5\n"));
+  text.replace(text.find("max = [0.3, 0.3, 0.3]"), 21, "max = [0.1, 0.1, 0.1]");
+  text.replace(text.find("max = [0.29, 0.29, 0.29]"), 24, "max = [0.09, 0.09, 0.09]");
+  return read_scene_text(text, "test.toml");
+}
+
+}  // namespace
+
+TEST_CASE(
+    "every kernel's forces are the contact law summed over all pairs found by brute force",
+    "[size_distribution][forces]") {
+  // a 3 to 1 mixture (several rows of coefficients, read per pair) and a
+  // scene of one type, each kernel of the study's laws
+  [&]<int... C>(std::integer_sequence<int, C...>) {
+    (check_forces_against_brute_force<C>(mixture_3_to_1(effects_of(C)), true), ...);
+    (check_forces_against_brute_force<C>(one_type(effects_of(C)), false), ...);
+  }(std::make_integer_sequence<int, kStudyEffectCombinations>{});
 }
 
 TEST_CASE("a size distribution's errors name the key", "[size_distribution]") {
