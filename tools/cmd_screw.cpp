@@ -102,7 +102,6 @@ void add_info(CLI::App& screw) {
   auto path = std::make_shared<std::string>();
   auto design_path = std::make_shared<std::string>();
   auto options = std::make_shared<MeshImportOptions>();
-  auto strict = std::make_shared<bool>(false);
   cmd->add_option("mesh", *path, "Mesh file (.stl, .obj, .ply)")->required();
   cmd->add_option("-d,--design", *design_path,
                   "Design file: also print its blade area per pitch and check that the mesh "
@@ -111,7 +110,9 @@ void add_info(CLI::App& screw) {
       ->capture_default_str();
   // status PROBLEMS is bad input: exit 1 with or without --check (kept so
   // that scripts written for it still run)
-  cmd->add_flag("--check", *strict, "Exit with status 1 when the mesh has problems (always so)");
+  // (a flag of no variable: nothing reads it, and a variable bound here must
+  // live as long as the app, as the callback keeps the others alive)
+  cmd->add_flag("--check")->description("Exit with status 1 when the mesh has problems (always so)");
   auto by_shell = std::make_shared<bool>(false);
   cmd->add_flag("--shells", *by_shell,
                 "Check each closed shell on its own, as a feeder's mesh screw is checked "
