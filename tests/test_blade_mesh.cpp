@@ -203,7 +203,7 @@ TEST_CASE("a coarse screw mesh does not intersect itself", "[screws]") {
   }
 }
 
-TEST_CASE("blade volume and area match the helicoid integrals within 0.5 %", "[screws]") {
+TEST_CASE("blade volume and area match the helicoid integrals within 0.15 %", "[screws]") {
   // closed forms for constant radius R and pitch p over one turn, r_s the shaft radius:
   //   volume = t pi (R^2 - r_s^2)
   //   face   = 2 pi [F(R) - F(r_s)], F(r) = (r sqrt(r^2 + c^2) + c^2 ln(r + sqrt(r^2 + c^2))) / 2,
@@ -217,6 +217,10 @@ TEST_CASE("blade volume and area match the helicoid integrals within 0.5 %", "[s
   CHECK(a.face_area == Approx(2 * 8 * 2 * kPi * (F(R) - F(rs))).epsilon(1e-10));
   CHECK(a.rim_area == Approx(t * R * 16 * kPi).epsilon(1e-10));
 
+  // the mesh's chords at 128 facets a turn fall short of the circle by
+  // (2 pi / 128)^2 / 6 = 4.0e-4 of the area (measured: volumes -4.0e-4 to
+  // -6.5e-4, areas +1.4e-4 to +6.9e-4)
+  constexpr double kMeshShare = 0.0015;
   for (const char* name :
        {"A", "B", "C", "D", "B two flights left", "C blended", "D two flights"}) {
     INFO("design " << name);
@@ -226,15 +230,15 @@ TEST_CASE("blade volume and area match the helicoid integrals within 0.5 %", "[s
     const ScrewMesh blade = generate_blade_mesh(d);
     CHECK(test::check_edges(blade.mesh).closed());
     const MeshIntegrals mb = mesh_integrals(blade.mesh);
-    CHECK(mb.volume == Approx(exact.volume).epsilon(0.005));
-    CHECK(mb.area == Approx(exact.closed_area()).epsilon(0.005));
+    CHECK(mb.volume == Approx(exact.volume).epsilon(kMeshShare));
+    CHECK(mb.area == Approx(exact.closed_area()).epsilon(kMeshShare));
     // the whole screw less its exactly known polygonal shaft
     const ScrewMesh whole = generate_screw_mesh(d);
     const MeshIntegrals mw = mesh_integrals(whole.mesh);
-    CHECK(mw.volume - whole.shaft_volume == Approx(exact.volume).epsilon(0.005));
+    CHECK(mw.volume - whole.shaft_volume == Approx(exact.volume).epsilon(kMeshShare));
     const ScrewIntegrals si = screw_integrals(d);
-    CHECK(mw.volume == Approx(si.volume).epsilon(0.005));
-    CHECK(mw.area == Approx(si.area).epsilon(0.005));
+    CHECK(mw.volume == Approx(si.volume).epsilon(kMeshShare));
+    CHECK(mw.area == Approx(si.area).epsilon(kMeshShare));
     WARN(name << ": blade volume mesh/exact - 1 = " << mb.volume / exact.volume - 1
               << ", blade area mesh/exact - 1 = " << mb.area / exact.closed_area() - 1
               << ", screw area mesh/exact - 1 = " << mw.area / si.area - 1);

@@ -38,7 +38,9 @@ TEST_CASE("calibrate recovers a known rolling friction through the command line"
   CHECK(report.find("d/d mu_r") != std::string::npos);
   CHECK(report.find("| 0 | centre (accepted) | 0.1 |") != std::string::npos);
 
-  // again: every probe is finished on disk, so nothing runs and the answer is the same
+  // again: every probe is finished on disk, so nothing runs and the answer is
+  // the same (the first call started each of its probes)
+  CHECK(count_of(slurp(dir / "first.log"), ": starting") >= 3);
   REQUIRE(wait_command(start_command(args, dir / "second.log"), 60) == 0);
   const std::string second = slurp(dir / "second.log");
   CHECK(second.find("starting") == std::string::npos);
@@ -66,23 +68,28 @@ TEST_CASE("calibrate stopped by SIGTERM continues from its finished probes", "[c
   const pid_t pid = start_command(args, dir / "first.log");
   // stop it once the second round has begun (more than one round's probes exist)
   const fs::path cases = dir / "out" / "cases";
-  for (int i = 0; i < 3000; ++i) {
+  bool second_round = false;
+  for (int i = 0; i < 3000 && !second_round; ++i) {
     std::size_t n = 0;
     if (fs::is_directory(cases))
       for (auto it = fs::directory_iterator(cases); it != fs::directory_iterator(); ++it) ++n;
-    if (n > 3) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    second_round = n > 3;
+    if (!second_round) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  REQUIRE(second_round);  // else the stop below would test nothing
   kill(-pid, SIGTERM);
   const int first = wait_command(pid, 60);
   INFO(slurp(dir / "first.log"));
-  // 4: stopped (0 only if it had already finished)
-  CHECK((first == 4 || first == 0));
+  // 4: stopped, with the fit unfinished (15 probes take far longer than the
+  // 10 ms from the fourth probe's folder to the signal)
+  REQUIRE(first == 4);
+  CHECK(slurp(dir / "out" / "calibration.json").find("\"converged\": true") == std::string::npos);
   REQUIRE(wait_command(start_command(args, dir / "second.log"), 120) == 0);
   const std::string json = slurp(dir / "out" / "calibration.json");
   CHECK(std::abs(summary_value(json, "parameters[0].fitted") - 0.3) < 0.01);
-  // the first round's probes were not run again
+  // it went on: the probes left ran, the first round's finished ones did not
   const std::string second = slurp(dir / "second.log");
+  CHECK(count_of(second, ": starting") >= 1);
   CHECK(second.find("roll_mu_r=0.1: starting") == std::string::npos);
   CHECK(second.find("roll_mu_r=0.11: starting") == std::string::npos);
   CHECK(count_of(second, ": starting") < 15);  // of the 15 probes a whole fit runs

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <limits>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -533,6 +534,28 @@ TEST_CASE("resuming from a damaged checkpoint is refused naming the file", "[che
   fs::rename(path + ".good", path);
   o.stop_at_time = 0.006;
   CHECK(run_job(bed_setup({}), o).status == RunStatus::interrupted);
+}
+
+TEST_CASE("a checkpoint holding a non-finite value is refused naming the dataset and row",
+          "[checkpoint]") {
+  // written so, checksums and all (a version 1 file has none to catch an
+  // edit): refused at the read, not left for the first step to find
+  const fs::path dir = fresh_dir("non-finite");
+  const SmallCheckpoint c = small_checkpoint("finite.h5", dir);
+  REQUIRE(c.state.particles.size() > 3);
+  State bad = c.state;
+  bad.particles.velocity[3].y() = std::numeric_limits<double>::quiet_NaN();
+  write_checkpoint(c.path, c.scene, bad, JobCounters{}, 1, "final");
+  CHECK_THROWS_WITH(read_checkpoint(c.path),
+                    Contains(c.path) && Contains("/particles/velocity row 3 is not finite") &&
+                        Contains("nan"));
+  bad = c.state;
+  bad.particles.position[0].x() = std::numeric_limits<double>::infinity();
+  write_checkpoint(c.path, c.scene, bad, JobCounters{}, 1, "final");
+  CHECK_THROWS_WITH(read_checkpoint(c.path), Contains("/particles/position row 0 is not finite"));
+  // the state as it was reads
+  write_checkpoint(c.path, c.scene, c.state, JobCounters{}, 1, "final");
+  CHECK(read_checkpoint(c.path).state.particles.velocity == c.state.particles.velocity);
 }
 
 TEST_CASE("a version 1 checkpoint without checksums is read with a warning", "[checkpoint]") {

@@ -195,8 +195,8 @@ segments = [{ from = 0.0, to = 0.4, radius = 0.019 }, { from = 0.5, to = 1.0, ra
 [[blade.pitches]]
 segments = [{ from = 0.0, to = 0.5, radius = 0.019 }, { from = 0.5, to = 0.9, radius = 0.009 }]
 )");
-    CHECK_THAT(e,
-               Catch::Contains("blade.pitches[0].segments[1].to") && Catch::Contains("end at 1"));
+    CHECK_THAT(e, Catch::Contains("bad.toml:4") && Catch::Contains("blade.pitches[0].segments[1].to") &&
+                      Catch::Contains("end at 1"));
   }
   SECTION("a transition wider than a segment") {
     const std::string e = error_of(R"(name = "x"
@@ -217,7 +217,8 @@ segments = [{ from = 0.0, to = 0.2, radius = 0.019 }, { from = 0.2, to = 1.0, ra
     CHECK_THAT(e, Catch::Contains("bad.toml") && Catch::Contains("blade.pitches"));
   }
   SECTION("missing name") {
-    CHECK_THAT(error_of("[blade]\n[[blade.pitches]]\nradius = 0.019\n"), Catch::Contains("name"));
+    CHECK_THAT(error_of("[blade]\n[[blade.pitches]]\nradius = 0.019\n"),
+               Catch::Contains("bad.toml:1: name: missing; expected a string"));
   }
   SECTION("syntax error") {
     CHECK_THAT(error_of("name = \"x\"\nlength = = 3\n"), Catch::Contains("bad.toml:2"));
@@ -226,7 +227,9 @@ segments = [{ from = 0.0, to = 0.2, radius = 0.019 }, { from = 0.2, to = 1.0, ra
 
 TEST_CASE("a missing design file is an error naming it", "[screws]") {
   CHECK_THROWS_WITH(read_design_file("/nonexistent/screw.toml"),
-                    Catch::Contains("/nonexistent/screw.toml"));
+                    Catch::Contains("/nonexistent/screw.toml") &&
+                        (Catch::Contains("No such file") || Catch::Contains("not found") ||
+                         Catch::Contains("cannot open")));
 }
 
 TEST_CASE("designs built in code are validated too", "[screws]") {

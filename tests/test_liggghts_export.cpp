@@ -187,11 +187,23 @@ TEST_CASE("feeder_meshes are closed, outward and leave the hollow empty", "[ligg
     CAPTURE(p.transpose());
     CHECK(inside_walls(p) == 1);
   }
-  // the screw turned by a quarter turn keeps its shape
+  // the screw turned by a quarter turn about +x: every vertex (x, y, z)
+  // moves to (x, -z, y), and the shape is kept
   const std::vector<ExportedMesh> turned = feeder_meshes(setup, t, 32, M_PI / 2);
-  CHECK(signed_volume(turned.back().mesh) ==
-        Approx(signed_volume(meshes.back().mesh)).epsilon(1e-9));
-  CHECK(turned.back().mesh.vertices[5].x() == Approx(meshes.back().mesh.vertices[5].x()));
+  const TriangleMesh& before = meshes.back().mesh;
+  const TriangleMesh& after = turned.back().mesh;
+  REQUIRE(turned.back().name == "screw");
+  REQUIRE(after.vertices.size() == before.vertices.size());
+  REQUIRE(after.triangles == before.triangles);
+  double worst = 0, moved = 0;
+  for (std::size_t k = 0; k < before.vertices.size(); ++k) {
+    const Vec3& v = before.vertices[k];
+    worst = std::max(worst, (after.vertices[k] - Vec3(v.x(), -v.z(), v.y())).norm());
+    moved = std::max(moved, (after.vertices[k] - v).norm());
+  }
+  CHECK(worst < 1e-12);
+  CHECK(moved > 0.01);  // it did turn: the tips move by about 27 mm
+  CHECK(signed_volume(after) == Approx(signed_volume(before)).epsilon(1e-9));
 }
 
 TEST_CASE("the walls have no slivers that LIGGGHTS refuses, from the reduced bin to the study's",

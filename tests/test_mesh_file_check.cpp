@@ -45,12 +45,13 @@ TEST_CASE("every refusal names the file", "[mesh_file_check]") {
       Contains("mesh file 'q.ply': PLY header has no 'end_header' line"));
   CHECK_THROWS_WITH(
       check_mesh_file("f.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/1\n", MeshFileKind::obj),
-      Contains("refers to texture coordinate 1, but the file has only 0 texture coordinates"));
+      Contains("mesh file 'f.obj'") &&
+          Contains("refers to texture coordinate 1, but the file has only 0 texture coordinates"));
   CHECK_THROWS_WITH(check_mesh_file("s.stl",
                                     "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
                                     "vertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n",
                                     MeshFileKind::stl),
-                    Contains("facet 1 has more than 3 vertices"));
+                    Contains("mesh file 's.stl'") && Contains("facet 1 has more than 3 vertices"));
 }
 
 TEST_CASE("a header claiming more elements than the file holds is refused naming the file",

@@ -86,11 +86,14 @@ TEST_CASE("a mesh screw is measured from its triangles like the design it was ma
     INFO("screw " << name);
     CHECK(g.flights == a.flights);
     CHECK(g.handedness == a.handedness);
-    CHECK(g.pitch == Approx(pitch_at(a, 0)).epsilon(0.02));
-    CHECK(g.shaft_radius == Approx(a.shaft_radius()).epsilon(0.01));
-    CHECK(f.blade_area_per_pitch == Approx(design.feeder.blade_area_per_pitch).epsilon(0.02));
+    // to the mesh's error at 64 facets a turn (measured: the pitch exact, the
+    // shaft -0.09 %, the area per pitch -0.17 %, the tips 2.6e-5 m against
+    // a chord's sag of 2.3e-5 m)
+    CHECK(g.pitch == Approx(pitch_at(a, 0)).epsilon(1e-9));
+    CHECK(g.shaft_radius == Approx(a.shaft_radius()).epsilon(0.002));
+    CHECK(f.blade_area_per_pitch == Approx(design.feeder.blade_area_per_pitch).epsilon(0.004));
     CHECK(f.rpm == design.feeder.rpm);  // turned the way that conveys toward the outlet
-    CHECK(f.swept_throughput == Approx(design.feeder.swept_throughput).epsilon(0.03));
+    CHECK(f.swept_throughput == Approx(design.feeder.swept_throughput).epsilon(0.004));
     // two shells, two parts of the screw body
     CHECK(mesh.scene.bodies[f.screw_body].parts.size() == 2);
     // the tip radius at each angle as the design's blade profile gives it
@@ -105,7 +108,7 @@ TEST_CASE("a mesh screw is measured from its triangles like the design it was ma
             nearest_blade_crossing(blades, theta - step, x).radius != c.radius)
           continue;
         INFO("theta " << theta << " x " << x);
-        CHECK(g.tip_radius(theta, x) == Approx(c.radius).margin(2e-4));
+        CHECK(g.tip_radius(theta, x) == Approx(c.radius).margin(5e-5));
         ++compared;
       }
     CHECK(compared > 30);

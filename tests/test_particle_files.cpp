@@ -72,18 +72,19 @@ TEST_CASE("a bad CSV particle table is refused naming the file line and column",
   CHECK_THAT(csv_error("x [m],y [m],z [m]\n0,0,zero\n"), Contains("bad.csv:2: column 3 (z [m]): expected a number, got 'zero'"));
   CHECK_THAT(csv_error("x [m],y [m],z [m]\n0,0\n"), Contains("bad.csv:2: 2 values, the header names 3 columns"));
   CHECK_THAT(csv_error("x [m],y,z [m]\n"), Contains("bad.csv:1: column 2: column 'y' needs its unit"));
-  CHECK_THAT(csv_error("x [m],y [m],z [ft]\n"), Contains("column 3: column 'z' in [ft]; expected one of [m], [mm], [um]"));
+  CHECK_THAT(csv_error("x [m],y [m],z [ft]\n"), Contains("bad.csv:1: column 3: column 'z' in [ft]; expected one of [m], [mm], [um]"));
   CHECK_THAT(csv_error("x [m],y [m],q [m]\n"), Contains("bad.csv:1: column 3: unknown column 'q'"));
-  CHECK_THAT(csv_error("x [m],y [m]\n"), Contains("no column 'z'"));
-  CHECK_THAT(csv_error("x [m],y [m],z [m],x [m]\n"), Contains("column 4: column 'x' given twice"));
+  CHECK_THAT(csv_error("x [m],y [m]\n"), Contains("bad.csv") && Contains("no column 'z'"));
+  CHECK_THAT(csv_error("x [m],y [m],z [m],x [m]\n"), Contains("bad.csv:1: column 4: column 'x' given twice"));
   CHECK_THAT(csv_error("x [m],y [m],z [m],type\n0,0,0,huge\n"), Contains("bad.csv:2: column 4 (type): no particle type named \"huge\""));
-  CHECK_THAT(csv_error("x [m],y [m],z [m]\n0,0,inf\n"), Contains("column 3 (z [m])"));
-  CHECK_THAT(csv_error("# only a comment\n"), Contains("no header line"));
+  CHECK_THAT(csv_error("x [m],y [m],z [m]\n0,0,inf\n"),
+             Contains("bad.csv:2: column 3 (z [m])") && Contains("finite"));
+  CHECK_THAT(csv_error("# only a comment\n"), Contains("bad.csv") && Contains("no header line"));
   try {
     read_particle_csv(write("untyped.csv", "x [m],y [m],z [m]\n"), -1, kTypes);
     FAIL("a table without types was read");
   } catch (const Error& e) {
-    CHECK_THAT(e.what(), Contains("no column 'type'"));
+    CHECK_THAT(e.what(), Contains("untyped.csv") && Contains("no column 'type'"));
   }
 }
 

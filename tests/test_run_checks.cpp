@@ -167,6 +167,7 @@ TEST_CASE("exit status 1 for bad input and 2 for a bad command line", "[run_chec
   CHECK_THAT(missing.output, Contains("missing.toml"));
   const Cli usage = run_cli({"run", "--no-such-option"}, dir / "log2");
   CHECK(usage.status == 2);
+  CHECK_THAT(usage.output, Contains("--no-such-option"));
   const Cli unknown = run_cli({"no-such-command"}, dir / "log3");
   CHECK(unknown.status == 2);
   CHECK_THAT(unknown.output, Contains("unknown command 'no-such-command'") && Contains("run, "));

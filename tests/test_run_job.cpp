@@ -129,12 +129,12 @@ TEST_CASE("a run writes series, snapshots, scene, XDMF and summary", "[run_job]"
 namespace {
 
 // start `screwdem run` on a long scene; return its pid
-pid_t start_cli(const fs::path& dir) {
+pid_t start_cli(const fs::path& dir, const std::string& duration = "100.0") {
   test::TestEffects fx;
   fx.gravity = fx.damping = fx.friction = true;
   // snapshots far apart in wall time, so the kill lands between writes, as a
   // real kill mostly does (a kill inside a write is not what this tests)
-  std::string scene = kBin + "[run]\nduration = 100.0\n";
+  std::string scene = kBin + "[run]\nduration = " + duration + "\n";
   scene.replace(scene.find("snapshot_interval = 0.005"), 25, "snapshot_interval = 0.050");
   std::ofstream(dir / "long.toml") << test::scene_text(fx, scene);
   const pid_t pid = fork();
@@ -164,6 +164,19 @@ void wait_for_snapshots(const fs::path& xmf, int snapshots) {
 }  // namespace
 
 TEST_CASE("SIGTERM stops a run cleanly and SIGKILL loses nothing flushed", "[run_job]") {
+  // the same run uninterrupted to 0.12 s: snapshots at 0, 0.05 and 0.1 s, as
+  // an interrupted one must keep them (one thread: the same bits)
+  const fs::path whole = fresh_dir("uninterrupted");
+  const pid_t reference = start_cli(whole, "0.12");
+  int reference_status = 0;
+  waitpid(reference, &reference_status, 0);
+  REQUIRE(WIFEXITED(reference_status));
+  REQUIRE(WEXITSTATUS(reference_status) == 0);
+  h5::Handle r = h5::open_file((whole / "out" / "test.h5").string());
+  const auto reference_offset = h5::read_u64(r.id(), "/snapshots/offset");
+  const auto reference_count = h5::read_u64(r.id(), "/snapshots/count");
+  const auto reference_position = h5::read_doubles(r.id(), "/snapshots/position");
+  REQUIRE(reference_offset.size() >= 3);
   for (int sig : {SIGTERM, SIGKILL}) {
     const fs::path dir = fresh_dir(sig == SIGTERM ? "sigterm" : "sigkill");
     const pid_t pid = start_cli(dir);
@@ -178,8 +191,20 @@ TEST_CASE("SIGTERM stops a run cleanly and SIGKILL loses nothing flushed", "[run
     const auto count = h5::read_u64(f.id(), "/snapshots/count");
     std::vector<std::size_t> shape;
     const auto pos = h5::read_doubles(f.id(), "/snapshots/position", &shape);
-    CHECK(offset.size() >= 3);
+    REQUIRE(offset.size() >= 3);
+    REQUIRE(count.size() == offset.size());
+    REQUIRE(shape.size() == 2);
     CHECK(shape[0] >= offset.back() + count.back());
+    // and the first three snapshots are the uninterrupted run's, bit for bit
+    for (std::size_t k = 0; k < 3; ++k) {
+      INFO("snapshot " << k);
+      REQUIRE(count[k] == reference_count[k]);
+      REQUIRE(offset[k] == reference_offset[k]);
+      const std::size_t from = 3 * offset[k], to = 3 * (offset[k] + count[k]);
+      CHECK(std::equal(pos.begin() + static_cast<std::ptrdiff_t>(from),
+                       pos.begin() + static_cast<std::ptrdiff_t>(to),
+                       reference_position.begin() + static_cast<std::ptrdiff_t>(from)));
+    }
     if (sig == SIGTERM) {
       CHECK(WIFEXITED(status));
       CHECK(WEXITSTATUS(status) == 4);  // interrupted, not completed

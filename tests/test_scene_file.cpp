@@ -37,18 +37,26 @@ TEST_CASE("the built-in scene reads and records every default", "[scene_file]") 
   // and reads back to the same scene
   const Scene again = read_scene_text(s.resolved_text, "resolved.toml");
   CHECK(again.dt == s.dt);
+  CHECK(again.resolved_text == s.resolved_text);
 }
+
+namespace {
+// the place of the second line after kBase, "bad.toml:N:"
+std::string second_line_after_base() {
+  return "bad.toml:" + std::to_string(std::count(kBase.begin(), kBase.end(), '\n') + 2) + ":";
+}
+}  // namespace
 
 TEST_CASE("an unknown key is refused with file, line and the keys expected", "[scene_file]") {
   const std::string e = error_of(kBase + "[contact]\nsliding_frction = 0.3\n");
-  CHECK_THAT(e, Contains("bad.toml:"));
+  CHECK_THAT(e, Contains(second_line_after_base()));
   CHECK_THAT(e, Contains("unknown key 'contact.sliding_frction'"));
   CHECK_THAT(e, Contains("sliding_friction"));
 }
 
 TEST_CASE("a wrong type is refused with file, line and key", "[scene_file]") {
   const std::string e = error_of(kBase + "[neighbours]\nskin = \"small\"\n");
-  CHECK_THAT(e, Contains("bad.toml:"));
+  CHECK_THAT(e, Contains(second_line_after_base()));
   CHECK_THAT(e, Contains("neighbours.skin"));
   CHECK_THAT(e, Contains("expected a number"));
 }
@@ -67,8 +75,9 @@ TEST_CASE("unknown names and syntax errors are refused clearly", "[scene_file]")
   CHECK_THAT(error_of(kBase + "[[walls]]\nname = \"w\"\nmaterial = \"steel\"\nshape = \"plane\"\npoint = [0,0,0]\nnormal = [0,0,1]\n"),
              Contains("no material named \"steel\""));
   CHECK_THAT(error_of(kBase + "[[walls]]\nname = \"w\"\nmaterial = \"glass\"\nshape = \"cone\"\n"),
-             Contains("expected one of"));
-  CHECK_THAT(error_of(kBase + "[contact\n"), Contains("TOML syntax error"));
+             Contains("walls[0].shape") && Contains("expected one of") && Contains("plane"));
+  CHECK_THAT(error_of(kBase + "[contact\n"),
+             Contains("bad.toml:") && Contains("TOML syntax error"));
   CHECK_THAT(error_of(kBase + "[gravity]\nvector = [0, 0]\n"), Contains("expected 3 numbers"));
   CHECK_THAT(error_of(kBase + "[gravity]\nvector = [0, 0, nan]\n"), Contains("finite"));
 }

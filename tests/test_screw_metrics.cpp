@@ -46,7 +46,11 @@ TEST_CASE("blade integrals of screw B", "[screws]") {
   const BladeIntegrals b = blade_integrals(study("B"));
   const double t = 0.002;
   CHECK(b.turns == Approx(8));
-  CHECK(b.volume == Approx(t * b.projected_area));
+  // a slab t thick along the axis: t times the projected area, 8 turns of a
+  // long half (R = 19 mm) and a short half (9 mm) over the 6 mm shaft
+  const double per_turn = 0.5 * kPi * (0.019 * 0.019 - 0.006 * 0.006) +
+                          0.5 * kPi * (0.009 * 0.009 - 0.006 * 0.006);
+  CHECK(b.volume == Approx(t * 8 * per_turn).epsilon(1e-12));
   // 15 steps of 10 mm across the thickness; it starts on a long half and ends on a short one
   CHECK(b.step_area == Approx(15 * t * 0.010));
   CHECK(b.end_area == Approx(t * (0.019 - 0.006) + t * (0.009 - 0.006)));
@@ -91,7 +95,22 @@ TEST_CASE("screw integrals add the shaft cylinder to the blade", "[screws]") {
   const ScrewDesign a = study("A");
   const BladeIntegrals b = blade_integrals(a);
   const ScrewIntegrals s = screw_integrals(a);
-  CHECK(s.volume == Approx(kPi * 0.006 * 0.006 * 0.300 + b.volume));
-  CHECK(s.area ==
-        Approx(2 * kPi * 0.006 * 0.006 + 2 * kPi * 0.006 * 0.300 - b.root_area + b.exposed_area()));
+  // closed forms for screw A (R = 19 mm on every turn, pitch 36 mm, blade
+  // 2 mm thick along the axis, shaft r_s = 6 mm and 300 mm long, N turns):
+  // the shaft's cylinder, less the blade's root, plus the blade's two
+  // helicoid faces, its rim and its two ends
+  const double rs = 0.006, R = 0.019, t = 0.002, L = 0.300, n = a.blade_turns;
+  const double c = 0.036 / (2 * kPi);  // m a radian along the axis
+  // the area of a helicoid face from the axis to r, a radian's worth
+  const auto face = [c](double r) {
+    const double q = std::sqrt(r * r + c * c);
+    return 0.5 * (r * q + c * c * std::log(r + q));
+  };
+  const double blade_volume = t * n * kPi * (R * R - rs * rs);
+  CHECK(b.volume == Approx(blade_volume).epsilon(1e-12));
+  CHECK(s.volume == Approx(kPi * rs * rs * L + blade_volume).epsilon(1e-12));
+  const double faces = 2 * 2 * kPi * n * (face(R) - face(rs));
+  const double rim = t * 2 * kPi * R * n, ends = 2 * t * (R - rs), root = t * rs * 2 * kPi * n;
+  CHECK(s.area == Approx(2 * kPi * rs * rs + 2 * kPi * rs * L - root + faces + rim + ends)
+                      .epsilon(1e-9));
 }

@@ -122,6 +122,8 @@ TEST_CASE("the same seed gives the same points and errors on any number of threa
   o.threads = 3;
   const SdfCheckReport three = check_sdf(shape, exact, regions, o);
   CHECK(one.draws == three.draws);
+  REQUIRE(three.regions.size() == one.regions.size());
+  REQUIRE_FALSE(one.regions.empty());
   for (std::size_t k = 0; k < one.regions.size(); ++k) {
     CHECK(one.regions[k].points == three.regions[k].points);
     CHECK(one.regions[k].distance_mean == three.regions[k].distance_mean);

@@ -213,8 +213,10 @@ TEST_CASE("a surface with a degenerate triangle is refused naming it", "[surface
   m.vertices.emplace_back(0.005, 0.005, 0.001);
   m.triangles.push_back({0, 4, 8});  // three corners on the diagonal: no area
   const std::string message = refusal(surface_scene(written(m, "degenerate.stl"), 0.0, "both"));
-  CHECK_THAT(message, Catch::Contains("the mesh cannot become a surface wall") &&
-                          Catch::Contains("1 degenerate triangle (zero area or a repeated vertex)"));
+  CHECK_THAT(message, Catch::Contains("degenerate.stl") &&
+                          Catch::Contains("the mesh cannot become a surface wall") &&
+                          Catch::Contains("1 degenerate triangle (zero area or a repeated vertex)") &&
+                          Catch::Contains("8"));  // the triangle added last, index 8
 }
 
 TEST_CASE("a front-only surface whose triangles disagree on orientation is refused", "[surface]") {

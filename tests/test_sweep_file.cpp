@@ -63,16 +63,16 @@ TEST_CASE("a sweep file's mistakes are refused with its line", "[sweep]") {
   CHECK_THROWS_WITH(read_sweep_text(head + "[parameters]\n\"feeder.rpm\" = 300\n", f),
                     Contains("bad.toml:4") && Contains("expected a non-empty array"));
   CHECK_THROWS_WITH(read_sweep_text(head + "[parameters]\n\"feeder.rpm\" = [300, 300.0]\n", f),
-                    Contains("the same in a case name"));
+                    Contains("bad.toml:4") && Contains("the same in a case name"));
   CHECK_THROWS_WITH(read_sweep_text(head + "[parameters]\n\"feeder.rpm\" = [300]\n[sweep2]\n", f),
-                    Contains("unknown key 'sweep2'"));
+                    Contains("bad.toml:5") && Contains("unknown key 'sweep2'"));
   CHECK_THROWS_WITH(
       read_sweep_text("[sweep]\nbase = \"missing.toml\"\n[parameters]\n\"a\" = [1]\n", f),
-      Contains("cannot open the base scene"));
+      Contains("cannot open the base scene") && Contains("missing.toml"));
   CHECK_THROWS_WITH(read_sweep_text(head + "[parameters]\n\"feeder.rpm\" = [300]\n[report]\n"
                                            "compare_speed = 450\n",
                                     f),
-                    Contains("expected one of the values of feeder.rpm"));
+                    Contains("bad.toml:6") && Contains("expected one of the values of feeder.rpm"));
   // checked against the scene when planned: the value's own line
   const SweepSpec bad_value = read_sweep_text(
       head + "[parameters]\n\"feeder.rpm\" = [300,\n  -5e9]\n\"contact.cohesion\" = [0]\n", f);

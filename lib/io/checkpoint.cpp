@@ -402,14 +402,38 @@ void read_counters(Reader& in, State& s) {
   if (!rng) throw Error("the random stream state is unreadable");
 }
 
-// /particles => s.particles, every field with the rows of the first; the
-// particle count
+// A field of the state that a run writes finite and a step would stop on:
+// refused at the read, naming the dataset and row, not at the first step
+// (or never, by a reader that only inspects the state).
+template <class T>
+void require_finite(const std::string& dataset, const std::vector<T>& v) {
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    bool finite = true;
+    if constexpr (std::is_same_v<T, Vec3>)
+      finite = v[k].allFinite();
+    else if constexpr (std::is_same_v<T, double>)
+      finite = std::isfinite(v[k]);
+    if (!finite) {
+      std::ostringstream value;
+      if constexpr (std::is_same_v<T, Vec3>)
+        value << v[k].x() << ", " << v[k].y() << ", " << v[k].z();
+      else
+        value << v[k];
+      throw Error("dataset " + dataset + " row " + std::to_string(k) + " is not finite (" +
+                  value.str() + "): a damaged checkpoint");
+    }
+  }
+}
+
+// /particles => s.particles, every field with the rows of the first, every
+// value finite; the particle count
 std::size_t read_particles(Reader& in, State& s) {
   std::optional<Rows> particles;
   for_each_field(s.particles, [&](const char* name, const char*, bool, auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
     const std::string dataset = std::string("/particles/") + name;
     v = in.get<T>(dataset, particles);
+    require_finite(dataset, v);
     if (!particles) particles = Rows{v.size(), "(the rows of " + dataset + ")"};
   });
   return particles ? particles->count : 0;
@@ -421,6 +445,9 @@ void read_bodies(Reader& in, State& s) {
   const Rows bodies{angle.size(), "(the rows of /bodies/angle)"};
   const std::vector<double> rotation = in.get<double>("/bodies/rotation", bodies);
   const std::vector<Vec3> omega = in.get<Vec3>("/bodies/angular_velocity", bodies);
+  require_finite("/bodies/angle", angle);
+  require_finite("/bodies/rotation", rotation);
+  require_finite("/bodies/angular_velocity", omega);
   if (rotation.size() != 9 * angle.size() || omega.size() != angle.size())
     throw Error("the body poses are incomplete");
   for (std::size_t b = 0; b < angle.size(); ++b) {
@@ -453,6 +480,7 @@ void read_contacts(Reader& in, std::int64_t root, std::size_t n, State& s) {
       throw Error("dataset " + at + "history has " + std::to_string(dims[0]) + " rows, expected 0 or " +
                   std::to_string(count) + " (the rows of " + at + entries + ")");
     history = in.get<Vec3>(at + "history");
+    require_finite(at + "history", history);
   };
   list("pairs", "partner", s.pairs.offset, s.pairs.partner, s.pairs.history);
   list("walls", "part", s.walls.offset, s.walls.part, s.walls.history);
