@@ -362,7 +362,6 @@ TriangleMesh front_wall_mesh(const WallFrame& w) {
   return layered_solid(cap(fb, ft), cap(bb, bt), 1);
 }
 
-
 // the bin: floor, back wall (down past the trough's bottom, behind every wall
 // it meets), front wall, the sides past back and front and below the floor,
 // and the trough's straight sides up to the floor, chamfered under its slot edge
