@@ -619,15 +619,22 @@ TEST_CASE("a job whose state turns non-finite writes its file and a failed summa
   const fs::path dir = fs::path(SCREWDEM_BINARY_DIR) / "test-output" / "hard-nan-job";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  // a restart whose particle id 7 has a NaN velocity (a corrupt checkpoint)
+  // a restart whose particle id 7 sits on particle 8's centre: every value
+  // finite (a checkpoint with a non-finite one is refused at the read), but
+  // their contact's normal is 0 / 0 at the next step; the message names the
+  // first of the two in the particles' order, id 8
   Simulation sim(scene, 1);
   for (int k = 0; k < 100; ++k) sim.step();
   State bad = sim.state();
-  const std::size_t i =
-      std::find(bad.particles.id.begin(), bad.particles.id.end(), std::uint64_t{7}) -
-      bad.particles.id.begin();
+  const auto slot_of = [&](std::uint64_t id) {
+    return static_cast<std::size_t>(
+        std::find(bad.particles.id.begin(), bad.particles.id.end(), id) - bad.particles.id.begin());
+  };
+  const std::size_t i = slot_of(7), j = slot_of(8);
   REQUIRE(i < bad.particles.size());
-  bad.particles.velocity[i].y() = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE(j < bad.particles.size());
+  bad.particles.position[i] = bad.particles.position[j];
+  bad.rebuild_needed = true;
   write_checkpoint((dir / "checkpoint.h5").string(), scene, bad, JobCounters{}, 1, "periodic");
 
   RunOptions o;
@@ -635,7 +642,7 @@ TEST_CASE("a job whose state turns non-finite writes its file and a failed summa
   o.progress = false;
   o.plots = false;
   o.resume = true;
-  CHECK_THROWS_WITH(run_job(scene, o), Contains("particle id 7 ") && Contains("at step 101 "));
+  CHECK_THROWS_WITH(run_job(scene, o), Contains("particle id 8 ") && Contains("at step 101 "));
   // the file holds what it had: series rows and snapshots up to the failure
   REQUIRE(fs::exists(dir / "test.h5"));
   h5::Handle f = h5::open_file((dir / "test.h5").string());
@@ -645,7 +652,7 @@ TEST_CASE("a job whose state turns non-finite writes its file and a failed summa
   std::ifstream in(dir / "summary.json");
   const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK_THAT(summary, Contains("\"status\": \"failed\""));
-  CHECK_THAT(summary, Contains("particle id 7 ") && Contains("at step 101 "));
+  CHECK_THAT(summary, Contains("particle id 8 ") && Contains("at step 101 "));
 }
 
 // (h) Scene values: TOML has nan and inf literals; each is refused where the

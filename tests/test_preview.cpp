@@ -33,9 +33,15 @@ TEST_CASE("the preview of a design is a PNG file", "[screws]") {
 }
 
 TEST_CASE("a preview into a missing folder is an error naming the file", "[screws]") {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return;
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    WARN("skipped: no gnuplot here (the test above checks the install hint)");
+    return;
+  }
   const ScrewDesign d =
       read_design_file(std::string(SCREWDEM_SOURCE_DIR) + "/screws/designs/A.toml");
   CHECK_THROWS_WITH(write_preview_png(d, "/nonexistent/folder/a.png"),
-                    Catch::Contains("/nonexistent/folder/a.png"));
+                    Catch::Contains("/nonexistent/folder/a.png") &&
+                        Catch::Contains("is the folder writable") &&
+                        Catch::Contains("cannot open file"));
+  CHECK_FALSE(std::filesystem::exists("/nonexistent/folder/a.png"));
 }
