@@ -61,6 +61,11 @@ TEST_CASE("head-on Hertz collision without damping: restitution 1 and Hertz dura
   for (double v : {0.1, 1.0}) {
     const Collision c = head_on(v, false);
     const double expected = hertz_contact_time(kEstar, kR / 2, kMass / 2, v);
+    // the literature's form of the same duration, 2.868 (m*^2 / (R* E*^2 v))^(1/5)
+    // (Johnson, Contact Mechanics), independent of the library's constant
+    const double m_star = kMass / 2, r_star = kR / 2;
+    CHECK(expected ==
+          Approx(2.868 * std::pow(m_star * m_star / (r_star * kEstar * kEstar * v), 0.2)).epsilon(1e-3));
     INFO("impact speed " << v << " m/s");
     CHECK(c.restitution == Approx(1.0).epsilon(0.005));
     CHECK(c.duration == Approx(expected).epsilon(0.02));

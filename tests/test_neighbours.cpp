@@ -256,7 +256,12 @@ namespace {
 
 // a loose lattice of 4 mm particles collapsing under gravity with every
 // effect on, for `time` s, with the neighbour skin `skin` (m)
-Particles collapse_with_skin(double skin, double time) {
+// the bed's particles after `time`, and the list rebuilds it took
+struct Collapsed {
+  Particles particles;
+  std::uint64_t rebuilds = 0;
+};
+Collapsed collapse_with_skin(double skin, double time) {
   test::TestEffects fx;
   fx.gravity = fx.damping = fx.friction = fx.rolling = fx.cohesion = true;
   const Scene scene = test::make_scene(
@@ -274,7 +279,7 @@ Particles collapse_with_skin(double skin, double time) {
   }
   sim.refresh();
   while (sim.state().time < time) sim.step();
-  return sim.state().particles;
+  return {sim.state().particles, sim.state().rebuilds};
 }
 
 }  // namespace
@@ -287,7 +292,12 @@ TEST_CASE(
   // sums in another order (1e-14 m here). A tangential history carried
   // across a rebuild without turning its sign when the pair's order in the
   // half list flips reversed friction forces: 0.5 mm apart after 0.01 s
-  const Particles a = collapse_with_skin(1e-4, 0.01), b = collapse_with_skin(8e-4, 0.01);
+  const Collapsed thin = collapse_with_skin(1e-4, 0.01), thick = collapse_with_skin(8e-4, 0.01);
+  // the skins did change the rebuilds: a thin one rebuilds far more often
+  INFO(thin.rebuilds << " rebuilds with the 0.1 mm skin, " << thick.rebuilds << " with 0.8 mm");
+  CHECK(thin.rebuilds > 2 * thick.rebuilds);
+  const Particles& a = thin.particles;
+  const Particles& b = thick.particles;
   REQUIRE(a.size() == b.size());
   std::vector<std::size_t> at(a.size() + 1);
   for (std::size_t i = 0; i < b.size(); ++i) at[b.id[i]] = i;
