@@ -82,7 +82,7 @@ TEST_CASE("a sphere thrown sliding decelerates at mu g until it rolls at 2 v0 / 
   CHECK(sim.state().particles.velocity[0].x() == Approx(5.0 / 7.0 * v0).epsilon(0.02));
 }
 
-TEST_CASE("rolling friction stops a rolling sphere at the predicted distance, never reversing",
+TEST_CASE("rolling friction stops a rolling sphere at the predicted distance, reversing by no more than the spring's recoil",
           "[simulation]") {
   TestEffects fx;
   fx.gravity = fx.damping = fx.friction = fx.rolling = true;
