@@ -1,6 +1,8 @@
 // Small helpers shared by the tests: tiny scenes written as TOML strings.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "dem/scene.h"
@@ -44,6 +46,35 @@ inline std::string dropped_bin(const std::string& snapshot_interval) {
          "count = 200\n"
          "[output]\nsnapshot_interval = " +
          snapshot_interval + "\nseries_interval = 0.001\n";
+}
+
+/// The Hertz overlap (m) that carries `force` (N): 4/3 E* sqrt(R*) delta^(3/2)
+/// = force solved for delta, with E* in Pa and R* in m.
+inline double hertz_static_overlap(double force, double e_star, double r_star) {
+  return std::pow(3 * force / (4 * e_star * std::sqrt(r_star)), 2.0 / 3.0);
+}
+
+/// A head-on impact on a wall in units m* = E* = R* = 1 at speed 1: the
+/// overlap x'' = accel(x, x') (accel a law's force over the mass, from
+/// x = 0), integrated by RK4 with step h until the sphere leaves (x <= 0).
+/// The deepest overlap and the speed it leaves with: an integration of
+/// the law alone, independent of the simulation's integrator and contacts.
+struct UnitImpact {
+  double deepest = 0, rebound = 0;
+};
+template <class Accel>
+UnitImpact unit_impact(Accel accel, double h = 1e-4) {
+  double x = 0, v = 1, deepest = 0;
+  do {
+    const double k1x = v, k1v = accel(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = accel(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = accel(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = accel(x + h * k3x, v + h * k3v);
+    x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    deepest = std::max(deepest, x);
+  } while (x > 0);
+  return {deepest, -v};
 }
 
 }  // namespace screwdem::test

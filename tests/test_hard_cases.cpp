@@ -89,29 +89,16 @@ double wrap_pi(double a) { return std::remainder(a, 2 * M_PI); }
 // The deepest overlap of a sphere meeting a flat wall head-on under Hertz
 // with the normal damping law of paper-model.md (c_n = 0.3, the default),
 // as a share of the undamped Hertz overlap (time_step.h, hertz_max_overlap):
-// m delta'' = -4/3 E* sqrt(R) delta^(3/2) - c_n sqrt(6 m E* sqrt(R delta))
-// delta', integrated in 1D by RK4 with 20 000 steps to the turning point. In
-// units of the undamped overlap and its time scale the equation has no other
-// parameter, so the share depends on c_n alone (0.7375 at 0.3).
+// delta'' = -4/3 delta^(3/2) - c_n sqrt(6 sqrt(delta)) delta' in units
+// m* = E* = R* = 1 at speed 1 (test::unit_impact), where the undamped
+// overlap is (15/16)^(2/5). With no other parameter in those units, the
+// share depends on c_n alone (0.7375 at 0.3).
 double damped_overlap_share(double c_n) {
-  const double v0 = 1.0, k = 4.0 / 3.0 * kEstar * std::sqrt(kR);
-  const double scale = hertz_max_overlap(kEstar, kR, kMass, v0);
-  const double dt = 2.5 * scale / v0 / 20000;
-  const auto accel = [&](double d, double u) {
-    return d <= 0 ? 0.0
-                  : -(k * d * std::sqrt(d) + c_n * std::sqrt(6 * kMass * kEstar * std::sqrt(kR * d)) * u) /
-                        kMass;
-  };
-  double d = 0, u = v0;
-  while (u > 0) {
-    const double a1 = accel(d, u), d1 = u;
-    const double a2 = accel(d + 0.5 * dt * d1, u + 0.5 * dt * a1), d2 = u + 0.5 * dt * a1;
-    const double a3 = accel(d + 0.5 * dt * d2, u + 0.5 * dt * a2), d3 = u + 0.5 * dt * a2;
-    const double a4 = accel(d + dt * d3, u + dt * a3), d4 = u + dt * a3;
-    d += dt / 6 * (d1 + 2 * d2 + 2 * d3 + d4);
-    u += dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
-  }
-  return d / scale;
+  const test::UnitImpact impact = test::unit_impact([c_n](double x, double v) {
+    const double xp = std::max(x, 0.0);
+    return -4.0 / 3.0 * xp * std::sqrt(xp) - c_n * std::sqrt(6 * std::sqrt(xp)) * v;
+  });
+  return impact.deepest / std::pow(15.0 / 16.0, 0.4);
 }
 const double kDampedShare = damped_overlap_share(0.3);
 

@@ -27,7 +27,7 @@ const std::string kFloor =
 
 // Hertz F = 4/3 E* sqrt(R*) delta^(3/2) solved for delta
 double hertz_overlap(double force, double r_star) {
-  return std::pow(3 * force / (4 * kEstar * std::sqrt(r_star)), 2.0 / 3.0);
+  return test::hertz_static_overlap(force, kEstar, r_star);
 }
 
 std::string particle(const Vec3& x, const std::string& more = "") {

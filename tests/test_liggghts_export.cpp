@@ -111,22 +111,12 @@ double winding(const TriangleMesh& m, const Vec3& p) {
 // F = -(4/3) x^1.5 - 2 sqrt(5/6) |beta| sqrt(2 sqrt(x)) v, RK4 to separation
 double liggghts_rebound(double e) {
   const double l = std::log(e), beta = -l / std::sqrt(l * l + M_PI * M_PI);
-  auto acc = [beta](double x, double v) {
-    const double xp = std::max(x, 0.0);
-    return -(4.0 / 3.0) * std::pow(xp, 1.5) -
-           2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(2 * std::sqrt(xp)) * v;
-  };
-  double x = 0, v = 1;
-  const double h = 1e-4;
-  do {
-    const double k1x = v, k1v = acc(x, v);
-    const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
-    const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
-    const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
-    x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  } while (x > 0);
-  return -v;
+  return test::unit_impact([beta](double x, double v) {
+           const double xp = std::max(x, 0.0);
+           return -(4.0 / 3.0) * std::pow(xp, 1.5) -
+                  2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(2 * std::sqrt(xp)) * v;
+         })
+      .rebound;
 }
 
 }  // namespace

@@ -20,11 +20,6 @@ const double kMass = 2500 * 4.0 / 3.0 * M_PI * kR * kR * kR;
 // E* of two glass bodies (E = 1e8 Pa, nu = 0.3): E / (2 (1 - nu^2))
 const double kEstar = 1e8 / (2 * (1 - 0.09));
 
-// Hertz F = 4/3 E* sqrt(R*) delta^(3/2) solved for delta
-double hertz_overlap(double force, double r_star) {
-  return std::pow(3 * force / (4 * kEstar * std::sqrt(r_star)), 2.0 / 3.0);
-}
-
 }  // namespace
 
 TEST_CASE("a box's contact force is the sum of a static stack's loads, N (N - 1) / 2 |mg|",
@@ -41,8 +36,8 @@ TEST_CASE("a box's contact force is the sum of a static stack's loads, N (N - 1)
        << "point = [0, 0, 0]\nnormal = [0, 0, 1]\n"
        << "[initial_overlap]\nallowed = true\nmax = 1e-5\n";
   std::vector<double> z(kN);  // the centres' heights, m
-  z[0] = kR - hertz_overlap(kN * kMass * kG, kR);
-  for (int k = 1; k < kN; ++k) z[k] = z[k - 1] + 2 * kR - hertz_overlap((kN - k) * kMass * kG, kR / 2);
+  z[0] = kR - test::hertz_static_overlap(kN * kMass * kG, kEstar, kR);
+  for (int k = 1; k < kN; ++k) z[k] = z[k - 1] + 2 * kR - test::hertz_static_overlap((kN - k) * kMass * kG, kEstar, kR / 2);
   for (double h : z) text << "[[particles]]\ntype = \"p\"\nposition = [0, 0, " << h << "]\n";
   test::TestEffects fx;
   fx.gravity = fx.damping = fx.friction = true;

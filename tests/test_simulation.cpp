@@ -28,7 +28,7 @@ const std::string kFloor =
     "[[walls]]\nname = \"floor\"\nmaterial = \"glass\"\nshape = \"plane\"\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\n";
 
 double static_overlap() {
-  return std::pow(3 * kMass * kG / (4 * kEstar * std::sqrt(kR)), 2.0 / 3.0);
+  return test::hertz_static_overlap(kMass * kG, kEstar, kR);
 }
 
 }  // namespace

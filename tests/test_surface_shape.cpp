@@ -23,7 +23,7 @@ const double kMass = 2500 * 4.0 / 3.0 * M_PI * kR * kR * kR;
 const double kEstar = 1e8 / (2 * (1 - 0.09));
 
 double static_overlap() {
-  return std::pow(3 * kMass * kG / (4 * kEstar * std::sqrt(kR)), 2.0 / 3.0);
+  return test::hertz_static_overlap(kMass * kG, kEstar, kR);
 }
 
 // a square sheet in z = 0 of n x n quads over [-h, h]^2, facing +z (or -z),
