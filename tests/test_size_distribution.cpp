@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <set>
@@ -365,6 +366,46 @@ TEST_CASE("a size distribution's errors name the key", "[size_distribution]") {
                                          "region = { min = [0, 0, 0], max = [0.1, 0.1, 0.1] }\n"),
                     Catch::Contains("no particle type named \"dust\"") &&
                         Catch::Contains("\"powder\""));
+}
+
+namespace {
+
+// docs/powder.md's examples under "Size distributions": its indented
+// lines up to the key table, as a user would paste them into a scene
+std::string powder_page_examples() {
+  std::ifstream page(std::string(SCREWDEM_SOURCE_DIR) + "/docs/powder.md");
+  REQUIRE(page);
+  std::string line, examples;
+  bool in_section = false;
+  while (std::getline(page, line)) {
+    if (line.rfind("## ", 0) == 0) in_section = line == "## Size distributions";
+    if (!in_section) continue;
+    if (line.rfind("| key", 0) == 0) break;
+    if (line.rfind("    ", 0) == 0) examples += line.substr(4) + "\n";
+  }
+  return examples;
+}
+
+}  // namespace
+
+TEST_CASE("docs/powder.md's size distribution examples are scenes the reader accepts",
+          "[size_distribution]") {
+  const std::string examples = powder_page_examples();
+  REQUIRE(examples.find("[[particle_types]]") != std::string::npos);
+  const Scene s = read_scene_text(
+      "[[materials]]\nname = \"powder\"\n" + examples +
+          "[domain]\nmin = [0, 0, 0]\nmax = [0.3, 0.3, 0.3]\n"
+          "[[fill]]\ntype = \"sieved\"\nregion = { min = [0.01, 0.01, 0.01], max = [0.29, 0.29, "
+          "0.29] }\ncount = 10\n",
+      "powder.md");
+  REQUIRE(s.mixtures.size() == 2);
+  CHECK(s.mixtures[0].name == "sieved");
+  CHECK(s.mixtures[0].target.kind == SizeDistribution::Kind::discrete);
+  CHECK(s.mixtures[0].target.basis == SizeDistribution::Basis::mass);
+  CHECK(s.mixtures[0].classes.size() == 4);
+  CHECK(s.mixtures[1].name == "fitted");
+  CHECK(s.mixtures[1].target.kind == SizeDistribution::Kind::lognormal);
+  CHECK(s.mixtures[1].classes.size() == 16);
 }
 
 TEST_CASE("a run reports its realised size distribution after filling and stores it in HDF5",
