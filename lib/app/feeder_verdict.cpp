@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "io/hdf5_file.h"
 #include "app/run_summary_file.h"
 
 namespace screwdem {
@@ -81,6 +82,27 @@ std::string judgement_json(const FeederJudgement& j) {
   return o.dump(2) + "\n";
 }
 
+namespace {
+
+// the scene a run recorded in its HDF5 file (/scene/source, as given),
+// read as from the file it came from (its folder resolves relative paths)
+SceneSetup recorded_setup(const std::string& h5_path) {
+  if (!std::filesystem::exists(h5_path))
+    throw Error(h5_path + ": no scene.toml beside the run and no run file to read its scene from "
+                          "(give --scene)");
+  const h5::Handle file = h5::open_file(h5_path);
+  if (!h5::exists(file.id(), "/scene/source"))
+    throw Error(h5_path + ": no /scene/source recorded (give --scene)");
+  const std::string text = h5::read_string(file.id(), "/scene/source");
+  const h5::Handle group = h5::open_group(file.id(), "/scene");
+  const std::string origin = h5::has_attribute(group.id(), "file")
+                                 ? h5::read_attribute(group.id(), "file")
+                                 : h5_path + ":/scene/source";
+  return read_setup_text(text, origin);
+}
+
+}  // namespace
+
 std::optional<FeederJudgement> judge_run_folder(const std::string& folder,
                                                 const std::string& scene_file,
                                                 const std::string& title) {
@@ -88,12 +110,16 @@ std::optional<FeederJudgement> judge_run_folder(const std::string& folder,
   const fs::path dir(folder);
   const auto summary = RunSummaryFile::read((dir / "summary.json").string());
   if (!summary || !summary->completed()) return std::nullopt;
-  const std::string scene = scene_file.empty() ? (dir / "scene.toml").string() : scene_file;
-  const SceneSetup setup = read_setup_file(scene);
-  if (!setup.feeder.present) throw Error(scene + ": judging a run needs a [feeder] scene");
   // the run's file is NAME.h5 beside its summary (the folder may have moved since)
   fs::path h5 = summary->text("hdf5");
   if (h5.empty() || !fs::exists(h5)) h5 = dir / (summary->text("scene") + ".h5");
+  const fs::path beside = dir / "scene.toml";
+  const std::string scene = !scene_file.empty()      ? scene_file
+                            : fs::exists(beside)     ? beside.string()
+                                                     : h5.string() + ":/scene/source";
+  const SceneSetup setup = !scene_file.empty() || fs::exists(beside) ? read_setup_file(scene)
+                                                                     : recorded_setup(h5.string());
+  if (!setup.feeder.present) throw Error(scene + ": judging a run needs a [feeder] scene");
   const RunRecord record(h5.string());
   FeederJudgement j = judge_feeder_run(setup, record, summary->number("run_start_s"),
                                        summary->number("simulated_time_s"), folder, title);

@@ -1,0 +1,44 @@
+// `screwdem judge` on a plain run's folder (a `screwdem run --out`, which
+// keeps no scene.toml beside its results): the scene comes from the run's
+// own record (/scene/source), and the verdict is the one the scene file
+// gives; a folder that is no completed run is refused by name.
+#include <catch2/catch.hpp>
+
+#include "sweep_support.h"
+
+using namespace screwdem::test;
+using Catch::Matchers::Contains;
+
+TEST_CASE("screwdem judge reads a plain run's scene from its record", "[judge]") {
+  const fs::path dir = tiny_sweep_dir("judge");
+  const fs::path scene = dir / "tiny-feeder.toml";
+  REQUIRE(wait_command(start_command({SCREWDEM_CLI, "run", scene.string(), "--out",
+                                      (dir / "run").string(), "--threads", "1", "--quiet"},
+                                     dir / "run.log"),
+                       120) == 0);
+  REQUIRE_FALSE(fs::exists(dir / "run" / "scene.toml"));
+  // the folder moved, and its scene file gone: only the record is left
+  fs::rename(dir / "run", dir / "moved");
+  fs::rename(scene, dir / "elsewhere.toml");
+  REQUIRE(wait_command(start_command({SCREWDEM_CLI, "judge", (dir / "moved").string()},
+                                     dir / "judge.log"),
+                       60) == 0);
+  const std::string log = slurp(dir / "judge.log");
+  INFO(log);
+  CHECK_THAT(log, Contains("bed above the screw at the end"));
+  const std::string from_record = slurp(dir / "moved" / "judgement.json");
+  CHECK_THAT(from_record, Contains("\"regime\": \""));
+  // the same verdict as from the scene file
+  REQUIRE(wait_command(start_command({SCREWDEM_CLI, "judge", (dir / "moved").string(), "--scene",
+                                      (dir / "elsewhere.toml").string()},
+                                     dir / "judge-scene.log"),
+                       60) == 0);
+  CHECK(slurp(dir / "moved" / "judgement.json") == from_record);
+
+  // a folder that holds no completed run
+  fs::create_directories(dir / "empty");
+  CHECK(wait_command(start_command({SCREWDEM_CLI, "judge", (dir / "empty").string()},
+                                   dir / "empty.log"),
+                     60) == 1);
+  CHECK_THAT(slurp(dir / "empty.log"), Contains("empty: not a completed run"));
+}
