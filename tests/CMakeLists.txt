@@ -36,6 +36,11 @@ add_test(NAME long_functions COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check/l
 add_test(NAME long_functions_self_check
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check/long_functions_self_check.sh)
 set_tests_properties(long_functions long_functions_self_check PROPERTIES LABELS layers)
+
+# every relative link and #anchor of the Markdown pages resolves (a results
+# folder's report.md included: its pictures are committed with it)
+add_test(NAME doc_links COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_doc_links.py)
+set_tests_properties(doc_links PROPERTIES LABELS docs)
 add_subdirectory(fuzz)  # the fuzz corpus replay; libFuzzer binaries with SCREWDEM_FUZZ=ON
 
 # the Python package (python/): pytest against runs of the binary built here
