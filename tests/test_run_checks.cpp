@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/run_checks.h"
@@ -179,6 +180,35 @@ TEST_CASE("exit status 1 for bad input and 2 for a bad command line", "[run_chec
   const Cli help = run_cli({"run", "--help"}, dir / "log4");
   CHECK(help.status == 0);
   CHECK_THAT(help.output, Contains("Exit status: 0 completed") && Contains("4 interrupted"));
+}
+
+TEST_CASE("option values out of range are refused with status 2 before anything runs",
+          "[run_checks]") {
+  const fs::path dir = fs::path(SCREWDEM_BINARY_DIR) / "test-output" / "run-checks" / "ranges";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // each was taken before: -1 thread as 0, 100000 threads (a crash in the
+  // OpenMP runtime for sdf check), case -1 as the whole sweep, a probe of
+  // no turning judged an arch, a negative duration ignored
+  const std::vector<std::pair<std::vector<std::string>, std::string>> refused = {
+      {{"run", "--threads", "-1"}, "--threads: Value -1 not in range 0 to 1024"},
+      {{"run", "--threads", "100000"}, "--threads: Value 100000 not in range"},
+      {{"sdf", "check", "A", "--threads", "100000"}, "--threads"},
+      {{"sweep", "missing.toml", "--case", "-1"}, "--case"},
+      {{"sweep", "missing.toml", "--jobs", "-1"}, "--jobs"},
+      {{"range", "A", "--duration", "0"}, "--duration: expected a number above 0, got 0"},
+      {{"range", "A", "--rpm", "-600"}, "--rpm"},
+      {{"export", "liggghts", "--duration", "-5"}, "--duration"},
+      {{"export", "liggghts", "--wall-thickness", "-1"}, "--wall-thickness"},
+      {{"export", "housing", "--facets-per-turn", "100000000"}, "--facets-per-turn"},
+      {{"sdf", "check", "A", "--points", "4294967295"}, "--points"}};
+  int k = 0;
+  for (const auto& [args, message] : refused) {
+    const Cli r = run_cli(args, dir / ("log" + std::to_string(k++)));
+    CAPTURE(args, r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Contains(message));
+  }
 }
 
 TEST_CASE("a sweep with a failed case exits with status 3", "[run_checks][sweep]") {

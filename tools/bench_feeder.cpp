@@ -192,7 +192,9 @@ void add_bench_feeder_command(CLI::App& bench) {
   cmd->add_option("--steps", o->steps, "Steps per timing")->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Timings per case (the median is printed)")
       ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Thread counts")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Thread counts")
+      ->check(CLI::Range(1, kMaxThreads))
+      ->capture_default_str();
   cmd->add_flag("--all-only", o->all_only, "Only the case with everything on");
   cmd->callback([o]() { run_feeder_bench(*o); });
 }

@@ -258,7 +258,9 @@ void add_bench_scale_command(CLI::App& bench) {
   cmd->add_option("--beds", o->beds, "Folder the settled beds are kept in (made when absent)")
       ->capture_default_str();
   cmd->add_option("--sizes", o->sizes, "Beds: 4k, 16k, 50k, 100k")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Thread counts")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Thread counts")
+      ->check(CLI::Range(1, kMaxThreads))
+      ->capture_default_str();
   cmd->add_option("--steps", o->steps, "Steps a timing")->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Timings a case (the median is printed)")
       ->capture_default_str();

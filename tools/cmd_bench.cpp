@@ -82,7 +82,9 @@ void add_bench_sdf_command(CLI::App& bench) {
       ->capture_default_str();
   cmd->add_option("--screw-voxels", c->screw_voxels_mm, "Voxel sizes of the screw blade, mm")
       ->capture_default_str();
-  cmd->add_option("--threads", c->threads, "Thread counts")->capture_default_str();
+  cmd->add_option("--threads", c->threads, "Thread counts")
+      ->check(CLI::Range(1, kMaxThreads))
+      ->capture_default_str();
   cmd->add_option("--queries", c->queries, "Queries per timing")->capture_default_str();
   cmd->add_option("--repeats", c->repeats, "Timings per cell (the median is printed)")
       ->capture_default_str();

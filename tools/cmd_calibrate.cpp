@@ -73,9 +73,11 @@ void add_calibrate_command(CLI::App& app) {
                   "run continues it");
   cmd->add_option("-j,--jobs", a->options.jobs,
                   "Probe runs at a time on this machine (on each rank under mpirun); 0: as many "
-                  "as the cores allow");
+                  "as the cores allow")
+      ->check(kJobCount);
   cmd->add_option("-t,--threads", a->options.threads,
-                  "Threads per probe run (0: the cores shared among the jobs)");
+                  "Threads per probe run (0: the cores shared among the jobs)")
+      ->check(kThreadCount);
   cmd->add_flag("-q,--quiet", a->quiet, "No live progress line");
   cmd->callback([a]() {
     const int rc = run_calibrate_command(*a);

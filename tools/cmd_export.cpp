@@ -37,15 +37,18 @@ void add_export_command(CLI::App& app) {
         "within a gap)")
       ->capture_default_str();
   lg->add_option("--wall-thickness", o->wall_thickness,
-                 "m, slab thickness of the walls (0: half the smallest radius)");
+                 "m, slab thickness of the walls (0: half the smallest radius)")
+      ->check(CLI::Range(0.0, 1.0));
   lg->add_option("--outlet-interval", o->outlet_interval,
                  "s between deletions of particles at the outlet")
       ->capture_default_str();
   lg->add_option("--duration", o->duration,
-                 "s with the screw turning (default: the scene's [run] duration)");
+                 "s with the screw turning (default: the scene's [run] duration)")
+      ->check(kAboveZero);
   lg->add_option(
       "--facets-per-turn", o->facets_per_turn,
-      "sides of circles and screw samples per turn (default: the scene's facets_per_turn)");
+      "sides of circles and screw samples per turn (default: the scene's facets_per_turn)")
+      ->check(CLI::Range(8, 4096));
   lg->callback([=]() {
     const SceneSetup setup = scene_path->empty()
                                  ? read_setup_text(builtin_scene_text(), "<built-in default scene>")
@@ -79,6 +82,7 @@ void add_export_command(CLI::App& app) {
                  "Scene file (TOML) with a [feeder] table; omitted: the built-in scene");
   hs->add_option("-o,--out", *housing_out, "Mesh file to write (m)")->capture_default_str();
   hs->add_option("--facets-per-turn", *facets, "sides of the casing's circle (a multiple of 4)")
+      ->check(CLI::Range(8, 4096))
       ->capture_default_str();
   hs->callback([=]() {
     const SceneSetup setup =

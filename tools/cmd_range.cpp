@@ -81,18 +81,24 @@ void add_range_command(CLI::App& app) {
   auto a = std::make_shared<RangeArgs>();
   cmd->add_option("screw", a->spec.screw,
                   "A built-in design (A, B, C, D), a design .toml or a mesh file (default A)");
-  cmd->add_option("--rpm", a->spec.rpm, "Screw speed, rev/min (default 600)");
+  cmd->add_option("--rpm", a->spec.rpm, "Screw speed, rev/min (default 600)")->check(kAboveZero);
   cmd->add_option("--base", a->spec.base,
                   "Base feeder scene (default: builtin, the reduced feeder)");
-  cmd->add_option("--low", a->spec.search.low, "Least cohesion probed, |mg| (default 0)");
-  cmd->add_option("--high", a->spec.search.high, "Most cohesion probed, |mg| (default 25)");
+  cmd->add_option("--low", a->spec.search.low, "Least cohesion probed, |mg| (default 0)")
+      ->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--high", a->spec.search.high, "Most cohesion probed, |mg| (default 25)")
+      ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--resolution", a->spec.search.resolution,
-                  "Bracket width to stop at, |mg| (default 0.5)");
-  cmd->add_option("--duration", a->spec.duration, "Seconds of turning per probe (default 4)");
+                  "Bracket width to stop at, |mg| (default 0.5)")
+      ->check(kAboveZero);
+  cmd->add_option("--duration", a->spec.duration, "Seconds of turning per probe (default 4)")
+      ->check(kAboveZero);
   cmd->add_option("-j,--jobs", a->spec.search.parallel,
                   "Probes side by side in each round (default 1; under mpirun at least one a "
-                  "rank, spread over the ranks)");
-  cmd->add_option("-t,--threads", a->spec.threads, "Threads per probe (0: the cores shared)");
+                  "rank, spread over the ranks)")
+      ->check(CLI::Range(1, kMaxThreads));
+  cmd->add_option("-t,--threads", a->spec.threads, "Threads per probe (0: the cores shared)")
+      ->check(kThreadCount);
   cmd->add_option("-o,--out", a->spec.out,
                   "Output folder (default range-SCREW-RPMrpm); a second run continues it");
   cmd->add_option("--set", a->settings, "KEY=VALUE set in every probe's scene (repeatable)");

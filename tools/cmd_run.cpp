@@ -19,7 +19,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("scene", *scene_path, "Scene file (TOML); omitted: the built-in default scene");
   cmd->add_option("-o,--out", options->out_dir, "Output folder (created if missing)")
       ->capture_default_str();
-  cmd->add_option("-t,--threads", options->threads, "Threads (0: the scene's setting, all cores)");
+  cmd->add_option("-t,--threads", options->threads, "Threads (0: the scene's setting, all cores)")
+      ->check(kThreadCount);
   cmd->add_flag("-q,--quiet", *quiet, "No progress line");
   // for `screwdem sweep`, which runs each case as a child and reads this file
   cmd->add_option("--progress-file", options->progress_file,

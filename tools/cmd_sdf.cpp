@@ -196,7 +196,9 @@ void add_check(CLI::App& sdf) {
   auto s = std::make_shared<Source>();
   auto c = std::make_shared<CheckOptions>();
   add_source_options(*cmd, *s);
-  cmd->add_option("--points", c->check.points, "Sample points per region")->capture_default_str();
+  cmd->add_option("--points", c->check.points, "Sample points per region")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
   cmd->add_option("--margin", c->margin,
                   "How near a feature (rim, root, end, step, sharp edge) a closest point counts "
                   "as that region")
@@ -210,7 +212,9 @@ void add_check(CLI::App& sdf) {
   cmd->add_option("--vdb", c->vdb, "Check this .vdb file (from sdf build) instead of building");
   cmd->add_flag("--cache", c->cache,
                 "Read the grid from the level-set cache (as scenes do) or build it there");
-  cmd->add_option("--threads", c->check.threads, "Threads (0: all)")->capture_default_str();
+  cmd->add_option("--threads", c->check.threads, "Threads (0: all)")
+      ->check(kThreadCount)
+      ->capture_default_str();
   cmd->add_option("--repeats", c->check.repeats, "Timings per figure (the median is printed)")
       ->capture_default_str();
   cmd->add_option("--seed", c->check.seed, "Random seed of the points")->capture_default_str();

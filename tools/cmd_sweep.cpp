@@ -152,16 +152,20 @@ void add_sweep_command(CLI::App& app) {
       "Output folder (default: [sweep] output, or NAME-sweep); a second run continues it");
   cmd->add_option("-j,--jobs", args->jobs,
                   "Tasks at a time on this machine (on each rank under mpirun); 0: as many as the "
-                  "cores allow");
+                  "cores allow")
+      ->check(kJobCount);
   cmd->add_option("-t,--threads", args->threads,
-                  "Threads per task (0: the cores shared among the jobs)");
+                  "Threads per task (0: the cores shared among the jobs)")
+      ->check(kThreadCount);
   cmd->add_flag("-q,--quiet", args->quiet, "No live progress line (task lines are still printed)");
   auto* list =
       cmd->add_flag("--list", args->list, "List the cases and shared beds with their numbers");
   auto* one = cmd->add_option("--case", args->case_index,
-                              "Run only case I (a job-array element), its bed first if needed");
+                              "Run only case I (a job-array element), its bed first if needed")
+                 ->check(kIndex);
   auto* bed =
-      cmd->add_option("--bed", args->bed_index, "Run only shared bed I (a job-array element)");
+      cmd->add_option("--bed", args->bed_index, "Run only shared bed I (a job-array element)")
+          ->check(kIndex);
   auto* report = cmd->add_flag("--report", args->report_only,
                                "Only write the table, plots and report of what has finished");
   one->excludes(bed)->excludes(list)->excludes(report);

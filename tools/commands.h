@@ -2,6 +2,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <string>
 
 namespace screwdem::cli {
 
@@ -19,6 +21,21 @@ inline constexpr const char* kExitCodesHelp =
     "(non-finite state, particles lost beyond [run] max_lost_fraction; for a sweep: a case "
     "failed; summary.json says why); 4 interrupted by SIGINT or SIGTERM (checkpoint written, "
     "continue with --resume, or the same sweep command).";
+
+/// Checks of option values, refused with exit 2 before anything runs: a
+/// thread count (0: the scene's setting or all cores; no more than the
+/// scene key allows), a count of concurrent jobs (0: as the cores allow), a
+/// case or bed index, and lengths and times that must be above zero.
+inline constexpr int kMaxThreads = 1024;
+inline const CLI::Range kThreadCount(0, kMaxThreads, "THREADS in [0, 1024]");
+inline const CLI::Range kJobCount(0, kMaxThreads, "JOBS in [0, 1024]");
+inline const CLI::Range kIndex(0, 1 << 30, "INDEX >= 0");
+inline const CLI::Validator kAboveZero(
+    [](std::string& text) {
+      const double v = std::strtod(text.c_str(), nullptr);
+      return v > 0 && v < 1e30 ? std::string() : "expected a number above 0, got " + text;
+    },
+    "> 0");
 
 /// Thrown by a command to end with `code` (no message: the command printed its own).
 inline CLI::RuntimeError exit_with(int code) { return CLI::RuntimeError(code); }

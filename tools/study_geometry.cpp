@@ -147,7 +147,9 @@ void add_study_geometry_commands(CLI::App& study) {
   cmd->add_option("--voxels", v->voxels_mm, "Voxel sizes, mm")->capture_default_str();
   cmd->add_option("--facets-per-turn", v->facets_per_turn, "Blade mesh resolution")
       ->capture_default_str();
-  cmd->add_option("--points", v->points, "Sample points per region")->capture_default_str();
+  cmd->add_option("--points", v->points, "Sample points per region")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
   cmd->add_option("--overlaps", v->overlaps_um, "Overlaps at which the force error is stated, um")
       ->capture_default_str();
   cmd->add_option("--out", v->out, "Folder for the CSV table and the plot")->capture_default_str();

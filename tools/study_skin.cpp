@@ -114,7 +114,9 @@ void add_study_skin_command(CLI::App& study) {
   cmd->add_option("--skins", o->skins_mm, "Skins, mm")->capture_default_str();
   cmd->add_option("--particles", o->particles, "Particles")->capture_default_str();
   cmd->add_option("--time", o->time, "Simulated time, s")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Threads")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Threads")
+      ->check(CLI::Range(1, kMaxThreads))
+      ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the CSV table and the plot")->capture_default_str();
   cmd->callback([o]() { run_skin_study(*o); });
 }
