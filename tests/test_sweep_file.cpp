@@ -73,6 +73,10 @@ TEST_CASE("a sweep file's mistakes are refused with its line", "[sweep]") {
                                            "compare_speed = 450\n",
                                     f),
                     Contains("bad.toml:6") && Contains("expected one of the values of feeder.rpm"));
+  CHECK_THROWS_WITH(read_sweep_text(head + "[set]\n\"feeder.rpm\" = 600\n[parameters]\n"
+                                           "\"feeder.rpm\" = [300]\n",
+                                    f),
+                    Contains("bad.toml:4: set.\"feeder.rpm\": also a parameter (line 6)"));
   // checked against the scene when planned: the value's own line
   const SweepSpec bad_value = read_sweep_text(
       head + "[parameters]\n\"feeder.rpm\" = [300,\n  -5e9]\n\"contact.cohesion\" = [0]\n", f);

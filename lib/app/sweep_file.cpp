@@ -265,7 +265,7 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
   for (const SweepParameter& p : spec.parameters)
     for (const SweepParameter& s : spec.settings)
       if (p.path.text == s.path.text)
-        throw Error(spec.where(s.line) + ": set."" + s.path.text + "": also a parameter (line " +
+        throw Error(spec.where(s.line) + ": set.\"" + s.path.text + "\": also a parameter (line " +
                     std::to_string(p.line) + "); give it in one of them");
   read_labels(root, table, spec);
   read_report(root, spec);
