@@ -82,6 +82,22 @@ TEST_CASE("unknown names and syntax errors are refused clearly", "[scene_file]")
   CHECK_THAT(error_of(kBase + "[gravity]\nvector = [0, 0, nan]\n"), Contains("finite"));
 }
 
+TEST_CASE("a scene name that would put its outputs outside the output folder is refused",
+          "[scene_file]") {
+  // [scene] name is the stem of NAME.h5 and NAME.xmf in the output folder
+  auto named = [](const std::string& name) {
+    std::string text = kBase;
+    text.replace(text.find("name = \"test\""), 13, "name = \"" + name + "\"");
+    return error_of(text);
+  };
+  CHECK(named("feeder A, 600 rpm") == "no error");
+  for (const char* bad : {"../escaped", "a/b", "", ".hidden", "back\\\\slash"}) {
+    CAPTURE(bad);
+    CHECK_THAT(named(bad), Contains("bad.toml:") && Contains("scene.name") &&
+                               Contains("expected a file stem"));
+  }
+}
+
 TEST_CASE("the thread balance is named in the scene, lists by default", "[scene_file]") {
   auto with = [](const std::string& line) {
     std::string t = kBase;

@@ -1,5 +1,6 @@
 #include "io/scene_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -88,6 +89,14 @@ Motion read_motion(TomlTable& t) {
 void read_identity(TomlTable& root, Scene& s) {
   TomlTable meta = root.table("scene");
   s.name = meta.text("name", "scene");
+  // the name is the stem of the run's files in its output folder
+  const bool control = std::any_of(s.name.begin(), s.name.end(),
+                                   [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+  if (s.name.empty() || s.name.front() == '.' || control ||
+      s.name.find_first_of("/\\") != std::string::npos)
+    meta.fail("name", "expected a file stem for the run's outputs (NAME.h5): not empty, not "
+                      "starting with '.', without '/', '\\' or control characters; got \"" +
+                          s.name + "\"");
   s.seed = static_cast<std::uint64_t>(meta.integer("seed", 1, 0, std::int64_t{1} << 62));
   s.threads = static_cast<int>(meta.integer("threads", 0, 0, 1024));
   s.thread_balance = meta.text("thread_balance", "lists", {"lists", "measured"}) == "measured"
