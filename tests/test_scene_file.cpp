@@ -98,6 +98,27 @@ TEST_CASE("a scene name that would put its outputs outside the output folder is 
   }
 }
 
+TEST_CASE("a time beyond the steps a run can take is refused by its key", "[scene_file]") {
+  // each once overflowed a step count or never ended: an interval of 1e300
+  // s (written every -2^63 steps), a step of 1e-300 s, a pour of 1e-300
+  // particles/s whose default max_time is infinite, a fill starting at 1e300 s
+  CHECK_THAT(error_of(kBase + "[output]\nseries_interval = 1e300\n"),
+             Contains("output.series_interval = 1e+300 s is") && Contains("time steps of dt"));
+  CHECK_THAT(error_of(kBase + "[time_step]\nvalue = 1e-300\n"),
+             Contains("settle.min_time = 0.05 s is 5e+298 time steps of dt = 1e-300 s"));
+  CHECK_THAT(error_of(kBase + "[[materials]]\nname = \"stiff\"\nyoungs_modulus = 1e300\n"
+                              "[[particle_types]]\nname = \"q\"\nmaterial = \"stiff\"\n"
+                              "diameter = 0.004\n"),
+             Contains("of the Rayleigh time") && Contains("check youngs_modulus and density"));
+  const std::string fill =
+      "[[fill]]\nname = \"slow\"\ntype = \"p\"\nmethod = \"pour\"\ncount = 10\n"
+      "region = { min = [0.01, 0.01, 0.01], max = [0.09, 0.09, 0.09] }\n";
+  CHECK_THAT(error_of(kBase + fill + "rate = 1e-300\n"), Contains("fill 'slow': max_time = "));
+  CHECK_THAT(error_of(kBase + fill + "rate = 100\nstart_time = 1e300\n"),
+             Contains("fill 'slow': start_time = 1e+300 s"));
+  CHECK(error_of(kBase + fill + "rate = 100\n") == "no error");
+}
+
 TEST_CASE("the thread balance is named in the scene, lists by default", "[scene_file]") {
   auto with = [](const std::string& line) {
     std::string t = kBase;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "core/error.h"
 #include "core/memory_reuse.h"
@@ -53,6 +54,38 @@ ContactParameters in_force(const ContactParameters& p, const Effects& fx) {
   if (!fx.sjkr) q.cohesion_energy_density = 0;
   if (!fx.jkr) q.surface_energy = 0;
   return q;
+}
+
+// Every time the scene gives, in steps of dt, below kMaxSteps: a run
+// takes one step after another, so a time of more steps would never be
+// reached (at ten million particle-steps a second, 1e12 steps of a single
+// particle are three years), and a step count above 2^63 no longer fits
+// the integers the run counts in.
+inline constexpr double kMaxSteps = 1e12;
+
+void check_step_counts(const Scene& s) {
+  auto check = [&](const std::string& key, double time) {
+    if (time / s.dt <= kMaxSteps) return;
+    std::ostringstream m;
+    m << key << " = " << time << " s is " << time / s.dt << " time steps of dt = " << s.dt
+      << " s, more than the " << kMaxSteps << " steps a run can take";
+    if (s.time_step.value <= 0 && s.dt < 1e-9)
+      m << " (dt is time_step.rayleigh_fraction = " << s.time_step.rayleigh_fraction
+        << " of the Rayleigh time " << s.rayleigh_time
+        << " s of the smallest, softest particle: check youngs_modulus and density)";
+    throw Error(m.str());
+  };
+  check("settle.min_time", s.settle.min_time);
+  check("settle.max_time", s.settle.max_time);
+  check("run.duration", s.run_duration);
+  check("output.snapshot_interval", s.output.snapshot_interval);
+  check("output.series_interval", s.output.series_interval);
+  check("output.checkpoint_interval", s.output.checkpoint_interval);
+  for (const FillSpec& f : s.fills) {
+    check("fill '" + f.name + "': start_time", f.start_time);
+    // a pour's default max_time is five times its count at its rate
+    check("fill '" + f.name + "': max_time", f.max_time);
+  }
 }
 
 }  // namespace
@@ -171,6 +204,7 @@ void finalize_scene(Scene& s) {
     if (p.type < 0 || static_cast<std::size_t>(p.type) >= nt)
       throw Error("particle " + p.origin + ": unknown particle type");
   if (!(s.skin > 0)) throw Error("neighbours.skin must be > 0");
+  check_step_counts(s);
 }
 
 }  // namespace screwdem
