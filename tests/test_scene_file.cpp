@@ -119,6 +119,22 @@ TEST_CASE("a time beyond the steps a run can take is refused by its key", "[scen
   CHECK(error_of(kBase + fill + "rate = 100\n") == "no error");
 }
 
+TEST_CASE("initial motions beyond any granular flow's are refused by the key", "[scene_file]") {
+  // a spin of 1e300 rad/s once ran to the end with an infinite rotational energy
+  const std::string fill =
+      "[[fill]]\nname = \"spun\"\ntype = \"p\"\ncount = 10\n"
+      "region = { min = [0.01, 0.01, 0.01], max = [0.09, 0.09, 0.09] }\n";
+  CHECK_THAT(error_of(kBase + fill + "angular_velocity = [1e300, 0, 0]\n"),
+             Contains("fill 'spun': |angular_velocity| 1e+300 rad/s is above the 1e+08 rad/s"));
+  CHECK_THAT(error_of(kBase + fill + "velocity_spread = 2e4\n"),
+             Contains("fill 'spun': velocity_spread 20000 m/s is above the 10000 m/s"));
+  CHECK_THAT(error_of(kBase + "[[particles]]\ntype = \"p\"\nposition = [0.05, 0.05, 0.05]\n"
+                              "velocity = [0, 0, -3e4]\n"),
+             Contains("particle bad.toml:") && Contains("|velocity| 30000 m/s"));
+  CHECK(error_of(kBase + fill + "velocity = [0, 0, -100]\nangular_velocity = [0, 1e4, 0]\n") ==
+        "no error");
+}
+
 TEST_CASE("the thread balance is named in the scene, lists by default", "[scene_file]") {
   auto with = [](const std::string& line) {
     std::string t = kBase;

@@ -88,6 +88,37 @@ void check_step_counts(const Scene& s) {
   }
 }
 
+// Initial motions far beyond any granular flow's (a bullet is 1e3 m/s): a
+// particle at them leaves the bed in a step, and their energies overflow (a
+// spin of 1e300 rad/s wrote an infinite rotational energy in every row).
+inline constexpr double kMaxSpeed = 1e4;  // m/s
+inline constexpr double kMaxSpin = 1e8;   // rad/s
+
+void check_initial_motion(const std::string& who, const std::string& key, double value,
+                          double limit, const char* unit) {
+  if (value <= limit) return;
+  std::ostringstream m;
+  m << who << ": " << key << " " << value << " " << unit << " is above the " << limit << " "
+    << unit << " a particle may start at";
+  throw Error(m.str());
+}
+
+void check_initial_motions(const Scene& s) {
+  for (const FillSpec& f : s.fills) {
+    const std::string who = "fill '" + f.name + "'";
+    check_initial_motion(who, "|velocity|", f.velocity.stableNorm(), kMaxSpeed, "m/s");
+    check_initial_motion(who, "velocity_spread", f.velocity_spread, kMaxSpeed, "m/s");
+    check_initial_motion(who, "|angular_velocity|", f.angular_velocity.stableNorm(), kMaxSpin, "rad/s");
+    check_initial_motion(who, "angular_velocity_spread", f.angular_velocity_spread, kMaxSpin,
+                         "rad/s");
+  }
+  for (const ExplicitParticle& p : s.explicit_particles) {
+    const std::string who = "particle " + p.origin;
+    check_initial_motion(who, "|velocity|", p.velocity.stableNorm(), kMaxSpeed, "m/s");
+    check_initial_motion(who, "|angular_velocity|", p.angular_velocity.stableNorm(), kMaxSpin, "rad/s");
+  }
+}
+
 }  // namespace
 
 void finalize_scene(Scene& s) {
@@ -205,6 +236,7 @@ void finalize_scene(Scene& s) {
       throw Error("particle " + p.origin + ": unknown particle type");
   if (!(s.skin > 0)) throw Error("neighbours.skin must be > 0");
   check_step_counts(s);
+  check_initial_motions(s);
 }
 
 }  // namespace screwdem
