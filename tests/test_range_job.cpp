@@ -4,6 +4,7 @@
 // with two ranks, and a worker rank's rounds on a constructed channel.
 #include <catch2/catch.hpp>
 #include <deque>
+#include <fstream>
 
 #include "app/rank_channel.h"
 #include "app/sweep_file.h"
@@ -14,6 +15,18 @@
 using namespace screwdem;
 using namespace screwdem::test;
 using Catch::Matchers::Contains;
+
+TEST_CASE("screwdem range refuses a base scene without a feeder", "[range]") {
+  // the protocol's [feeder] keys once turned a pour into the study's full feeder
+  const fs::path dir = tiny_sweep_dir("range-no-feeder");
+  std::ofstream(dir / "pour.toml") << "[scene]\nname = \"pour\"\n";
+  const std::vector<std::string> range = {SCREWDEM_CLI, "range", "A", "--base",
+                                          (dir / "pour.toml").string(), "--out",
+                                          (dir / "out").string(), "--quiet"};
+  CHECK(wait_command(start_command(range, dir / "log"), 60) == 1);
+  CHECK_THAT(slurp(dir / "log"), Contains("pour.toml: the working range needs a feeder scene"));
+  CHECK_FALSE(fs::exists(dir / "out" / "cases"));
+}
 
 TEST_CASE("screwdem range prints a working range with its evidence and resumes", "[range]") {
   const fs::path dir = tiny_sweep_dir("range");

@@ -16,6 +16,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/stop_signals.h"
+#include "core/text_file.h"
+#include "io/toml_reader.h"
 #include "app/sweep_file.h"
 #include "app/sweep_plan.h"
 #include "app/sweep_runner.h"
@@ -140,7 +142,22 @@ std::vector<std::pair<std::string, std::string>> range_protocol_settings(const R
   return s;
 }
 
+namespace {
+
+// the base scene is a feeder's: the protocol sets [feeder] keys, which on
+// any other scene would build the study's full-size feeder without a word
+void require_feeder_base(const RangeJobSpec& spec) {
+  if (spec.base == "builtin") return;
+  const toml::table base = parse_toml(read_text_file(spec.base, "a base scene"), spec.base);
+  if (!base.contains("feeder"))
+    throw Error(spec.base + ": the working range needs a feeder scene (a [feeder] table); this "
+                            "scene has none");
+}
+
+}  // namespace
+
 RangeJobResult run_range_job(const RangeJobSpec& given, RankChannel* channel) {
+  require_feeder_base(given);
   RangeJobSpec spec = given;
   const int ranks = channel ? channel->size() : 1;
   // every rank gets a probe in each round (the first round: the two ends)
