@@ -1,8 +1,10 @@
 // `screwdem judge` on a plain run's folder (a `screwdem run --out`, which
 // keeps no scene.toml beside its results): the scene comes from the run's
 // own record (/scene/source), and the verdict is the one the scene file
-// gives; a folder that is no completed run is refused by name.
+// gives; another scene is warned of, a folder without its record or without
+// a completed run refused by name.
 #include <catch2/catch.hpp>
+#include <fstream>
 
 #include "sweep_support.h"
 
@@ -34,6 +36,23 @@ TEST_CASE("screwdem judge reads a plain run's scene from its record", "[judge]")
                                      dir / "judge-scene.log"),
                        60) == 0);
   CHECK(slurp(dir / "moved" / "judgement.json") == from_record);
+
+  // another scene is said to be one, and its verdict is by its own geometry
+  std::string other = slurp(dir / "elsewhere.toml");
+  other.replace(other.find("rpm = 600"), 9, "rpm = 300");
+  std::ofstream(dir / "other.toml") << other;
+  REQUIRE(wait_command(start_command({SCREWDEM_CLI, "judge", (dir / "moved").string(), "--scene",
+                                      (dir / "other.toml").string()},
+                                     dir / "judge-other.log"),
+                       60) == 0);
+  CHECK_THAT(slurp(dir / "judge-other.log"),
+             Contains("warning: ") && Contains("other.toml resolves to other values"));
+  // without its record beside it no other run's file is judged
+  fs::remove(dir / "moved" / "tiny-feeder.h5");
+  CHECK(wait_command(start_command({SCREWDEM_CLI, "judge", (dir / "moved").string()},
+                                   dir / "judge-no-record.log"),
+                     60) == 1);
+  CHECK_THAT(slurp(dir / "judge-no-record.log"), Contains("no tiny-feeder.h5 beside summary.json"));
 
   // a folder that holds no completed run
   fs::create_directories(dir / "empty");

@@ -1,5 +1,6 @@
 #include "app/feeder_verdict.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -101,6 +102,22 @@ SceneSetup recorded_setup(const std::string& h5_path) {
   return read_setup_text(text, origin);
 }
 
+// A verdict by another scene's geometry would be wrong: a scene named on
+// the command line that resolves to other values than the run recorded
+// (every default written out) is said to be so. A warning, not a refusal:
+// a run recorded by an older build lacks the defaults added since.
+void warn_unless_scene_of_run(const SceneSetup& setup, const std::string& scene,
+                              const std::string& h5_path) {
+  const h5::Handle file = h5::open_file(h5_path);
+  if (!h5::exists(file.id(), "/scene/resolved")) return;
+  if (h5::read_string(file.id(), "/scene/resolved") == setup.scene.resolved_text) return;
+  std::fprintf(stderr,
+               "warning: %s resolves to other values than the scene recorded in %s "
+               "(/scene/resolved): the verdict is by %s; leave --scene out to judge by the "
+               "run's own scene\n",
+               scene.c_str(), h5_path.c_str(), scene.c_str());
+}
+
 }  // namespace
 
 std::optional<FeederJudgement> judge_run_folder(const std::string& folder,
@@ -110,9 +127,12 @@ std::optional<FeederJudgement> judge_run_folder(const std::string& folder,
   const fs::path dir(folder);
   const auto summary = RunSummaryFile::read((dir / "summary.json").string());
   if (!summary || !summary->completed()) return std::nullopt;
-  // the run's file is NAME.h5 beside its summary (the folder may have moved since)
-  fs::path h5 = summary->text("hdf5");
-  if (h5.empty() || !fs::exists(h5)) h5 = dir / (summary->text("scene") + ".h5");
+  // the run's file is NAME.h5 beside its summary, wherever the folder has
+  // moved since (the path summary.json gives may be another run's by now)
+  const fs::path h5 = dir / (summary->text("scene") + ".h5");
+  if (!fs::exists(h5))
+    throw Error(folder + ": no " + h5.filename().string() +
+                " beside summary.json: the run's record is needed to judge it");
   const fs::path beside = dir / "scene.toml";
   const std::string scene = !scene_file.empty()      ? scene_file
                             : fs::exists(beside)     ? beside.string()
@@ -120,6 +140,7 @@ std::optional<FeederJudgement> judge_run_folder(const std::string& folder,
   const SceneSetup setup = !scene_file.empty() || fs::exists(beside) ? read_setup_file(scene)
                                                                      : recorded_setup(h5.string());
   if (!setup.feeder.present) throw Error(scene + ": judging a run needs a [feeder] scene");
+  if (!scene_file.empty()) warn_unless_scene_of_run(setup, scene, h5.string());
   const RunRecord record(h5.string());
   FeederJudgement j = judge_feeder_run(setup, record, summary->number("run_start_s"),
                                        summary->number("simulated_time_s"), folder, title);
