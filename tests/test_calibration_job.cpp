@@ -6,8 +6,8 @@
 // second run replays every round from disk without running a probe, and
 // one stopped by SIGTERM part way continues from the probes it finished.
 #include <catch2/catch.hpp>
-
 #include <cmath>
+#include <fstream>
 
 #include "app/calibration_job.h"
 #include "sweep_support.h"
@@ -55,6 +55,27 @@ TEST_CASE("calibrate reads nested summary keys and array elements", "[calibratio
   CHECK(std::isnan(summary_value(text, "centre_of_mass_m[3]")));
   CHECK(std::isnan(summary_value(text, "regime")));
   CHECK(std::isnan(summary_value(text, "bulk.missing")));
+}
+
+TEST_CASE("calibrate refuses a target key that names no number in the probes' summaries",
+          "[calibration][cli]") {
+  // a misspelt key once gave a report of dashes and nulls, and exit status 0
+  const fs::path dir = fs::path(SCREWDEM_BINARY_DIR) / "test-output" / "calibration" / "bad-key";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path source = fs::path(SCREWDEM_SOURCE_DIR) / "data" / "calibration";
+  fs::copy_file(source / "roll.toml", dir / "roll.toml");
+  std::string text = slurp(source / "roll-rolling-friction.toml");
+  text.replace(text.find("key = \"centre_of_mass_m[0]\""), 27, "key = \"centre_of_mass[0]\"");
+  text.replace(text.find("rounds = 10"), 11, "rounds = 1");
+  std::ofstream(dir / "bad.toml") << text;
+  const std::vector<std::string> args = {SCREWDEM_CLI, "calibrate", (dir / "bad.toml").string(),
+                                         "--out", (dir / "out").string(), "--quiet"};
+  CHECK(wait_command(start_command(args, dir / "log"), 120) == 1);
+  const std::string log = slurp(dir / "log");
+  CHECK_THAT(log.c_str(), Catch::Matchers::Contains(
+                              "bad.toml: targets: key \"centre_of_mass[0]\" names no number in") &&
+                              Catch::Matchers::Contains(" centre_of_mass_m[i] "));
 }
 
 TEST_CASE("calibrate stopped by SIGTERM continues from its finished probes", "[calibration][cli]") {

@@ -77,6 +77,8 @@ TEST_CASE("a sweep file's mistakes are refused with its line", "[sweep]") {
                                            "\"feeder.rpm\" = [300]\n",
                                     f),
                     Contains("bad.toml:4: set.\"feeder.rpm\": also a parameter (line 6)"));
+  CHECK_THROWS_WITH(read_sweep_text(head + "[parameters]\n\"scene.name\" = [\"a\", \"b\"]\n", f),
+                    Contains("bad.toml:4") && Contains("scene.name cannot be set or varied"));
   // checked against the scene when planned: the value's own line
   const SweepSpec bad_value = read_sweep_text(
       head + "[parameters]\n\"feeder.rpm\" = [300,\n  -5e9]\n\"contact.cohesion\" = [0]\n", f);

@@ -129,6 +129,54 @@ std::string slurp(const fs::path& path) {
   return s.str();
 }
 
+// the node at `key` ("a.b[2]") in a summary's JSON, or nullptr
+const nlohmann::json* summary_node(const nlohmann::json& j, const std::string& key) {
+  if (j.is_discarded()) return nullptr;
+  const nlohmann::json* at = &j;
+  std::size_t i = 0;
+  while (i < key.size() && at) {
+    if (key[i] == '.') ++i;
+    if (key[i] == '[') {
+      const std::size_t close = key.find(']', i);
+      if (close == std::string::npos || !at->is_array()) return nullptr;
+      const std::string digits = key.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+        return nullptr;
+      const std::size_t index = std::stoul(digits);
+      at = index < at->size() ? &(*at)[index] : nullptr;
+      i = close + 1;
+      continue;
+    }
+    const std::size_t end = key.find_first_of(".[", i);
+    const std::string name = key.substr(i, end == std::string::npos ? std::string::npos : end - i);
+    at = at->is_object() && at->contains(name) ? &(*at)[name] : nullptr;
+    i = end == std::string::npos ? key.size() : end;
+  }
+  return at;
+}
+
+// a target's value in a completed probe's summary.json: a number, or NaN
+// where the run has none (null: not measured in it); a key that names
+// nothing there, or no number, is a mistake of the calibration file,
+// refused with the numbers the summary does give
+double target_value(const std::string& summary, const FitTarget& target, const fs::path& path,
+                    const std::string& file) {
+  const nlohmann::json j = nlohmann::json::parse(summary, nullptr, false);
+  const nlohmann::json* at = summary_node(j, target.key);
+  if (at && at->is_number()) return at->get<double>();
+  if (at && at->is_null()) return kNaN;
+  std::string numbers;
+  if (j.is_object())
+    for (const auto& [key, value] : j.items()) {
+      if (value.is_number() || value.is_null()) numbers += " " + key;
+      if (value.is_array()) numbers += " " + key + "[i]";
+      if (value.is_object()) numbers += " " + key + ".KEY";
+    }
+  throw Error(file + ": targets: key \"" + target.key + "\" names no number in " + path.string() +
+              (at ? " (it is " + std::string(at->type_name()) + ")" : "") +
+              "; the numbers there:" + numbers);
+}
+
 // the round's probes run, then each target read from its scene's summary.json
 struct Evaluation {
   const CalibrationSpec& spec;
@@ -165,7 +213,7 @@ struct Evaluation {
         }
         for (std::size_t t = 0; t < spec.targets.size(); ++t)
           if (completed && spec.targets[t].scene == spec.scenes[s].name)
-            values[p][t] = summary_value(text, spec.targets[t].key);
+            values[p][t] = target_value(text, spec.targets[t], dir / "summary.json", spec.file);
       }
     return values;
   }
@@ -174,29 +222,8 @@ struct Evaluation {
 }  // namespace
 
 double summary_value(const std::string& json_text, const std::string& key) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::exception&) {
-    return kNaN;
-  }
-  const nlohmann::json* at = &j;
-  std::size_t i = 0;
-  while (i < key.size() && at) {
-    if (key[i] == '.') ++i;
-    if (key[i] == '[') {
-      const std::size_t close = key.find(']', i);
-      if (close == std::string::npos || !at->is_array()) return kNaN;
-      const std::size_t index = std::stoul(key.substr(i + 1, close - i - 1));
-      at = index < at->size() ? &(*at)[index] : nullptr;
-      i = close + 1;
-      continue;
-    }
-    const std::size_t end = key.find_first_of(".[", i);
-    const std::string name = key.substr(i, end == std::string::npos ? std::string::npos : end - i);
-    at = at->is_object() && at->contains(name) ? &(*at)[name] : nullptr;
-    i = end == std::string::npos ? key.size() : end;
-  }
+  const nlohmann::json j = nlohmann::json::parse(json_text, nullptr, false);
+  const nlohmann::json* at = summary_node(j, key);
   return at && at->is_number() ? at->get<double>() : kNaN;
 }
 

@@ -150,6 +150,10 @@ std::vector<SweepParameter> read_values(TomlTable& root, const toml::table& tabl
     } catch (const Error& err) {
       throw Error(at + err.what());
     }
+    // each case's scene is named after the case (its files' stem in its folder)
+    if (p.path.text == "scene.name")
+      throw Error(at + "the sweep names each case's scene after the case; scene.name cannot be "
+                       "set or varied");
     if (!varied) {
       p.values.push_back(*e.value);
       p.value_lines.push_back(p.line);
