@@ -135,6 +135,24 @@ TEST_CASE("initial motions beyond any granular flow's are refused by the key", "
         "no error");
 }
 
+TEST_CASE("contradictions in a scene are refused by the key", "[scene_file]") {
+  // each was once taken without a word
+  const std::string trough = "[[walls]]\nname = \"t\"\nmaterial = \"glass\"\nshape = \"trough\"\n"
+                             "start = [0.01, 0.05, 0.05]\nend = [0.09, 0.05, 0.05]\nradius = 0.02\n";
+  CHECK_THAT(error_of(kBase + trough + "opening = [0, 0, 0]\n"),
+             Contains("walls[0].opening: expected a direction across the trough's axis"));
+  CHECK_THAT(error_of(kBase + trough + "opening = [2, 0, 0]\n"),
+             Contains("walls[0].opening") && Contains("got [2, 0, 0]"));
+  CHECK(error_of(kBase + trough + "opening = [0, 1, 1]\n") == "no error");
+  CHECK_THAT(error_of(kBase + trough + trough), Contains("walls[1].name: two walls named \"t\""));
+  CHECK_THAT(error_of(std::string(kBase).replace(kBase.find("[settle]\n"), 9,
+                                                 "[settle]\nmin_time = 0.5\nmax_time = 0.05\n")),
+             Contains("settle.max_time: expected at least min_time"));
+  const std::string box = "[[measure.box]]\nname = \"b\"\nmin = [0, 0, 0]\nmax = [0.1, 0.1, 0.1]\n";
+  CHECK_THAT(error_of(kBase + "[measure]\n" + box + box),
+             Contains("measure.box[1].name: a second box named \"b\""));
+}
+
 TEST_CASE("the thread balance is named in the scene, lists by default", "[scene_file]") {
   auto with = [](const std::string& line) {
     std::string t = kBase;

@@ -23,6 +23,14 @@ MeasureSpec read_measure_spec(TomlTable& t) {
   for (TomlTable& b : t.tables("box")) {
     MeasureBox box;
     box.name = b.text("name");
+    // each box is a series column, force_NAME
+    if (box.name.empty() || box.name.find_first_of("/\\ .") != std::string::npos)
+      b.fail("name", "expected a name of letters, digits, '_' and '-' (the series force_" +
+                         box.name + "), got \"" + box.name + "\"");
+    for (const MeasureBox& other : m.boxes)
+      if (other.name == box.name)
+        b.fail("name", "a second box named \"" + box.name + "\" (each is the series force_" +
+                           box.name + ")");
     const Vec3 lo = b.vec3("min"), hi = b.vec3("max");
     if (!((hi - lo).array() > 0).all()) b.fail("max", "expected max > min on every axis (m)");
     box.box = Aabb::from(lo, hi);

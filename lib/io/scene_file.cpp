@@ -222,6 +222,9 @@ void read_walls(TomlTable& root, const std::vector<std::string>& material_names,
   for (TomlTable& t : root.tables("walls")) {
     Body b;
     b.name = t.text("name");
+    for (const Body& other : s.bodies)
+      if (other.name == b.name)
+        t.fail("name", "two walls named \"" + b.name + "\" (loads and messages name a wall)");
     b.material = find_name(material_names, t, "material", "material");
     WallShapes shapes = read_wall_shape(t, wall_context);
     b.parts = std::move(shapes.parts);
@@ -286,6 +289,9 @@ void read_time_and_phases(TomlTable& root, Scene& s) {
   s.settle_enabled = st.boolean("enabled", true);
   s.settle.min_time = st.number("min_time", s.settle.min_time, Range::non_negative());
   s.settle.max_time = st.number("max_time", s.settle.max_time, Range::non_negative());
+  if (s.settle.max_time < s.settle.min_time)
+    st.fail("max_time", "expected at least min_time (" + std::to_string(s.settle.min_time) +
+                            " s): settling would stop before it may end");
   s.settle.kinetic_energy_per_particle =
       st.number("kinetic_energy_per_particle", s.settle.kinetic_energy_per_particle, Range::positive());
   st.finish();

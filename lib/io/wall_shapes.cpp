@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "core/error.h"
 #include "geometry/analytic_shapes.h"
@@ -137,6 +138,17 @@ WallShapes read_wall_shape(TomlTable& w, const WallShapeContext& context) {
     } else if (shape == "trough") {
       // the shell is the half opposite the opening
       const Vec3 opening = w.vec3("opening", Vec3::UnitZ());
+      // the shell's arc is centred on -opening across the axis: an opening
+      // along the axis (or none) leaves it no direction
+      const Vec3 axis = (end - start).norm() > 0 ? Vec3((end - start).normalized()) : Vec3::Zero();
+      if (!(opening.norm() > 0) ||
+          !((opening - opening.dot(axis) * axis).norm() > 1e-9 * opening.norm()))
+      {
+        std::ostringstream got;
+        got << "expected a direction across the trough's axis (start to end), got [" << opening.x()
+            << ", " << opening.y() << ", " << opening.z() << "]";
+        w.fail("opening", got.str());
+      }
       const double half = w.number("half_angle", M_PI / 2, Range::between(1e-3, M_PI));
       add(out, std::make_shared<CylinderShell>(start, end, radius, Vec3(-opening), half), "trough");
     } else {
