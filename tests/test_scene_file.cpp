@@ -220,4 +220,7 @@ TEST_CASE("a scene path that is a folder is refused as a folder", "[scene_file]"
   CHECK_THROWS_WITH(read_setup_file(dir), Contains(dir + ": is a folder, expected a scene file"));
   CHECK_THROWS_WITH(read_setup_file(dir + "/none.toml"),
                     Contains("none.toml: cannot open a scene file: No such file or directory"));
+  // a device that never ends is refused at the size limit, not read until the memory is gone
+  CHECK_THROWS_WITH(read_setup_file("/dev/zero"),
+                    Contains("/dev/zero: more than 512 MiB, expected a scene file"));
 }

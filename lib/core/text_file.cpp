@@ -3,7 +3,7 @@
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <string>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -20,10 +20,18 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   if (!in)
     throw Error(path + ": cannot open " + what +
                 (errno != 0 ? ": " + system_reason(errno) : std::string()));
-  std::ostringstream text;
-  text << in.rdbuf();
+  // read in pieces up to the limit: a device or a pipe (/dev/zero) has no
+  // size to check first, and would fill the memory
+  std::string text;
+  char piece[1 << 16];
+  while (in.read(piece, sizeof piece) || in.gcount() > 0) {
+    text.append(piece, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes)
+      throw Error(path + ": more than " + std::to_string(kMaxTextFileBytes >> 20) +
+                  " MiB, expected " + what + " (a text file)");
+  }
   if (in.bad()) throw Error(path + ": cannot read " + what + " to its end");
-  return text.str();
+  return text;
 }
 
 }  // namespace screwdem
