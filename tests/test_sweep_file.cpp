@@ -79,6 +79,13 @@ TEST_CASE("a sweep file's mistakes are refused with its line", "[sweep]") {
                     Contains("bad.toml:4: set.\"feeder.rpm\": also a parameter (line 6)"));
   CHECK_THROWS_WITH(read_sweep_text(head + "[parameters]\n\"scene.name\" = [\"a\", \"b\"]\n", f),
                     Contains("bad.toml:4") && Contains("scene.name cannot be set or varied"));
+  {
+    std::string many = head + "[parameters]\n";
+    for (const char* key : {"a", "b", "c", "d", "e", "f"})
+      many += std::string("\"contact.") + key + "\" = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]\n";
+    CHECK_THROWS_WITH(read_sweep_text(many, f),
+                      Contains("10 x 10 x 10 x 10 x 10 x 10 = 1000000 cases, more than the 100000"));
+  }
   // checked against the scene when planned: the value's own line
   const SweepSpec bad_value = read_sweep_text(
       head + "[parameters]\n\"feeder.rpm\" = [300,\n  -5e9]\n\"contact.cohesion\" = [0]\n", f);

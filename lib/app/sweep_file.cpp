@@ -266,6 +266,19 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
   if (spec.parameters.empty())
     root.fail("parameters",
               "a sweep needs a [parameters] table with at least one key path to vary");
+  // the cases are planned, listed and tabled all at once: a product past
+  // this is a mistake (a million cases took minutes and gigabytes to list)
+  constexpr double kMaxCases = 1e5;
+  double cases = 1;
+  for (const SweepParameter& p : spec.parameters) cases *= static_cast<double>(p.values.size());
+  if (cases > kMaxCases) {
+    std::string sizes;
+    for (const SweepParameter& p : spec.parameters)
+      sizes += (sizes.empty() ? "" : " x ") + std::to_string(p.values.size());
+    root.fail("parameters", "the product of the values is " + sizes + " = " +
+                                std::to_string(static_cast<long long>(cases)) +
+                                " cases, more than the 100000 a sweep may plan; split it");
+  }
   for (const SweepParameter& p : spec.parameters)
     for (const SweepParameter& s : spec.settings)
       if (p.path.text == s.path.text)
