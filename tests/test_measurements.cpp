@@ -69,3 +69,16 @@ TEST_CASE("a box's contact force is the sum of a static stack's loads, N (N - 1)
     CHECK(f[2] == 0.0);
   }
 }
+
+TEST_CASE("a velocity field of more cells than it may hold is refused by its key", "[measure]") {
+  // a cell of 1e-7 m once overflowed each axis's count, and the wrapped
+  // product passed the limit until the allocation failed
+  const Scene scene = test::make_scene({}, "[domain]\nmin = [0, 0, 0]\nmax = [0.1, 0.1, 0.1]\n");
+  MeasureSpec spec;
+  spec.velocity_field.enabled = true;
+  spec.velocity_field.cell = 1e-7;
+  CHECK_THROWS_WITH(Measurements(scene, spec, ScrewContext{}),
+                    Catch::Contains("measure.velocity_field.cell = 1e-07 m makes 1e+18 cells"));
+  spec.velocity_field.cell = 0.005;
+  CHECK_NOTHROW(Measurements(scene, spec, ScrewContext{}));
+}
