@@ -52,6 +52,10 @@ TEST_CASE("an unknown key is refused with file, line and the keys expected", "[s
   CHECK_THAT(e, Contains(second_line_after_base()));
   CHECK_THAT(e, Contains("unknown key 'contact.sliding_frction'"));
   CHECK_THAT(e, Contains("sliding_friction"));
+  // a misspelt optional table: the tables the scene leaves out are expected too
+  const std::string table = error_of(kBase + "[feder]\nrpm = 600\n");
+  CHECK_THAT(table, Contains("unknown key 'feder'") && Contains(" feeder ") &&
+                        Contains(" bulk ") && Contains(" initial_overlap "));
 }
 
 TEST_CASE("a wrong type is refused with file, line and key", "[scene_file]") {

@@ -33,7 +33,8 @@ TomlTable::TomlTable(toml::table& table, std::string file, std::string path)
     : table_(&table),
       file_(std::move(file)),
       path_(std::move(path)),
-      used_(std::make_shared<std::vector<std::string>>()) {}
+      used_(std::make_shared<std::vector<std::string>>()),
+      asked_(std::make_shared<std::vector<std::string>>()) {}
 
 std::string TomlTable::key_path(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
@@ -56,7 +57,10 @@ void TomlTable::fail(std::string_view key, const std::string& what) const {
 
 const toml::node* TomlTable::get(std::string_view key) const { return table_->get(key); }
 
-bool TomlTable::has(std::string_view key) const { return get(key) != nullptr; }
+bool TomlTable::has(std::string_view key) const {
+  asked_->emplace_back(key);
+  return get(key) != nullptr;
+}
 
 bool TomlTable::given(std::string_view key) const {
   const toml::node* n = get(key);
@@ -214,6 +218,7 @@ void TomlTable::finish() const {
     if (v.source().begin.line > 0) m << ":" << v.source().begin.line;
     m << ": unknown key '" << key_path(k.str()) << "'";
     std::vector<std::string> known(used_->begin(), used_->end());
+    known.insert(known.end(), asked_->begin(), asked_->end());
     std::sort(known.begin(), known.end());
     known.erase(std::unique(known.begin(), known.end()), known.end());
     if (!known.empty()) {

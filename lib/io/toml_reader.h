@@ -75,6 +75,9 @@ class TomlTable {
   toml::table* table_;
   std::string file_, path_;
   std::shared_ptr<std::vector<std::string>> used_;
+  // keys asked for with has() (an optional table such as [feeder]): named
+  // among those expected when an unknown key is refused, though not read
+  std::shared_ptr<std::vector<std::string>> asked_;
 };
 
 /// Parse TOML text; a syntax error becomes an Error with file and line.
