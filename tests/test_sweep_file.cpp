@@ -86,6 +86,10 @@ TEST_CASE("a sweep file's mistakes are refused with its line", "[sweep]") {
     CHECK_THROWS_WITH(read_sweep_text(many, f),
                       Contains("10 x 10 x 10 x 10 x 10 x 10 = 1000000 cases, more than the 100000"));
   }
+  CHECK_THROWS_WITH(read_sweep_text("[sweep]\nbase = \"tiny-feeder.toml\"\ncheckpoint_interval = -1\n"
+                                    "[parameters]\n\"feeder.rpm\" = [300]\n",
+                                    f),
+                    Contains("bad.toml:3") && Contains("checkpoint_interval: expected a number"));
   // checked against the scene when planned: the value's own line
   const SweepSpec bad_value = read_sweep_text(
       head + "[parameters]\n\"feeder.rpm\" = [300,\n  -5e9]\n\"contact.cohesion\" = [0]\n", f);

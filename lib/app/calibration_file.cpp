@@ -95,7 +95,9 @@ CalibrationSpec read_calibration_text(std::string_view text, const std::string& 
   TomlTable c = root.table("calibration");
   spec.name = c.text("name", fs::path(file).stem().string());
   spec.output = c.text("output", "");
-  spec.checkpoint_interval = c.number("checkpoint_interval", -1.0);
+  spec.checkpoint_interval = c.number("checkpoint_interval", -1.0);  // -1: not given
+  if (spec.checkpoint_interval < 0 && c.given("checkpoint_interval"))
+    c.fail("checkpoint_interval", "expected a number of seconds >= 0 (0: no checkpoints)");
   spec.settings.max_rounds = static_cast<int>(c.integer("rounds", 8, 1, 100));
   spec.settings.tolerance = c.number("tolerance", 0.01, Range::between(1e-6, 0.5));
   spec.settings.max_step = c.number("max_step", 0.5, Range::between(1e-3, 1.0));

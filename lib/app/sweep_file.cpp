@@ -111,7 +111,8 @@ void read_sweep_table(TomlTable& root, const std::string& file, SweepSpec& spec)
   const std::string base = sweep.text("base", "builtin");
   spec.output = sweep.text("output", "");
   spec.checkpoint_interval = sweep.number("checkpoint_interval", -1.0, Range::any());
-  if (spec.checkpoint_interval < 0 && spec.checkpoint_interval != -1.0)
+  // -1: not given (the base's, else a tenth of the run), written back as the default
+  if (spec.checkpoint_interval < 0 && sweep.given("checkpoint_interval"))
     sweep.fail("checkpoint_interval", "expected a number of seconds >= 0 (0: no checkpoints)");
   spec.share_beds = sweep.boolean("share_beds", true);
   sweep.finish();
