@@ -59,5 +59,10 @@ TEST_CASE("screwdem judge reads a plain run's scene from its record", "[judge]")
   CHECK(wait_command(start_command({SCREWDEM_CLI, "judge", (dir / "empty").string()},
                                    dir / "empty.log"),
                      60) == 1);
-  CHECK_THAT(slurp(dir / "empty.log"), Contains("empty: not a completed run"));
+  CHECK_THAT(slurp(dir / "empty.log"), Contains("screwdem: error: ") &&
+                                          Contains("empty: not a completed run"));
+  CHECK(wait_command(start_command({SCREWDEM_CLI, "judge", (dir / "none").string()},
+                                   dir / "none.log"),
+                     60) == 1);
+  CHECK_THAT(slurp(dir / "none.log"), Contains("none: no such folder, expected a run's folder"));
 }

@@ -2,6 +2,7 @@
 // feeder runs (a run's --out folder, a sweep case, a range probe): the
 // regime told apart from an emptied bin, the designer's figures, pictures.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,12 +19,27 @@ struct JudgeArgs {
   std::string scene;
 };
 
+// a figure, or "-" where the run gives none (DischargeFigures' -1)
+std::string figure(double v, const char* format) {
+  if (!(v >= 0)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
 int judge(const JudgeArgs& a) {
   int unfinished = 0;
   for (const std::string& folder : a.folders) {
+    if (!std::filesystem::is_directory(folder)) {
+      std::fprintf(stderr, "screwdem: error: %s: no such folder, expected a run's folder\n",
+                   folder.c_str());
+      ++unfinished;
+      continue;
+    }
     const auto j = judge_run_folder(folder, a.scene, folder);
     if (!j) {
-      std::fprintf(stderr, "%s: not a completed run (no summary.json saying completed)\n",
+      std::fprintf(stderr,
+                   "screwdem: error: %s: not a completed run (no summary.json saying completed)\n",
                    folder.c_str());
       ++unfinished;
       continue;
@@ -33,10 +49,11 @@ int judge(const JudgeArgs& a) {
                 j->regime.reason.c_str());
     std::printf("  bed above the screw at the end: %.0f particles (empty below %.0f)\n",
                 j->regime.bed_at_end, j->min_bed);
-    std::printf("  mass flow %.4g kg/s, volumetric efficiency %.3g, CV over a blade pass %.3g, "
-                "over a revolution %.3g, specific drive energy %.4g J/kg\n",
-                f.mean_mass_flow, f.volumetric_efficiency, f.cv_blade_pass, f.cv_revolution,
-                f.specific_drive_energy);
+    std::printf("  mass flow %.4g kg/s, volumetric efficiency %s, CV over a blade pass %s, "
+                "over a revolution %s, specific drive energy %s J/kg\n",
+                f.mean_mass_flow, figure(f.volumetric_efficiency, "%.3g").c_str(),
+                figure(f.cv_blade_pass, "%.3g").c_str(), figure(f.cv_revolution, "%.3g").c_str(),
+                figure(f.specific_drive_energy, "%.4g").c_str());
     for (const std::string& p : j->pictures) std::printf("  %s\n", p.c_str());
   }
   return unfinished ? 1 : 0;
