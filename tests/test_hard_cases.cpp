@@ -563,7 +563,20 @@ TEST_CASE("a non-finite particle state stops the run, naming the particle and th
     if (field == 3) p.force[i].x() = -inf;
     if (field == 4) p.torque[i].z() = nan;
     INFO("field " << field);
-    CHECK_THROWS_WITH(sim.step(), Contains("particle id 1 ") && Contains("at step 11 "));
+    // the message names the field among those not finite (the step may have
+    // spread it: an infinite velocity drifts the position to infinity)
+    const char* names[] = {"position", "velocity", "angular velocity", "force", "torque"};
+    std::string message;
+    try {
+      sim.step();
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    CHECK_THAT(message, Contains("particle id 1 ") && Contains("at step 11 "));
+    const std::size_t from = message.find("has a non-finite ");
+    REQUIRE(from != std::string::npos);
+    const std::string listed = message.substr(from, message.find(';', from) - from);
+    CHECK_THAT(listed, Contains(names[field]));
   }
   // added from outside: refused at refresh, before the cell grid sees it
   {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <utility>
 
 #include "core/error.h"
 #include "dem/diagnostics.h"
@@ -301,12 +302,22 @@ void Simulation::check_state(const char* stage) const {
                         p.angular_velocity[i].allFinite() && p.force[i].allFinite() &&
                         p.torque[i].allFinite();
     if (finite) continue;
+    // the fields that are not finite first, then the rest of the particle
+    const std::pair<const char*, const Vec3*> fields[] = {
+        {"position", &p.position[i]},         {"velocity", &p.velocity[i]},
+        {"angular velocity", &p.angular_velocity[i]}, {"force", &p.force[i]},
+        {"torque", &p.torque[i]}};
+    std::string bad;
+    for (const auto& [name, value] : fields)
+      if (!value->allFinite()) bad += (bad.empty() ? "" : ", ") + std::string(name);
     std::ostringstream m;
     m << "non-finite state after stage '" << stage << "' at step " << state_.step
-      << " (t = " << state_.time << " s): particle id " << p.id[i] << " has position ("
-      << p.position[i].transpose() << ") m, velocity (" << p.velocity[i].transpose()
-      << ") m/s, force (" << p.force[i].transpose()
-      << ") N; the run stops here (what was written so far is kept)";
+      << " (t = " << state_.time << " s): particle id " << p.id[i] << " has a non-finite " << bad
+      << "; position (" << p.position[i].transpose() << ") m, velocity ("
+      << p.velocity[i].transpose() << ") m/s, angular velocity ("
+      << p.angular_velocity[i].transpose() << ") rad/s, force (" << p.force[i].transpose()
+      << ") N, torque (" << p.torque[i].transpose() << ") N m, mass " << p.mass[i]
+      << " kg; the run stops here (what was written so far is kept)";
     throw RunFailure(m.str());
   }
 }
