@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "core/error.h"
 
@@ -15,7 +16,15 @@ CellGrid::CellGrid(const Aabb& domain, double cell_size)
   if (!(cell_size > 0)) throw Error("cell grid: cell size must be > 0");
   for (int k = 0; k < 3; ++k) {
     const double n = std::max(1.0, std::floor(domain.size()[k] / cell_size));
-    if (n > 4096) throw Error("cell grid: more than 4096 cells along an axis; enlarge the cells or shrink the domain");
+    if (n > 4096) {
+      std::ostringstream m;
+      m << "the domain, from (" << domain.lo.transpose() << ") to (" << domain.hi.transpose()
+        << ") m, is " << n << " neighbour cells of " << cell_size << " m along " << "xyz"[k]
+        << ", more than 4096: give [domain] min and max around the particles' space (without "
+           "it the domain spans every wall, fill and particle, and one far out makes it this "
+           "large)";
+      throw Error(m.str());
+    }
     dims_[k] = static_cast<int>(n);
   }
   const double cells = double(dims_.x()) * dims_.y() * dims_.z();
