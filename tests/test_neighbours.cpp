@@ -447,7 +447,7 @@ TEST_CASE("a domain of too many cells is refused with its extent and what to giv
   // named neither the domain nor the key that bounds it
   const Aabb far{Vec3(0, 0, 0), Vec3(1e15, 0.1, 0.1)};
   CHECK_THROWS_WITH(CellGrid(far, 0.0044),
-                    Catch::Contains("to (1e+15 0.1 0.1) m") && Catch::Contains("along x") &&
+                    Catch::Contains("to (1e+15, 0.1, 0.1) m") && Catch::Contains("along x") &&
                         Catch::Contains("give [domain] min and max"));
   CHECK_NOTHROW(CellGrid(Aabb{Vec3(0, 0, 0), Vec3(1, 0.1, 0.1)}, 0.0044));
 }

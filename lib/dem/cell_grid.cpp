@@ -18,8 +18,9 @@ CellGrid::CellGrid(const Aabb& domain, double cell_size)
     const double n = std::max(1.0, std::floor(domain.size()[k] / cell_size));
     if (n > 4096) {
       std::ostringstream m;
-      m << "the domain, from (" << domain.lo.transpose() << ") to (" << domain.hi.transpose()
-        << ") m, is " << n << " neighbour cells of " << cell_size << " m along " << "xyz"[k]
+      const Vec3 &lo = domain.lo, &hi = domain.hi;
+      m << "the domain, from (" << lo.x() << ", " << lo.y() << ", " << lo.z() << ") to ("
+        << hi.x() << ", " << hi.y() << ", " << hi.z() << ") m, is " << n << " neighbour cells of " << cell_size << " m along " << "xyz"[k]
         << ", more than 4096: give [domain] min and max around the particles' space (without "
            "it the domain spans every wall, fill and particle, and one far out makes it this "
            "large)";
