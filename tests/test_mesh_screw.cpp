@@ -148,7 +148,9 @@ TEST_CASE("a bad mesh screw is refused with the mesh check's messages", "[mesh_s
                         Catch::Contains("shell 1 of 1") && Catch::Contains("boundary edge"));
   // a closed shaft with no blade: nothing to convey with
   written(cylinder_mesh(0.006, 0.0, 0.1, 32), "bare.stl");
-  CHECK_THROWS_WITH(setup_with("screw = \"bare.stl\""), Catch::Contains("no blade found"));
+  CHECK_THROWS_WITH(setup_with("screw = \"bare.stl\""),
+                    Catch::Contains("scene.toml:") && Catch::Contains(": feeder.screw: ") &&
+                        Catch::Contains("no blade found"));
 }
 
 TEST_CASE("a particle in the corner of a two-shell mesh screw touches blade and shaft",

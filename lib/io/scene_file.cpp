@@ -333,7 +333,18 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
   if (root.has("feeder")) {
     TomlTable feeder = root.table("feeder");
     const FeederSpec spec = read_feeder_spec(feeder, s, folder);
-    setup.feeder = build_feeder(spec, {wall_context.required_reach, wall_context.cache_dir}, s);
+    try {
+      setup.feeder = build_feeder(spec, {wall_context.required_reach, wall_context.cache_dir}, s);
+    } catch (const Error& e) {
+      // "feeder.KEY: why" => the file, the key's line and the key
+      const std::string what = e.what();
+      const std::size_t colon = what.find(": ");
+      if (what.rfind("feeder.", 0) == 0 && colon != std::string::npos) {
+        const std::string key = what.substr(7, colon - 7);
+        if (feeder.has(key)) feeder.fail(key, what.substr(colon + 2));
+      }
+      throw Error(file + ": " + what);
+    }
   }
   read_fills_and_outlets(root, type_names, s);
   read_explicit_particles(root, type_names, folder, s);
