@@ -231,3 +231,18 @@ TEST_CASE("a feeder voxel too coarse for the blade level set names the file and 
                     Catch::Contains("feeder-test.toml:" + std::to_string(line) + ": feeder.voxel_size") &&
                         Catch::Contains("0.001 m") && Catch::Contains("at most 0.0005 m works"));
 }
+
+TEST_CASE("a bin no higher than its casing or a pour reaching under its floor is refused by the key",
+          "[feeder]") {
+  // both once ran, and failed only when the particles left through the gap
+  std::string low = feeder_text(600, 0, false);
+  low.replace(low.find("bin_height = 0.060"), 18, "bin_height = 0.010");
+  CHECK_THROWS_WITH(read_setup_text(low, "feeder-test.toml"),
+                    Catch::Contains("feeder.bin_height: the bin's top (10.000 mm above the axis) "
+                                    "must be above the casing's (20.000 mm)"));
+  std::string deep = feeder_text(600, 0, false);
+  deep.replace(deep.find("pour_depth = 0.025"), 18, "pour_depth = 0.080");
+  CHECK_THROWS_WITH(read_setup_text(deep, "feeder-test.toml"),
+                    Catch::Contains("feeder.pour_depth: the pour region (80.000 mm under the "
+                                    "bin's top) must stay above the floor, 60.000 mm under it"));
+}

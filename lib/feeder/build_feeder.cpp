@@ -233,6 +233,16 @@ std::vector<FeederProblem> feeder_problems(const FeederSpec& spec) {
     out.push_back({"casing_diameter", "the casing must be narrower than the bin"});
   if (d.floor_height >= d.bin_height)
     out.push_back({"floor_height", "the floor must be below the top of the bin"});
+  // the front wall runs from the casing's top to the bin's: a bin no higher
+  // than the casing leaves the trough open (the particles left the domain)
+  if (d.bin_height <= d.casing_radius)
+    out.push_back({"bin_height", "the bin's top (" + mm(d.bin_height) +
+                                     " above the axis) must be above the casing's (" +
+                                     mm(d.casing_radius) + ")"});
+  if (spec.pour_depth > d.bin_height - d.floor_height)
+    out.push_back({"pour_depth", "the pour region (" + mm(spec.pour_depth) +
+                                     " under the bin's top) must stay above the floor, " +
+                                     mm(d.bin_height - d.floor_height) + " under it"});
   if (!out.empty()) return out;
   if (spec.mesh_screw.present()) return mesh_screw_problems(spec.mesh_screw, d);
   // the blade must turn inside the casing
