@@ -201,7 +201,10 @@ TEST_CASE("option values out of range are refused with status 2 before anything 
       {{"export", "liggghts", "--duration", "-5"}, "--duration"},
       {{"export", "liggghts", "--wall-thickness", "-1"}, "--wall-thickness"},
       {{"export", "housing", "--facets-per-turn", "100000000"}, "--facets-per-turn"},
-      {{"sdf", "check", "A", "--points", "4294967295"}, "--points"}};
+      {{"sdf", "check", "A", "--points", "4294967295"}, "--points"},
+      {{"sdf", "check", "A", "--edge-angle", "nan"}, "--edge-angle: expected a number in [0, 180]"},
+      {{"range", "A", "--high", "inf"}, "--high: expected a number in [0, 1e+06], got inf"},
+      {{"screw", "info", "missing.stl", "--scale", "1e200"}, "--scale"}};
   int k = 0;
   for (const auto& [args, message] : refused) {
     const Cli r = run_cli(args, dir / ("log" + std::to_string(k++)));

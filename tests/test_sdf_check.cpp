@@ -155,6 +155,11 @@ TEST_CASE("a plate thinner than a voxel shows sign errors inside", "[sdf_check]"
   CHECK(inside.points > 100);
   CHECK(inside.sign_errors > inside.points / 4);
   CHECK(row(r.regions, "all").sign_errors == inside.sign_errors);
+  // deeper than the interior band there is nothing to sample
+  o.inner = -1.5e-3;
+  CHECK_THROWS_WITH(check_sdf(shape, exact, edge_regions(plate, 20, 1e-3), o),
+                    Catch::Contains("the inner limit 1.5 mm is deeper than the level set holds "
+                                    "distances (its interior band, 1 mm)"));
 }
 
 TEST_CASE("screw regions follow the blade: faces, rim, root, ends and steps", "[sdf_check]") {

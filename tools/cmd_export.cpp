@@ -38,7 +38,7 @@ void add_export_command(CLI::App& app) {
       ->capture_default_str();
   lg->add_option("--wall-thickness", o->wall_thickness,
                  "m, slab thickness of the walls (0: half the smallest radius)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_range(0.0, 1.0));
   lg->add_option("--outlet-interval", o->outlet_interval,
                  "s between deletions of particles at the outlet")
       ->capture_default_str();

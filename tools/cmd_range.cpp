@@ -85,9 +85,9 @@ void add_range_command(CLI::App& app) {
   cmd->add_option("--base", a->spec.base,
                   "Base feeder scene (default: builtin, the reduced feeder)");
   cmd->add_option("--low", a->spec.search.low, "Least cohesion probed, |mg| (default 0)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(finite_range(0.0, 1e6));
   cmd->add_option("--high", a->spec.search.high, "Most cohesion probed, |mg| (default 25)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(finite_range(0.0, 1e6));
   cmd->add_option("--resolution", a->spec.search.resolution,
                   "Bracket width to stop at, |mg| (default 0.5)")
       ->check(kAboveZero);

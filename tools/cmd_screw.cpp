@@ -107,6 +107,7 @@ void add_info(CLI::App& screw) {
                   "Design file: also print its blade area per pitch and check that the mesh "
                   "surrounds its axis");
   cmd->add_option("--scale", options->scale, "Metres per file unit (1e-3 for a file in mm)")
+      ->check(finite_range(1e-9, 1e9))
       ->capture_default_str();
   // status PROBLEMS is bad input: exit 1 with or without --check (kept so
   // that scripts written for it still run)

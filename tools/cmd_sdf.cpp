@@ -205,6 +205,7 @@ void add_check(CLI::App& sdf) {
       ->capture_default_str();
   cmd->add_option("--edge-angle", c->edge_angle,
                   "Mesh file: an edge is sharp when its faces' normals differ by more (degrees)")
+      ->check(finite_range(0.0, 180.0))
       ->capture_default_str();
   cmd->add_option("--inner", c->inner,
                   "Deepest point inside the solid sampled, e.g. 0.9mm (default: the interior band "

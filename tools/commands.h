@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -36,6 +37,21 @@ inline const CLI::Validator kAboveZero(
       return v > 0 && v < 1e30 ? std::string() : "expected a number above 0, got " + text;
     },
     "> 0");
+
+/// A number in [lo, hi], not NaN (CLI::Range lets NaN through: no comparison holds).
+inline CLI::Validator finite_range(double lo, double hi) {
+  char bounds[64];
+  std::snprintf(bounds, sizeof bounds, "[%g, %g]", lo, hi);
+  const std::string range = bounds;
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() && v >= lo && v <= hi) return std::string();
+        return "expected a number in " + range + ", got " + text;
+      },
+      "NUMBER in " + range);
+}
 
 /// Thrown by a command to end with `code` (no message: the command printed its own).
 inline CLI::RuntimeError exit_with(int code) { return CLI::RuntimeError(code); }

@@ -411,6 +411,12 @@ std::vector<double> sampled_range(const LevelSetShape& shape, const SdfRegions& 
       std::isfinite(settings.interior_band) ? settings.interior_band - 2 * h : 1e-3;
   rep.inner = std::isnan(o.inner) ? -std::max(deepest, 0.0) : o.inner;
   if (rep.inner > 0) throw Error("sdf check: the inner limit must be <= 0 m");
+  // deeper than the interior band the level set holds no distances: every
+  // region would hold no point, its errors printed as zero
+  if (std::isfinite(settings.interior_band) && -rep.inner > settings.interior_band + 1e-12)
+    throw Error("sdf check: the inner limit " + format("%.4g", -rep.inner * 1e3) +
+                " mm is deeper than the level set holds distances (its interior band, " +
+                format("%.4g", settings.interior_band * 1e3) + " mm)");
   if (regions.names.empty() || !regions.classify) throw Error("sdf check: no regions given");
   if (o.points == 0) throw Error("sdf check: the points per region must be at least 1");
   if (o.repeats < 1) throw Error("sdf check: repeats must be at least 1");
