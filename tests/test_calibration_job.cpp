@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "app/calibration_file.h"
 #include "app/calibration_job.h"
 #include "sweep_support.h"
 
@@ -57,7 +58,7 @@ TEST_CASE("calibrate reads nested summary keys and array elements", "[calibratio
   CHECK(std::isnan(summary_value(text, "bulk.missing")));
 }
 
-TEST_CASE("calibrate refuses a target key that names no number in the probes' summaries",
+TEST_CASE("calibrate refuses a target key or a parameter the probes cannot have",
           "[calibration][cli]") {
   // a misspelt key once gave a report of dashes and nulls, and exit status 0
   const fs::path dir = fs::path(SCREWDEM_BINARY_DIR) / "test-output" / "calibration" / "bad-key";
@@ -76,6 +77,26 @@ TEST_CASE("calibrate refuses a target key that names no number in the probes' su
   CHECK_THAT(log.c_str(), Catch::Matchers::Contains(
                               "bad.toml: targets: key \"centre_of_mass[0]\" names no number in") &&
                               Catch::Matchers::Contains(" centre_of_mass_m[i] "));
+
+  // a parameter the scene refuses is named in the user's file, not only in the probe sweep
+  std::string bad_parameter = slurp(source / "roll-rolling-friction.toml");
+  bad_parameter.replace(bad_parameter.find("key = \"contact.rolling_friction\""), 32,
+                        "key = \"contact.rolling_frction\"");
+  std::ofstream(dir / "bad-parameter.toml") << bad_parameter;
+  CHECK(wait_command(start_command({SCREWDEM_CLI, "calibrate", (dir / "bad-parameter.toml").string(),
+                                    "--out", (dir / "out2").string(), "--quiet"},
+                                   dir / "log2"),
+                     60) == 1);
+  CHECK_THAT(slurp(dir / "log2").c_str(),
+             Catch::Matchers::Contains("bad-parameter.toml: scene 'roll'") &&
+                 Catch::Matchers::Contains("unknown key 'contact.rolling_frction'"));
+  // the same parameter twice, named at its line
+  std::string twice = slurp(source / "roll-rolling-friction.toml");
+  const std::string block = twice.substr(twice.find("[[parameters]]"));
+  std::ofstream(dir / "twice.toml") << twice + "\n" + block;
+  CHECK_THROWS_WITH(read_calibration_file((dir / "twice.toml").string()),
+                    Catch::Matchers::Contains("parameters[1].key: \"contact.rolling_friction\" "
+                                              "is already a parameter"));
 }
 
 TEST_CASE("calibrate stopped by SIGTERM continues from its finished probes", "[calibration][cli]") {

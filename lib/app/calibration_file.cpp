@@ -69,6 +69,8 @@ void read_parameters(TomlTable& root, CalibrationSpec& spec) {
   for (TomlTable& t : root.tables("parameters")) {
     FitParameter p;
     p.key = t.text("key");
+    for (const FitParameter& other : spec.parameters)
+      if (other.key == p.key) t.fail("key", "\"" + p.key + "\" is already a parameter");
     const auto dot = p.key.rfind('.');
     p.label = t.text("label", dot == std::string::npos ? p.key : p.key.substr(dot + 1));
     p.unit = t.text("unit", "-");

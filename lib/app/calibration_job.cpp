@@ -74,7 +74,15 @@ SweepPlan round_plan(const CalibrationSpec& spec, const std::vector<FitPoint>& p
   SweepPlan plan;
   for (const CalibrationScene& scene : spec.scenes)
     for (const FitPoint& point : points) {
-      SweepPlan one = make_plan(read_sweep_text(probe_sweep_text(spec, scene, point), file), cores);
+      // the probe sweep is written here from the calibration file: a value
+      // its scene refuses is named in the user's file, with the sweep's words
+      SweepPlan one;
+      try {
+        one = make_plan(read_sweep_text(probe_sweep_text(spec, scene, point), file), cores);
+      } catch (const Error& e) {
+        throw Error(spec.file + ": scene '" + scene.name + "' (" + scene.file +
+                    ") refuses a probe of the parameters: " + e.what());
+      }
       if (plan.tasks.empty()) plan.spec = one.spec;
       SweepTask t = one.tasks.back();
       t.name = scene.name + "_" + t.name;
