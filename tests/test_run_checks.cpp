@@ -204,7 +204,9 @@ TEST_CASE("option values out of range are refused with status 2 before anything 
       {{"sdf", "check", "A", "--points", "4294967295"}, "--points"},
       {{"sdf", "check", "A", "--edge-angle", "nan"}, "--edge-angle: expected a number in [0, 180]"},
       {{"range", "A", "--high", "inf"}, "--high: expected a number in [0, 1e+06], got inf"},
-      {{"screw", "info", "missing.stl", "--scale", "1e200"}, "--scale"}};
+      {{"screw", "info", "missing.stl", "--scale", "1e200"}, "--scale"},
+      {{"range", "A", "--low", "10", "--high", "5"}, "--high: must be above --low"},
+      {{"range", "A", "--set", "feeder.rpm=abc"}, "the value 'abc' is not a TOML value"}};
   int k = 0;
   for (const auto& [args, message] : refused) {
     const Cli r = run_cli(args, dir / ("log" + std::to_string(k++)));

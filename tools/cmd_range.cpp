@@ -9,6 +9,7 @@
 #include "app/range_job.h"
 #include "app/rank_channel.h"
 #include "core/error.h"
+#include "io/toml_reader.h"
 #include "core/stop_signals.h"
 #include "app/child_process.h"
 #include "tools/commands.h"
@@ -24,14 +25,23 @@ struct RangeArgs {
 
 int run_range_command(RangeArgs& a) {
   RangeJobSpec& s = a.spec;
+  // bad command-line values: status 2, as CLI11's own checks
   for (const std::string& kv : a.settings) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw Error("--set " + kv + ": expected KEY=VALUE, e.g. --set contact.sliding_friction=0.5");
-    s.settings.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+      throw CLI::ValidationError("--set", kv + ": expected KEY=VALUE, e.g. --set contact.sliding_friction=0.5");
+    const std::string value = kv.substr(eq + 1);
+    try {
+      parse_toml("value = " + value, "--set");  // written into each round's sweep file as it is
+    } catch (const Error&) {
+      throw CLI::ValidationError("--set", kv + ": the value '" + value +
+                                              "' is not a TOML value (a number, true or false, "
+                                              "or a string in quotes: KEY='\"text\"')");
+    }
+    s.settings.emplace_back(kv.substr(0, eq), value);
   }
-  if (!(s.search.resolution > 0)) throw Error("--resolution must be > 0 (|mg|)");
-  if (!(s.search.high > s.search.low)) throw Error("--high must be above --low (|mg|)");
+  if (!(s.search.high > s.search.low))
+    throw CLI::ValidationError("--high", "must be above --low (|mg|)");
   s.search.confirm = !a.no_confirm;
   s.progress = !a.quiet;
   if (s.out.empty()) s.out = "range-" + s.screw + "-" + cohesion_label(s.rpm) + "rpm";
