@@ -88,9 +88,6 @@ namespace {
 // the scene a run recorded in its HDF5 file (/scene/source, as given),
 // read as from the file it came from (its folder resolves relative paths)
 SceneSetup recorded_setup(const std::string& h5_path) {
-  if (!std::filesystem::exists(h5_path))
-    throw Error(h5_path + ": no scene.toml beside the run and no run file to read its scene from "
-                          "(give --scene)");
   const h5::Handle file = h5::open_file(h5_path);
   if (!h5::exists(file.id(), "/scene/source"))
     throw Error(h5_path + ": no /scene/source recorded (give --scene)");

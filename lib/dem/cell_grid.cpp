@@ -20,8 +20,8 @@ CellGrid::CellGrid(const Aabb& domain, double cell_size)
       std::ostringstream m;
       const Vec3 &lo = domain.lo, &hi = domain.hi;
       m << "the domain, from (" << lo.x() << ", " << lo.y() << ", " << lo.z() << ") to ("
-        << hi.x() << ", " << hi.y() << ", " << hi.z() << ") m, is " << n << " neighbour cells of " << cell_size << " m along " << "xyz"[k]
-        << ", more than 4096: give [domain] min and max around the particles' space (without "
+        << hi.x() << ", " << hi.y() << ", " << hi.z() << ") m, is " << n << " neighbour cells of "
+        << cell_size << " m along " << "xyz"[k] << ", more than 4096: give [domain] min and max around the particles' space (without "
            "it the domain spans every wall, fill and particle, and one far out makes it this "
            "large)";
       throw Error(m.str());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/text_file.h"
@@ -289,9 +290,12 @@ void read_time_and_phases(TomlTable& root, Scene& s) {
   s.settle_enabled = st.boolean("enabled", true);
   s.settle.min_time = st.number("min_time", s.settle.min_time, Range::non_negative());
   s.settle.max_time = st.number("max_time", s.settle.max_time, Range::non_negative());
-  if (s.settle.max_time < s.settle.min_time)
-    st.fail("max_time", "expected at least min_time (" + std::to_string(s.settle.min_time) +
-                            " s): settling would stop before it may end");
+  if (s.settle.max_time < s.settle.min_time) {
+    std::ostringstream why;
+    why << "expected at least min_time (" << s.settle.min_time
+        << " s): settling would stop before it may end";
+    st.fail("max_time", why.str());
+  }
   s.settle.kinetic_energy_per_particle =
       st.number("kinetic_energy_per_particle", s.settle.kinetic_energy_per_particle, Range::positive());
   st.finish();

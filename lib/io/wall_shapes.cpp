@@ -142,8 +142,7 @@ WallShapes read_wall_shape(TomlTable& w, const WallShapeContext& context) {
       // along the axis (or none) leaves it no direction
       const Vec3 axis = (end - start).norm() > 0 ? Vec3((end - start).normalized()) : Vec3::Zero();
       if (!(opening.norm() > 0) ||
-          !((opening - opening.dot(axis) * axis).norm() > 1e-9 * opening.norm()))
-      {
+          !((opening - opening.dot(axis) * axis).norm() > 1e-9 * opening.norm())) {
         std::ostringstream got;
         got << "expected a direction across the trough's axis (start to end), got [" << opening.x()
             << ", " << opening.y() << ", " << opening.z() << "]";
