@@ -206,7 +206,11 @@ TEST_CASE("option values out of range are refused with status 2 before anything 
       {{"range", "A", "--high", "inf"}, "--high: expected a number in [0, 1e+06], got inf"},
       {{"screw", "info", "missing.stl", "--scale", "1e200"}, "--scale"},
       {{"range", "A", "--low", "10", "--high", "5"}, "--high: must be above --low"},
-      {{"range", "A", "--set", "feeder.rpm=abc"}, "the value 'abc' is not a TOML value"}};
+      {{"range", "A", "--set", "feeder.rpm=abc"}, "the value 'abc' is not a TOML value"},
+      {{"sdf", "build", "A", "--out", "x.vdb", "--voxel", "0"}, "--voxel: expected a positive length"},
+      {{"sdf", "build", "A", "--out", "x.vdb", "--band", "3mm,1mm,2mm"}, "two lengths at most"},
+      {{"screw", "generate", "A", "--out", "x.stl", "--facets-per-turn", "0"}, "--facets-per-turn"},
+      {{"bench", "scale", "--sizes", "abc"}, "--sizes: 'abc' is none of 4k, 16k, 50k, 100k"}};
   int k = 0;
   for (const auto& [args, message] : refused) {
     const Cli r = run_cli(args, dir / ("log" + std::to_string(k++)));

@@ -50,7 +50,7 @@ const char* scene_of(const std::string& size) {
   if (size == "16k") return "feeder-16k.toml";
   if (size == "50k") return "study-50k.toml";
   if (size == "100k") return "study-A.toml";
-  throw Error("--sizes: '" + size + "' is none of 4k, 16k, 50k, 100k");
+  throw CLI::ValidationError("--sizes", "'" + size + "' is none of 4k, 16k, 50k, 100k");
 }
 
 std::string read_text(const std::string& path) {

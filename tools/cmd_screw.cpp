@@ -41,6 +41,7 @@ void add_generate(CLI::App& screw) {
       ->required();
   cmd->add_option("-o,--out", *out, "Mesh file to write: .stl (binary), .obj or .ply")->required();
   cmd->add_option("--facets-per-turn", res->facets_per_turn, "Angular samples per turn")
+      ->check(CLI::Range(8, 100000))
       ->capture_default_str();
   cmd->add_option("--radial-divisions", res->radial_divisions,
                   "Blade face divisions from shaft to tip")

@@ -31,8 +31,8 @@ double parse_length(const std::string& text, const char* option) {
   try {
     v = std::stod(text, &used);
   } catch (const std::exception&) {
-    throw Error(std::string(option) + ": expected a length such as 0.2mm or 2e-4 (m), got '" +
-                text + "'");
+    throw CLI::ValidationError(option, "expected a length such as 0.2mm or 2e-4 (m), got '" +
+                                           text + "'");
   }
   const std::string unit = text.substr(used);
   double scale = 1;
@@ -41,9 +41,9 @@ double parse_length(const std::string& text, const char* option) {
   else if (unit == "um")
     scale = 1e-6;
   else if (!unit.empty() && unit != "m")
-    throw Error(std::string(option) + ": unknown unit '" + unit + "' in '" + text +
-                "'; expected m, mm or um (no unit: m)");
-  if (!std::isfinite(v)) throw Error(std::string(option) + ": '" + text + "' is not finite");
+    throw CLI::ValidationError(option, "unknown unit '" + unit + "' in '" + text +
+                                           "'; expected m, mm or um (no unit: m)");
+  if (!std::isfinite(v)) throw CLI::ValidationError(option, "'" + text + "' is not finite");
   return v * scale;
 }
 
@@ -108,12 +108,15 @@ LevelSetSettings settings_of(const Source& s) {
   LevelSetSettings ls;
   ls.voxel_size = parse_length(s.voxel, "--voxel");
   if (!(ls.voxel_size > 0))
-    throw Error("--voxel: expected a positive length, got '" + s.voxel + "'");
+    throw CLI::ValidationError("--voxel", "expected a positive length, got '" + s.voxel + "'");
   const double reach = parse_length(s.reach, "--reach");
   ls.exterior_band = 1.1 * reach + 3 * ls.voxel_size;
   ls.interior_band = 1e-3;
   if (!s.band.empty()) {
     const auto comma = s.band.find(',');
+    if (comma != std::string::npos && s.band.find(',', comma + 1) != std::string::npos)
+      throw CLI::ValidationError("--band", "expected EXTERIOR[,INTERIOR], two lengths at most, "
+                                           "got '" + s.band + "'");
     ls.exterior_band = parse_length(s.band.substr(0, comma), "--band");
     if (comma != std::string::npos)
       ls.interior_band = parse_length(s.band.substr(comma + 1), "--band");
