@@ -27,7 +27,7 @@ std::size_t remove_particles(const Scene& scene, State& state, std::size_t leavi
       if (state.ledger.lost < 10)
         std::fprintf(stderr,
                      "warning: particle %llu left the domain at t = %.6f s, step %llu, at "
-                     "(%.4f, %.4f, %.4f) m; removed (a wall leaks or the domain is too small)\n",
+                     "(%.5g, %.5g, %.5g) m; removed (a wall leaks or the domain is too small)\n",
                      static_cast<unsigned long long>(p.id[i]), state.time,
                      static_cast<unsigned long long>(state.step), x.x(), x.y(), x.z());
       ++state.ledger.lost;
