@@ -219,10 +219,14 @@ void check_mesh(const TriangleMesh& mesh, double voxel_size) {
   }
   // index coordinates are 32-bit integers
   const double extent = std::max(box.lo.cwiseAbs().maxCoeff(), box.hi.cwiseAbs().maxCoeff());
-  if (extent / voxel_size > 1e9)
-    throw Error("level set: the mesh reaches " + std::to_string(extent) +
-                " m from the origin, too far for voxels of " + std::to_string(voxel_size) +
-                " m; is the mesh in metres?");
+  if (extent / voxel_size > 1e9) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "level set: the mesh reaches %.4g m from the origin, too far for voxels of "
+                  "%.4g m; is the mesh in metres?",
+                  extent, voxel_size);
+    throw Error(why);
+  }
 }
 
 // refuse a band that would not fit in memory before OpenVDB tries
