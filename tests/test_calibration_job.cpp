@@ -94,6 +94,8 @@ TEST_CASE("calibrate refuses a target key or a parameter the probes cannot have"
   std::string twice = slurp(source / "roll-rolling-friction.toml");
   const std::string block = twice.substr(twice.find("[[parameters]]"));
   std::ofstream(dir / "twice.toml") << twice + "\n" + block;
+  CHECK_THROWS_WITH(read_calibration_file("/dev/zero"),
+                    Catch::Matchers::Contains("/dev/zero: more than 512 MiB"));
   CHECK_THROWS_WITH(read_calibration_file((dir / "twice.toml").string()),
                     Catch::Matchers::Contains("parameters[1].key: \"contact.rolling_friction\" "
                                               "is already a parameter"));

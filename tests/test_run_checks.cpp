@@ -206,11 +206,18 @@ TEST_CASE("option values out of range are refused with status 2 before anything 
       {{"range", "A", "--high", "inf"}, "--high: expected a number in [0, 1e+06], got inf"},
       {{"screw", "info", "missing.stl", "--scale", "1e200"}, "--scale"},
       {{"range", "A", "--low", "10", "--high", "5"}, "--high: must be above --low"},
-      {{"range", "A", "--set", "feeder.rpm=abc"}, "the value 'abc' is not a TOML value"},
+      {{"range", "A", "--set", "contact.sliding_friction=abc"}, "the value 'abc' is not a TOML value"},
       {{"sdf", "build", "A", "--out", "x.vdb", "--voxel", "0"}, "--voxel: expected a positive length"},
       {{"sdf", "build", "A", "--out", "x.vdb", "--band", "3mm,1mm,2mm"}, "two lengths at most"},
       {{"screw", "generate", "A", "--out", "x.stl", "--facets-per-turn", "0"}, "--facets-per-turn"},
-      {{"bench", "scale", "--sizes", "abc"}, "--sizes: 'abc' is none of 4k, 16k, 50k, 100k"}};
+      {{"bench", "scale", "--sizes", "abc"}, "--sizes: 'abc' is none of 4k, 16k, 50k, 100k"},
+      // these crashed (a division by zero repeats or particles)
+      {{"bench", "core", "--repeats", "0"}, "--repeats"},
+      {{"bench", "core", "--particles", "0"}, "--particles"},
+      {{"study", "skin", "--particles", "0"}, "--particles"},
+      {{"export", "liggghts", "--outlet-interval", "0"}, "--outlet-interval"},
+      // the range's own values come from its options
+      {{"range", "A", "--set", "run.duration=0"}, "the range sets run.duration itself"}};
   int k = 0;
   for (const auto& [args, message] : refused) {
     const Cli r = run_cli(args, dir / ("log" + std::to_string(k++)));

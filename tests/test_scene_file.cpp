@@ -152,6 +152,9 @@ TEST_CASE("contradictions in a scene are refused by the key", "[scene_file]") {
   CHECK_THAT(error_of(std::string(kBase).replace(kBase.find("[settle]\n"), 9,
                                                  "[settle]\nmin_time = 0.5\nmax_time = 0.05\n")),
              Contains("settle.max_time: expected at least min_time"));
+  CHECK_THAT(error_of(kBase + "[[particle_types]]\nname = \"p\"\nmaterial = \"glass\"\n"
+                              "diameter = 0.003\n"),
+             Contains("particle_types[1].name: two particle types named \"p\""));
   const std::string box = "[[measure.box]]\nname = \"b\"\nmin = [0, 0, 0]\nmax = [0.1, 0.1, 0.1]\n";
   CHECK_THAT(error_of(kBase + "[measure]\n" + box + box),
              Contains("measure.box[1].name: a second box named \"b\""));

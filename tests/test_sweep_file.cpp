@@ -90,6 +90,14 @@ TEST_CASE("a sweep file's mistakes are refused with its line", "[sweep]") {
                                     "[parameters]\n\"feeder.rpm\" = [300]\n",
                                     f),
                     Contains("bad.toml:3") && Contains("checkpoint_interval: expected a number"));
+  {
+    // a [feeder] key on a base without the table once built the full-size feeder
+    std::ofstream(dir / "pour.toml") << "[scene]\nname = \"pour\"\n";
+    CHECK_THROWS_WITH(read_sweep_text("[sweep]\nbase = \"pour.toml\"\n[parameters]\n"
+                                      "\"feeder.rpm\" = [300]\n",
+                                      f),
+                      Contains("bad.toml:4") && Contains("has no [feeder] table"));
+  }
   // checked against the scene when planned: the value's own line
   const SweepSpec bad_value = read_sweep_text(
       head + "[parameters]\n\"feeder.rpm\" = [300,\n  -5e9]\n\"contact.cohesion\" = [0]\n", f);

@@ -41,6 +41,7 @@ void add_export_command(CLI::App& app) {
       ->check(finite_range(0.0, 1.0));
   lg->add_option("--outlet-interval", o->outlet_interval,
                  "s between deletions of particles at the outlet")
+      ->check(kAboveZero)
       ->capture_default_str();
   lg->add_option("--duration", o->duration,
                  "s with the screw turning (default: the scene's [run] duration)")

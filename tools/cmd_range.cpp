@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "app/range_job.h"
 #include "app/rank_channel.h"
@@ -30,6 +31,14 @@ int run_range_command(RangeArgs& a) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
       throw CLI::ValidationError("--set", kv + ": expected KEY=VALUE, e.g. --set contact.sliding_friction=0.5");
+    const std::string key = kv.substr(0, eq);
+    // the range's own values, each with its option (a --set would override it unseen)
+    for (const auto& [owned, option] :
+         {std::pair{"contact.cohesion", "--low, --high"}, std::pair{"run.duration", "--duration"},
+          std::pair{"feeder.rpm", "--rpm"}, std::pair{"feeder.screw", "the screw argument"}})
+      if (key == owned)
+        throw CLI::ValidationError("--set", kv + ": the range sets " + key + " itself; give " +
+                                                option + " instead");
     const std::string value = kv.substr(eq + 1);
     try {
       parse_toml("value = " + value, "--set");  // written into each round's sweep file as it is

@@ -220,6 +220,7 @@ void add_check(CLI::App& sdf) {
       ->check(kThreadCount)
       ->capture_default_str();
   cmd->add_option("--repeats", c->check.repeats, "Timings per figure (the median is printed)")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--seed", c->check.seed, "Random seed of the points")->capture_default_str();
   cmd->add_option("--csv", c->csv, "Also write the tables as CSV (SI units)");

@@ -1,10 +1,10 @@
 #include "app/calibration_file.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "io/toml_reader.h"
 
 namespace screwdem {
@@ -116,11 +116,7 @@ CalibrationSpec read_calibration_text(std::string_view text, const std::string& 
 }
 
 CalibrationSpec read_calibration_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot read the calibration file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return read_calibration_text(s.str(), path);
+  return read_calibration_text(read_text_file(path, "a calibration file"), path);
 }
 
 }  // namespace screwdem

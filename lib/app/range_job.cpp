@@ -63,6 +63,11 @@ fs::path probe_dir(const RangeJobSpec& spec, double k) {
 bool judge_probe(const fs::path& dir, double k, RangeProbe& probe) {
   const auto j = judge_run_folder(dir.string(), "", "k = " + cohesion_label(k) + " |mg|");
   if (!j) return false;
+  // a probe too short to judge is no evidence either way: counted as flowing
+  // it ended a range of probes that had never turned long enough
+  if (j->regime.regime == FlowRegime::too_short)
+    throw Error(dir.string() + ": the probe at k = " + cohesion_label(k) +
+                " |mg| is too short to judge (" + j->regime.reason + "); give a longer --duration");
   probe.cohesion = k;
   probe.arched = ends_working_range(j->regime.regime);
   probe.regime = regime_name(j->regime.regime);

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "core/error.h"
 #include "core/text_file.h"
@@ -165,11 +168,16 @@ std::vector<SweepParameter> read_values(TomlTable& root, const toml::table& tabl
       p.values = *a;
       for (const toml::node& v : *a)
         p.value_lines.push_back(line_of(v) > 0 ? line_of(v) : p.line);
-      for (std::size_t i = 0; i < a->size(); ++i)
-        for (std::size_t j = 0; j < i; ++j)
-          if (value_label((*a)[i]) == value_label((*a)[j]))
-            throw Error(at + "values " + std::to_string(j + 1) + " and " + std::to_string(i + 1) +
-                        " are the same in a case name (\"" + value_label((*a)[i]) + "\")");
+      // each value's case-name label once (a map, not every pair: a list of
+      // 200 000 values took minutes)
+      std::map<std::string, std::size_t> first;
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        const auto [at_label, fresh] = first.emplace(value_label((*a)[i]), i);
+        if (!fresh)
+          throw Error(at + "values " + std::to_string(at_label->second + 1) + " and " +
+                      std::to_string(i + 1) + " are the same in a case name (\"" +
+                      at_label->first + "\")");
+      }
     }
     for (const SweepParameter& q : out)
       if (q.path.text == p.path.text) throw Error(at + "given twice");
@@ -276,10 +284,19 @@ SweepSpec read_sweep_text(std::string_view text, const std::string& file) {
     std::string sizes;
     for (const SweepParameter& p : spec.parameters)
       sizes += (sizes.empty() ? "" : " x ") + std::to_string(p.values.size());
-    root.fail("parameters", "the product of the values is " + sizes + " = " +
-                                std::to_string(static_cast<long long>(cases)) +
+    char count[32];
+    std::snprintf(count, sizeof count, cases < 1e15 ? "%.0f" : "%.3g", cases);
+    root.fail("parameters", "the product of the values is " + sizes + " = " + count +
                                 " cases, more than the 100000 a sweep may plan; split it");
   }
+  // a [feeder] key on a base without the table would build the study's
+  // full-size feeder from the defaults around it, without a word
+  const bool base_has_feeder = parse_toml(spec.base_text, spec.base_label).contains("feeder");
+  for (const std::vector<SweepParameter>* values : {&spec.settings, &spec.parameters})
+    for (const SweepParameter& p : *values)
+      if (!base_has_feeder && p.path.segments.front().key == "feeder")
+        throw Error(spec.where(p.line) + ": \"" + p.path.text + "\": the base scene (" +
+                    spec.base_label + ") has no [feeder] table to set it in");
   for (const SweepParameter& p : spec.parameters)
     for (const SweepParameter& s : spec.settings)
       if (p.path.text == s.path.text)

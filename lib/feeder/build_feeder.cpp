@@ -169,7 +169,7 @@ FillSpec make_fill(const FeederSpec& spec, const FeederDimensions& d, const Scen
 
 std::string mm(double metres) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.3f mm", metres * 1e3);
+  std::snprintf(text, sizeof text, std::abs(metres) < 1 ? "%.3f mm" : "%.4g mm", metres * 1e3);
   return text;
 }
 

@@ -68,6 +68,8 @@ Motion read_motion(TomlTable& t) {
       g.until = seg.number("until", Range::positive());
       if (!(g.until > last)) seg.fail("until", "expected the stretches in time order (until rising)");
       g.velocity = seg.vec3("velocity");
+      if (!(g.velocity.stableNorm() <= 1e4))
+        seg.fail("velocity", "expected a wall speed up to 1e4 m/s");
       seg.finish();
       last = g.until;
       m.segments.push_back(g);
@@ -180,6 +182,11 @@ std::vector<std::string> read_particle_types(TomlTable& root,
   for (TomlTable& t : root.tables("particle_types")) {
     ParticleType p;
     p.name = t.text("name");
+    // fills, the feeder and outputs name a type
+    for (const ParticleType& q : s.particle_types)
+      if (q.name == p.name) t.fail("name", "two particle types named \"" + p.name + "\"");
+    for (const SizeMixture& m : s.mixtures)
+      if (m.name == p.name) t.fail("name", "two particle types named \"" + p.name + "\"");
     p.material = find_name(material_names, t, "material", "material");
     if (t.has("size_distribution")) {  // a mixture of size classes (io/powder_reader.h)
       read_distributed_type(t, p.name, p.material, s, type_names);
@@ -250,6 +257,9 @@ void read_fills_and_outlets(TomlTable& root, const std::vector<std::string>& typ
   for (TomlTable& t : root.tables("fill")) {
     FillSpec f;
     f.name = t.text("name", "fill");
+    for (const FillSpec& other : s.fills)
+      if (t.given("name") && other.name == f.name)
+        t.fail("name", "two fills named \"" + f.name + "\" (messages name a fill)");
     read_particles_named(t, "type", "", type_names, s, f.type, f.mixture);
     const std::string method = t.text("method", "random", {"random", "pour"});
     f.method = method == "pour" ? FillSpec::Method::pour : FillSpec::Method::random;
