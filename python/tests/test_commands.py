@@ -97,7 +97,7 @@ def test_judge_gives_the_run_s_own_verdict(feeder_run, tmp_path):
 def test_range_bisects_on_probes_it_leaves_as_a_sweep_folder(tmp_path):
     base = tmp_path / "tiny-feeder.toml"
     base.write_text(screwdem.toml_dumps(TINY_FEEDER))
-    result = screwdem.range("A", out=tmp_path / "range", base=base, duration=0.05, low=0, high=40,
+    result = screwdem.range("A", out=tmp_path / "range", base=base, duration=0.1, low=0, high=40,
                             resolution=40, no_confirm=True, threads=1)
     assert result["done"] and result["screw"] == "A"
     probes = {p["cohesion"]: p["regime"] for p in result["probes"]}
