@@ -111,9 +111,11 @@ void add_bench_core_command(CLI::App& bench) {
   auto o = std::make_shared<CoreBenchOptions>();
   auto* cmd = bench.add_subcommand(
       "core", "DEM core: particle-steps/s on a dense bed, each effect off in turn");
-  cmd->add_option("--particles", o->particles, "Particles in the bed")->check(CLI::Range(1, 100000000))
+  cmd->add_option("--particles", o->particles, "Particles in the bed")
+      ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
-  cmd->add_option("--steps", o->steps, "Steps per timing")->check(CLI::Range(1, 1000000000))
+  cmd->add_option("--steps", o->steps, "Steps per timing")
+      ->check(CLI::Range(1, 1000000000))
       ->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Timings per case (the median is printed)")
       ->check(CLI::Range(1, 1000))

@@ -189,7 +189,8 @@ void add_bench_feeder_command(CLI::App& bench) {
   cmd->add_option(
       "--bed", o->bed,
       "settled.h5 of that scene ([output] checkpoint_at_settle); default: settle first");
-  cmd->add_option("--steps", o->steps, "Steps per timing")->check(CLI::Range(1, 1000000000))
+  cmd->add_option("--steps", o->steps, "Steps per timing")
+      ->check(CLI::Range(1, 1000000000))
       ->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Timings per case (the median is printed)")
       ->check(CLI::Range(1, 1000))

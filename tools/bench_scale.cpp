@@ -261,7 +261,8 @@ void add_bench_scale_command(CLI::App& bench) {
   cmd->add_option("--threads", o->threads, "Thread counts")
       ->check(CLI::Range(1, kMaxThreads))
       ->capture_default_str();
-  cmd->add_option("--steps", o->steps, "Steps a timing")->check(CLI::Range(1, 1000000000))
+  cmd->add_option("--steps", o->steps, "Steps a timing")
+      ->check(CLI::Range(1, 1000000000))
       ->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Timings a case (the median is printed)")
       ->check(CLI::Range(1, 1000))

@@ -85,7 +85,8 @@ void add_bench_sdf_command(CLI::App& bench) {
   cmd->add_option("--threads", c->threads, "Thread counts")
       ->check(CLI::Range(1, kMaxThreads))
       ->capture_default_str();
-  cmd->add_option("--queries", c->queries, "Queries per timing")->check(CLI::Range(1, 1000000000))
+  cmd->add_option("--queries", c->queries, "Queries per timing")
+      ->check(CLI::Range(1, 1000000000))
       ->capture_default_str();
   cmd->add_option("--repeats", c->repeats, "Timings per cell (the median is printed)")
       ->check(CLI::Range(1, 1000))

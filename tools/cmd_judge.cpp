@@ -69,8 +69,8 @@ void add_judge_command(CLI::App& app) {
   cmd->add_option("runs", a->folders, "Run folders (with summary.json and the run's HDF5 file)")
       ->required();
   cmd->add_option("--scene", a->scene,
-                  "The run's scene file (default: scene.toml in each folder, as sweeps write; else the "
-                  "scene the run recorded in its HDF5 file)");
+                  "The run's scene file (default: scene.toml in each folder, as sweeps write; "
+                  "else the scene the run recorded in its HDF5 file)");
   cmd->callback([a]() {
     const int rc = judge(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

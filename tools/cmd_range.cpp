@@ -30,7 +30,8 @@ int run_range_command(RangeArgs& a) {
   for (const std::string& kv : a.settings) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw CLI::ValidationError("--set", kv + ": expected KEY=VALUE, e.g. --set contact.sliding_friction=0.5");
+      throw CLI::ValidationError(
+          "--set", kv + ": expected KEY=VALUE, e.g. --set contact.sliding_friction=0.5");
     const std::string key = kv.substr(0, eq);
     // the range's own values, each with its option (a --set would override it unseen)
     for (const auto& [owned, option] :

@@ -112,7 +112,8 @@ void add_study_skin_command(CLI::App& study) {
   auto* cmd = study.add_subcommand(
       "skin", "Neighbour skin: rebuilds and wall time, with the result unchanged");
   cmd->add_option("--skins", o->skins_mm, "Skins, mm")->capture_default_str();
-  cmd->add_option("--particles", o->particles, "Particles")->check(CLI::Range(1, 100000000))
+  cmd->add_option("--particles", o->particles, "Particles")
+      ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
   cmd->add_option("--time", o->time, "Simulated time, s")->capture_default_str();
   cmd->add_option("--threads", o->threads, "Threads")
