@@ -112,14 +112,11 @@ void add_bench_core_command(CLI::App& bench) {
   auto* cmd = bench.add_subcommand(
       "core", "DEM core: particle-steps/s on a dense bed, each effect off in turn");
   cmd->add_option("--particles", o->particles, "Particles in the bed")
-      ->check(CLI::Range(1, 100000000))
-      ->capture_default_str();
+      ->check(kParticleCount)->capture_default_str();
   cmd->add_option("--steps", o->steps, "Steps per timing")
-      ->check(CLI::Range(1, 1000000000))
-      ->capture_default_str();
+      ->check(kStepCount)->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Timings per case (the median is printed)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+      ->check(kRepeatCount)->capture_default_str();
   cmd->add_flag("--all-only", o->all_only, "Only the case with every effect on");
   cmd->add_flag("--one-thread", o->one_thread, "Only one thread (for profilers)");
   cmd->callback([o]() { run_core_bench(*o); });

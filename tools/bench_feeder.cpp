@@ -190,14 +190,11 @@ void add_bench_feeder_command(CLI::App& bench) {
       "--bed", o->bed,
       "settled.h5 of that scene ([output] checkpoint_at_settle); default: settle first");
   cmd->add_option("--steps", o->steps, "Steps per timing")
-      ->check(CLI::Range(1, 1000000000))
-      ->capture_default_str();
+      ->check(kStepCount)->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Timings per case (the median is printed)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+      ->check(kRepeatCount)->capture_default_str();
   cmd->add_option("--threads", o->threads, "Thread counts")
-      ->check(CLI::Range(1, kMaxThreads))
-      ->capture_default_str();
+      ->check(kTimedThreads)->capture_default_str();
   cmd->add_flag("--all-only", o->all_only, "Only the case with everything on");
   cmd->callback([o]() { run_feeder_bench(*o); });
 }

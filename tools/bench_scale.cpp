@@ -259,14 +259,10 @@ void add_bench_scale_command(CLI::App& bench) {
       ->capture_default_str();
   cmd->add_option("--sizes", o->sizes, "Beds: 4k, 16k, 50k, 100k")->capture_default_str();
   cmd->add_option("--threads", o->threads, "Thread counts")
-      ->check(CLI::Range(1, kMaxThreads))
-      ->capture_default_str();
-  cmd->add_option("--steps", o->steps, "Steps a timing")
-      ->check(CLI::Range(1, 1000000000))
-      ->capture_default_str();
+      ->check(kTimedThreads)->capture_default_str();
+  cmd->add_option("--steps", o->steps, "Steps a timing")->check(kStepCount)->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "Timings a case (the median is printed)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+      ->check(kRepeatCount)->capture_default_str();
   cmd->add_option("--cohesion", o->cohesion, "k (|mg|) of the cohesive case and of the beds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

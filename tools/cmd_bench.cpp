@@ -83,14 +83,11 @@ void add_bench_sdf_command(CLI::App& bench) {
   cmd->add_option("--screw-voxels", c->screw_voxels_mm, "Voxel sizes of the screw blade, mm")
       ->capture_default_str();
   cmd->add_option("--threads", c->threads, "Thread counts")
-      ->check(CLI::Range(1, kMaxThreads))
-      ->capture_default_str();
+      ->check(kTimedThreads)->capture_default_str();
   cmd->add_option("--queries", c->queries, "Queries per timing")
-      ->check(CLI::Range(1, 1000000000))
-      ->capture_default_str();
+      ->check(kStepCount)->capture_default_str();
   cmd->add_option("--repeats", c->repeats, "Timings per cell (the median is printed)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+      ->check(kRepeatCount)->capture_default_str();
   cmd->add_option("--screw", c->screw, "Design: a built-in name (A, B, C, D) or a design file")
       ->capture_default_str();
   cmd->add_option("--facets-per-turn", c->facets_per_turn, "Blade mesh resolution")

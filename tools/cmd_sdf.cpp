@@ -217,11 +217,9 @@ void add_check(CLI::App& sdf) {
   cmd->add_flag("--cache", c->cache,
                 "Read the grid from the level-set cache (as scenes do) or build it there");
   cmd->add_option("--threads", c->check.threads, "Threads (0: all)")
-      ->check(kThreadCount)
-      ->capture_default_str();
+      ->check(kThreadCount)->capture_default_str();
   cmd->add_option("--repeats", c->check.repeats, "Timings per figure (the median is printed)")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+      ->check(kRepeatCount)->capture_default_str();
   cmd->add_option("--seed", c->check.seed, "Random seed of the points")->capture_default_str();
   cmd->add_option("--csv", c->csv, "Also write the tables as CSV (SI units)");
   cmd->callback([s, c]() {

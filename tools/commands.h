@@ -31,6 +31,12 @@ inline constexpr int kMaxThreads = 1024;
 inline const CLI::Range kThreadCount(0, kMaxThreads, "THREADS in [0, 1024]");
 inline const CLI::Range kJobCount(0, kMaxThreads, "JOBS in [0, 1024]");
 inline const CLI::Range kIndex(0, 1 << 30, "INDEX >= 0");
+/// The benchmarks' and studies' counts: thread counts to time (at least 1),
+/// steps or queries a timing, timings a case (a count of 0 divided by zero).
+inline const CLI::Range kTimedThreads(1, kMaxThreads, "THREADS in [1, 1024]");
+inline const CLI::Range kStepCount(1, 1000000000, "COUNT in [1, 1e9]");
+inline const CLI::Range kRepeatCount(1, 1000, "REPEATS in [1, 1000]");
+inline const CLI::Range kParticleCount(1, 100000000, "PARTICLES in [1, 1e8]");
 inline const CLI::Validator kAboveZero(
     [](std::string& text) {
       const double v = std::strtod(text.c_str(), nullptr);

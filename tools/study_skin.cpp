@@ -113,12 +113,9 @@ void add_study_skin_command(CLI::App& study) {
       "skin", "Neighbour skin: rebuilds and wall time, with the result unchanged");
   cmd->add_option("--skins", o->skins_mm, "Skins, mm")->capture_default_str();
   cmd->add_option("--particles", o->particles, "Particles")
-      ->check(CLI::Range(1, 100000000))
-      ->capture_default_str();
+      ->check(kParticleCount)->capture_default_str();
   cmd->add_option("--time", o->time, "Simulated time, s")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Threads")
-      ->check(CLI::Range(1, kMaxThreads))
-      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Threads")->check(kTimedThreads)->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the CSV table and the plot")->capture_default_str();
   cmd->callback([o]() { run_skin_study(*o); });
 }
