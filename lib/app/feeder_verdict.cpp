@@ -131,11 +131,11 @@ std::optional<FeederJudgement> judge_run_folder(const std::string& folder,
     throw Error(folder + ": no " + h5.filename().string() +
                 " beside summary.json: the run's record is needed to judge it");
   const fs::path beside = dir / "scene.toml";
-  const std::string scene = !scene_file.empty()      ? scene_file
-                            : fs::exists(beside)     ? beside.string()
-                                                     : h5.string() + ":/scene/source";
-  const SceneSetup setup = !scene_file.empty() || fs::exists(beside) ? read_setup_file(scene)
-                                                                     : recorded_setup(h5.string());
+  const bool from_file = !scene_file.empty() || fs::exists(beside);
+  const std::string scene = !scene_file.empty() ? scene_file
+                            : from_file         ? beside.string()
+                                                : h5.string() + ":/scene/source";
+  const SceneSetup setup = from_file ? read_setup_file(scene) : recorded_setup(h5.string());
   if (!setup.feeder.present) throw Error(scene + ": judging a run needs a [feeder] scene");
   if (!scene_file.empty()) warn_unless_scene_of_run(setup, scene, h5.string());
   const RunRecord record(h5.string());

@@ -260,7 +260,7 @@ std::vector<FeederProblem> feeder_problems(const FeederSpec& spec) {
 
 Feeder build_feeder(const FeederSpec& spec, const BladeLevelSet& level_set, Scene& s) {
   if (const std::vector<FeederProblem> problems = feeder_problems(spec); !problems.empty())
-    throw Error("feeder." + problems.front().key + ": " + problems.front().what);
+    throw FeederKeyError(problems.front().key, problems.front().what);
   const auto count = [](const auto& v) { return static_cast<int>(v.size()); };
   const int wall_material = spec.wall_material < 0 ? count(s.materials) - 1 : spec.wall_material;
   const int screw_material = spec.screw_material < 0 ? wall_material : spec.screw_material;
@@ -282,9 +282,11 @@ Feeder build_feeder(const FeederSpec& spec, const BladeLevelSet& level_set, Scen
   if (spec.mesh_screw.present()) {
     auto g = std::make_shared<MeshScrewGeometry>(measure_mesh_screw(spec.mesh_screw.shells));
     if (g->flights == 0)
-      throw Error("feeder.screw: " + spec.mesh_screw.file + ": no blade found: nothing of the mesh reaches " +
-                  "a tenth of the way from its shaft (" + mm(g->shaft_radius) + ") to its tip (" +
-                  mm(g->max_radius) + ") in a helix about +x");
+      throw FeederKeyError("screw", spec.mesh_screw.file +
+                                        ": no blade found: nothing of the mesh reaches a tenth of "
+                                        "the way from its shaft (" + mm(g->shaft_radius) +
+                                        ") to its tip (" + mm(g->max_radius) +
+                                        ") in a helix about +x");
     f.design = stand_in_design(*g, std::filesystem::path(spec.mesh_screw.file).stem().string());
     f.blade_area_per_pitch = g->area_per_pitch;
     f.mesh_geometry = std::move(g);
@@ -298,7 +300,7 @@ Feeder build_feeder(const FeederSpec& spec, const BladeLevelSet& level_set, Scen
   f.bin_body = count(s.bodies);
   if (spec.housing.present) {
     if (const std::string why = housing_clearance_problem(spec); !why.empty())
-      throw Error("feeder.housing: " + why);
+      throw FeederKeyError("housing", why);
     s.bodies.push_back(make_housing(spec.housing, wall_material));
   } else {
     s.bodies.push_back(make_bin(d, wall_material));

@@ -6,8 +6,10 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/error.h"
 #include "core/triangle_mesh.h"
 #include "dem/scene.h"
 #include "feeder/mesh_screw.h"
@@ -120,7 +122,21 @@ struct Feeder {
 
 /// Add the feeder's walls, fill, outlet and domain (unless the scene has one)
 /// to `scene`. Particle types, materials and the skin must already be in it.
-/// Throws Error for a spec with problems (feeder_problems) or bad indices.
+/// What build_feeder finds wrong with one [feeder] key, so that a reader
+/// can name the key's file and line ("feeder.KEY: what" as a message).
+class FeederKeyError : public Error {
+ public:
+  FeederKeyError(std::string key, const std::string& what)
+      : Error("feeder." + key + ": " + what), key_(std::move(key)), what_(what) {}
+  const std::string& key() const { return key_; }
+  const std::string& reason() const { return what_; }
+
+ private:
+  std::string key_, what_;
+};
+
+/// Throws FeederKeyError for a spec with problems (feeder_problems), a mesh
+/// screw without a blade or a housing too close to it; Error for bad indices.
 Feeder build_feeder(const FeederSpec& spec, const BladeLevelSet& level_set, Scene& scene);
 
 }  // namespace screwdem

@@ -349,15 +349,9 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     const FeederSpec spec = read_feeder_spec(feeder, s, folder);
     try {
       setup.feeder = build_feeder(spec, {wall_context.required_reach, wall_context.cache_dir}, s);
-    } catch (const Error& e) {
-      // "feeder.KEY: why" => the file, the key's line and the key
-      const std::string what = e.what();
-      const std::size_t colon = what.find(": ");
-      if (what.rfind("feeder.", 0) == 0 && colon != std::string::npos) {
-        const std::string key = what.substr(7, colon - 7);
-        if (feeder.has(key)) feeder.fail(key, what.substr(colon + 2));
-      }
-      throw Error(file + ": " + what);
+    } catch (const FeederKeyError& e) {
+      if (feeder.has(e.key())) feeder.fail(e.key(), e.reason());  // the file, the key's line
+      throw Error(file + ": " + e.what());
     }
   }
   read_fills_and_outlets(root, type_names, s);
