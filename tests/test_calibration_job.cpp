@@ -99,6 +99,22 @@ TEST_CASE("calibrate refuses a target key or a parameter the probes cannot have"
   CHECK_THROWS_WITH(read_calibration_file((dir / "twice.toml").string()),
                     Catch::Matchers::Contains("parameters[1].key: \"contact.rolling_friction\" "
                                               "is already a parameter"));
+  // an uncertainty or a step of 1e-300 gave a null chi^2 and parameters
+  // "not identifiable"
+  std::string tight = slurp(source / "roll-rolling-friction.toml");
+  const auto at = tight.find("uncertainty = ");
+  REQUIRE(at != std::string::npos);
+  tight.replace(at, tight.find('\n', at) - at, "uncertainty = 1e-300");
+  std::ofstream(dir / "tight.toml") << tight;
+  CHECK_THROWS_WITH(read_calibration_file((dir / "tight.toml").string()),
+                    Catch::Matchers::Contains("targets[0].uncertainty: expected at least 1e-6 of "
+                                              "|value|"));
+  std::string tiny_step = slurp(source / "roll-rolling-friction.toml");
+  tiny_step.replace(tiny_step.find("step = 0.01"), 11, "step = 1e-300");
+  std::ofstream(dir / "tiny-step.toml") << tiny_step;
+  CHECK_THROWS_WITH(read_calibration_file((dir / "tiny-step.toml").string()),
+                    Catch::Matchers::Contains("parameters[0].step: expected 0 (the default step) "
+                                              "or at least 1e-6 of max - min"));
 }
 
 TEST_CASE("calibrate stopped by SIGTERM continues from its finished probes", "[calibration][cli]") {

@@ -246,3 +246,29 @@ TEST_CASE("a bin no higher than its casing or a pour reaching under its floor is
                     Catch::Contains("feeder.pour_depth: the pour region (80.000 mm under the "
                                     "bin's top) must stay above the floor, 60.000 mm under it"));
 }
+
+TEST_CASE("blade tips measured past the screw and a velocity grid too fine are refused at their keys",
+          "[feeder]") {
+  setenv("SCREWDEM_CACHE", (std::string(SCREWDEM_BINARY_DIR) + "/test-cache").c_str(), 1);
+  const std::string base = feeder_text(600, 0, false);
+  const Feeder built = feeder(600, 0, false).feeder;
+  const double lo = built.design.start, hi = built.design.end();
+  auto line_of = [](const std::string& text, const std::string& key) {
+    return "feeder-test.toml:" +
+           std::to_string(1 + std::count(text.begin(), text.begin() + text.find(key), '\n')) + ":";
+  };
+  // past an end the nearest crossing was the end's, reported as a tip there
+  const std::string inside = base + "[measure]\nblade_tips = [" + std::to_string(0.5 * (lo + hi)) + "]\n";
+  CHECK_NOTHROW(read_setup_text(inside, "feeder-test.toml"));
+  const std::string past = base + "[measure]\nblade_tips = [" + std::to_string(0.5 * (lo + hi)) +
+                           ", " + std::to_string(hi + 0.01) + "]\n";
+  CHECK_THROWS_WITH(read_setup_text(past, "feeder-test.toml"),
+                    Catch::Contains(line_of(past, "blade_tips") + " measure.blade_tips: entry 2") &&
+                        Catch::Contains("lies past the screw"));
+  // refused when the scene is read, before a run makes its output folder
+  const std::string fine = base + "[measure.velocity_field]\ncell = 1e-6\n";
+  CHECK_THROWS_WITH(read_setup_text(fine, "feeder-test.toml"),
+                    Catch::Contains(line_of(fine, "cell = 1e-6") + " measure.velocity_field.cell") &&
+                        Catch::Contains("more than 5e+07"));
+  CHECK_NOTHROW(read_setup_text(base + "[measure.velocity_field]\ncell = 0.005\n", "feeder-test.toml"));
+}

@@ -47,6 +47,22 @@ TEST_CASE("screwdem judge reads a plain run's scene from its record", "[judge]")
                        60) == 0);
   CHECK_THAT(slurp(dir / "judge-other.log"),
              Contains("warning: ") && Contains("other.toml resolves to other values"));
+  // a record of another run copied in is refused: the counts disagree
+  // (here the summary's count is made another run's)
+  {
+    std::string summary = slurp(dir / "moved" / "summary.json");
+    const auto at = summary.find("\"discharged\": ");
+    REQUIRE(at != std::string::npos);
+    const auto end = summary.find_first_of(",\n}", at);
+    summary.replace(at, end - at, "\"discharged\": 999999");
+    std::ofstream(dir / "moved" / "summary.json") << summary;
+  }
+  CHECK(wait_command(start_command({SCREWDEM_CLI, "judge", (dir / "moved").string()},
+                                   dir / "judge-foreign.log"),
+                     60) == 1);
+  CHECK_THAT(slurp(dir / "judge-foreign.log"),
+             Contains("where summary.json counts 999999: the HDF5 file is not this run's"));
+
   // without its record beside it no other run's file is judged
   fs::remove(dir / "moved" / "tiny-feeder.h5");
   CHECK(wait_command(start_command({SCREWDEM_CLI, "judge", (dir / "moved").string()},

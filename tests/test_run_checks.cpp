@@ -217,7 +217,21 @@ TEST_CASE("option values out of range are refused with status 2 before anything 
       {{"study", "skin", "--particles", "0"}, "--particles"},
       {{"export", "liggghts", "--outlet-interval", "0"}, "--outlet-interval"},
       // the range's own values come from its options
-      {{"range", "A", "--set", "run.duration=0"}, "the range sets run.duration itself"}};
+      {{"range", "A", "--set", "run.duration=0"}, "the range sets run.duration itself"},
+      // these wrote NaN rows, ran for ever or exited 1 naming an internal key
+      {{"study", "skin", "--skins", "nan"}, "--skins: expected a number in"},
+      {{"study", "skin", "--time", "1e300"}, "--time: expected a number in [1e-06, 10]"},
+      {{"study", "voxel", "A", "--overlaps", "nan"}, "--overlaps"},
+      {{"study", "timestep", "--box-time", "nan"}, "--box-time"},
+      {{"bench", "scale", "--cohesion", "nan"}, "--cohesion: expected a number in"},
+      {{"bench", "scale", "--bed-threads", "0"}, "--bed-threads"},
+      {{"screw", "generate", "A", "--out", "x.stl", "--radial-divisions", "0"}, "--radial-divisions"},
+      {{"screw", "generate", "A", "--out", "x.stl", "--thickness-divisions", "0"},
+       "--thickness-divisions"},
+      {{"screw", "generate", "A", "--out", "x.stl", "--shaft-spacing", "-1"}, "--shaft-spacing"},
+      {{"sdf", "check", "A", "--facets-per-turn", "0"}, "--facets-per-turn"},
+      {{"sdf", "check", "A", "--margin", "-1mm"}, "--margin: expected a length of 0 or more"},
+      {{"sdf", "check", "A", "--reach", "0"}, "--reach: expected a length above 0"}};
   int k = 0;
   for (const auto& [args, message] : refused) {
     const Cli r = run_cli(args, dir / ("log" + std::to_string(k++)));

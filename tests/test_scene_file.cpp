@@ -58,6 +58,20 @@ TEST_CASE("an unknown key is refused with file, line and the keys expected", "[s
                         Contains(" bulk ") && Contains(" initial_overlap "));
 }
 
+TEST_CASE("a misspelt table is named before what its absence breaks", "[scene_file]") {
+  // [[xmaterials]] once failed as "no material named ...", hiding the
+  // misspelling, which the unknown-key check finds only at the end
+  std::string text = kBase;
+  for (std::string::size_type at = 0; (at = text.find("[[materials]]", at)) != std::string::npos;
+       at += 14)
+    text.replace(at, 13, "[[xmaterials]]");
+  const std::string e = error_of(text);
+  CHECK_THAT(e, Contains("bad.toml:") && Contains("xmaterials: unknown table") &&
+                    Contains(" materials ") && Contains("reading on, the scene failed with"));
+  // a scene that reads is never refused by the list of tables
+  CHECK(error_of(kBase) == "no error");
+}
+
 TEST_CASE("a wrong type is refused with file, line and key", "[scene_file]") {
   const std::string e = error_of(kBase + "[neighbours]\nskin = \"small\"\n");
   CHECK_THAT(e, Contains(second_line_after_base()));

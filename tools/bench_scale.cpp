@@ -264,13 +264,13 @@ void add_bench_scale_command(CLI::App& bench) {
   cmd->add_option("--repeats", o->repeats, "Timings a case (the median is printed)")
       ->check(kRepeatCount)->capture_default_str();
   cmd->add_option("--cohesion", o->cohesion, "k (|mg|) of the cohesive case and of the beds")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_range(1e-6, 1e6))
       ->capture_default_str();
   cmd->add_option("--cases", o->cases, "both, cohesive (the --cohesion case) or dry (cohesion off)")
       ->check(CLI::IsMember({"both", "cohesive", "dry"}))
       ->capture_default_str();
   cmd->add_option("--bed-threads", o->bed_threads, "Threads that relax a bed that is made")
-      ->capture_default_str();
+      ->check(kTimedThreads)->capture_default_str();
   cmd->add_option("--plot", o->plot, "PNG of ns per particle-step against N (default BEDS/scale.png)");
   cmd->callback([o]() { run_scale_bench(*o); });
 

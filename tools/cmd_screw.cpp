@@ -45,13 +45,13 @@ void add_generate(CLI::App& screw) {
       ->capture_default_str();
   cmd->add_option("--radial-divisions", res->radial_divisions,
                   "Blade face divisions from shaft to tip")
-      ->capture_default_str();
+      ->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--thickness-divisions", res->thickness_divisions,
                   "Divisions across the blade thickness")
-      ->capture_default_str();
+      ->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--shaft-spacing", res->shaft_spacing,
                   "Longest shaft edge along the axis (m; 0: none)")
-      ->capture_default_str();
+      ->check(finite_range(0.0, 1.0))->capture_default_str();
   auto feeder_scene = std::make_shared<std::string>();
   auto shells = std::make_shared<bool>(false);
   cmd->add_option("--feeder", *feeder_scene,

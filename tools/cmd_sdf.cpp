@@ -47,6 +47,15 @@ double parse_length(const std::string& text, const char* option) {
   return v * scale;
 }
 
+// a length that must be above zero (a reach), or at least zero (a margin)
+double parse_length_above(const std::string& text, const char* option, bool zero_allowed) {
+  const double v = parse_length(text, option);
+  if (v > 0 || (zero_allowed && v == 0)) return v;
+  throw CLI::ValidationError(option, std::string("expected a length ") +
+                                         (zero_allowed ? "of 0 or more" : "above 0") + ", got '" +
+                                         text + "'");
+}
+
 // where the mesh comes from, and the options both commands share
 struct Source {
   std::string spec;           // design name, design file or mesh file
@@ -109,7 +118,7 @@ LevelSetSettings settings_of(const Source& s) {
   ls.voxel_size = parse_length(s.voxel, "--voxel");
   if (!(ls.voxel_size > 0))
     throw CLI::ValidationError("--voxel", "expected a positive length, got '" + s.voxel + "'");
-  const double reach = parse_length(s.reach, "--reach");
+  const double reach = parse_length_above(s.reach, "--reach", false);
   ls.exterior_band = 1.1 * reach + 3 * ls.voxel_size;
   ls.interior_band = 1e-3;
   if (!s.band.empty()) {
@@ -147,10 +156,10 @@ void add_source_options(CLI::App& cmd, Source& s) {
       ->check(CLI::IsMember({"x", "y", "z"}))
       ->capture_default_str();
   cmd.add_option("--facets-per-turn", s.facets_per_turn, "Design mesh: angular samples per turn")
-      ->capture_default_str();
+      ->check(CLI::Range(8, 100000))->capture_default_str();
   cmd.add_option("--radial-divisions", s.radial_divisions,
                  "Design mesh: divisions of the blade faces from shaft to tip")
-      ->capture_default_str();
+      ->check(CLI::Range(1, 1000))->capture_default_str();
   cmd.add_flag("--whole", s.whole,
                "Design: the whole screw (shaft and blade) instead of the blade that scenes use "
                "beside an exact shaft");
@@ -225,8 +234,8 @@ void add_check(CLI::App& sdf) {
   cmd->callback([s, c]() {
     const LevelSetSettings settings = settings_of(*s);
     SdfCheckOptions o = c->check;
-    o.reach = parse_length(s->reach, "--reach");
-    const double margin = parse_length(c->margin, "--margin");
+    o.reach = parse_length_above(s->reach, "--reach", false);
+    const double margin = parse_length_above(c->margin, "--margin", true);
     if (!c->inner.empty()) o.inner = -std::abs(parse_length(c->inner, "--inner"));
     const Loaded l = load_source(*s);
     std::printf("screwdem sdf check: %s, %zu triangles\n", l.what.c_str(), l.mesh.size());

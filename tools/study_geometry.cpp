@@ -144,14 +144,15 @@ void add_study_geometry_commands(CLI::App& study) {
                                    "Blade level set per voxel: distance, normal and force errors "
                                    "against build time, memory, ns per query");
   cmd->add_option("design", v->design, "Design (built-in name or file)")->capture_default_str();
-  cmd->add_option("--voxels", v->voxels_mm, "Voxel sizes, mm")->capture_default_str();
+  cmd->add_option("--voxels", v->voxels_mm, "Voxel sizes, mm")
+      ->check(finite_range(1e-3, 100.0))->capture_default_str();
   cmd->add_option("--facets-per-turn", v->facets_per_turn, "Blade mesh resolution")
       ->capture_default_str();
   cmd->add_option("--points", v->points, "Sample points per region")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
   cmd->add_option("--overlaps", v->overlaps_um, "Overlaps at which the force error is stated, um")
-      ->capture_default_str();
+      ->check(finite_range(1e-3, 1e4))->capture_default_str();
   cmd->add_option("--out", v->out, "Folder for the CSV table and the plot")->capture_default_str();
   cmd->callback([v]() { run_voxel_study(*v); });
 

@@ -111,10 +111,12 @@ void add_study_skin_command(CLI::App& study) {
   auto o = std::make_shared<SkinStudy>();
   auto* cmd = study.add_subcommand(
       "skin", "Neighbour skin: rebuilds and wall time, with the result unchanged");
-  cmd->add_option("--skins", o->skins_mm, "Skins, mm")->capture_default_str();
+  cmd->add_option("--skins", o->skins_mm, "Skins, mm")
+      ->check(finite_range(1e-3, 100.0))->capture_default_str();
   cmd->add_option("--particles", o->particles, "Particles")
       ->check(kParticleCount)->capture_default_str();
-  cmd->add_option("--time", o->time, "Simulated time, s")->capture_default_str();
+  cmd->add_option("--time", o->time, "Simulated time, s")
+      ->check(finite_range(1e-6, 10.0))->capture_default_str();
   cmd->add_option("--threads", o->threads, "Threads")->check(kTimedThreads)->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the CSV table and the plot")->capture_default_str();
   cmd->callback([o]() { run_skin_study(*o); });

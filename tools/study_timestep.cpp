@@ -156,10 +156,11 @@ void add_study_timestep_command(CLI::App& study) {
                                    "Time step as a fraction of the Rayleigh step: collision and "
                                    "energy errors against wall time");
   cmd->add_option("--fractions", o->fractions, "Fractions of the Rayleigh step")
-      ->capture_default_str();
+      ->check(finite_range(1e-3, 2.0))->capture_default_str();
   cmd->add_option("--box-particles", o->box_particles, "Particles in the closed box")
-      ->capture_default_str();
-  cmd->add_option("--box-time", o->box_time, "Simulated time in the box, s")->capture_default_str();
+      ->check(kParticleCount)->capture_default_str();
+  cmd->add_option("--box-time", o->box_time, "Simulated time in the box, s")
+      ->check(finite_range(1e-6, 10.0))->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the CSV table and the plot")->capture_default_str();
   cmd->callback([o]() { run_timestep_study(*o); });
 }

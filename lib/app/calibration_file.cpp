@@ -1,10 +1,12 @@
 #include "app/calibration_file.h"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/text_file.h"
+#include "core/vec3_text.h"
 #include "io/toml_reader.h"
 
 namespace screwdem {
@@ -59,6 +61,12 @@ void read_targets(TomlTable& root, CalibrationSpec& spec) {
     f.unit = t.text("unit", "-");
     f.value = t.number("value");
     f.uncertainty = t.number("uncertainty", Range::positive());
+    // a residual divides by it: a target known to better than a part in a
+    // million is beyond what a DEM probe resolves, and 1e-300 made chi^2
+    // overflow to a null
+    if (f.uncertainty < 1e-6 * std::abs(f.value) || f.uncertainty < 1e-100)
+      t.fail("uncertainty", "expected at least 1e-6 of |value| (" + number_text(f.value) +
+                                ") and 1e-100, got " + number_text(f.uncertainty));
     t.finish();
     spec.targets.push_back(std::move(f));
   }
@@ -79,6 +87,11 @@ void read_parameters(TomlTable& root, CalibrationSpec& spec) {
     if (!(p.low < p.high)) t.fail("max", "expected max above min");
     p.start = t.number("start", Range::between(p.low, p.high));
     p.step = t.number("step", 0.0, Range::between(0.0, 0.5 * (p.high - p.low)));
+    // a difference quotient over a step lost in the rounding of the probes
+    // called every parameter "not identifiable"
+    if (p.step > 0 && p.step < 1e-6 * (p.high - p.low))
+      t.fail("step", "expected 0 (the default step) or at least 1e-6 of max - min (" +
+                         number_text(p.high - p.low) + "), got " + number_text(p.step));
     t.finish();
     spec.parameters.push_back(std::move(p));
   }

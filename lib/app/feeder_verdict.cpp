@@ -139,6 +139,14 @@ std::optional<FeederJudgement> judge_run_folder(const std::string& folder,
   if (!setup.feeder.present) throw Error(scene + ": judging a run needs a [feeder] scene");
   if (!scene_file.empty()) warn_unless_scene_of_run(setup, scene, h5.string());
   const RunRecord record(h5.string());
+  // a record copied in from another run: the two files count the
+  // discharges of one run each
+  const double discharged = summary->number("discharged");
+  if (discharged >= 0 && static_cast<double>(record.discharge_times().size()) != discharged)
+    throw Error(h5.string() + ": records " + std::to_string(record.discharge_times().size()) +
+                " discharged particles where summary.json counts " +
+                std::to_string(static_cast<long long>(discharged)) +
+                ": the HDF5 file is not this run's");
   FeederJudgement j = judge_feeder_run(setup, record, summary->number("run_start_s"),
                                        summary->number("simulated_time_s"), folder, title);
   write_file_atomically((dir / "judgement.json").string(), judgement_json(j));

@@ -10,4 +10,11 @@ std::string point_text(const Vec3& v) {
   return s.str();
 }
 
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
 }  // namespace screwdem

@@ -21,6 +21,12 @@ struct Measurements::VelocityGrid {
   std::size_t samples = 0;
 };
 
+double velocity_cell_count(const Aabb& domain, double cell) {
+  double count = 1;
+  for (int k = 0; k < 3; ++k) count *= std::max(1.0, std::ceil(domain.size()[k] / cell));
+  return count;
+}
+
 ScrewContext screw_context(const Feeder& feeder) {
   ScrewContext c;
   if (!feeder.present) return c;
@@ -73,20 +79,17 @@ Measurements::Measurements(const Scene& scene, const MeasureSpec& spec, ScrewCon
     velocity_ = std::make_unique<VelocityGrid>();
     velocity_->origin = scene.domain.lo;
     velocity_->cell = spec_.velocity_field.cell;
-    // the counts in doubles: a cell of 1e-7 m makes each axis's count
-    // overflow an int, and their product wrapped to a size that passed
-    double along[3], count = 1;
-    for (int k = 0; k < 3; ++k) {
-      along[k] = std::max(1.0, std::ceil(scene.domain.size()[k] / velocity_->cell));
-      count *= along[k];
-    }
-    if (count > 5e7) {
+    // the scene reader refused a grid past the limit, at its key
+    const double count = velocity_cell_count(scene.domain, velocity_->cell);
+    if (count > kMaxVelocityCells) {
       std::ostringstream why;
       why << "measure.velocity_field.cell = " << velocity_->cell << " m makes " << count
-          << " cells over the domain, more than 5e7; enlarge cell";
+          << " cells over the domain, more than " << kMaxVelocityCells << "; enlarge cell";
       throw Error(why.str());
     }
-    for (int k = 0; k < 3; ++k) velocity_->dims[k] = static_cast<int>(along[k]);
+    for (int k = 0; k < 3; ++k)
+      velocity_->dims[k] =
+          static_cast<int>(std::max(1.0, std::ceil(scene.domain.size()[k] / velocity_->cell)));
     const std::size_t cells = static_cast<std::size_t>(velocity_->dims.prod());
     velocity_->sum.assign(cells, Vec3::Zero());
     velocity_->count.assign(cells, 0.0);

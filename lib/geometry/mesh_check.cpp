@@ -17,13 +17,6 @@
 namespace screwdem {
 namespace {
 
-std::string number_text(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
-
 // "1 boundary edge" / "12 boundary edges"
 std::string count_text(std::size_t n, const std::string& one, const std::string& many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);

@@ -1,5 +1,7 @@
 #include "io/measure_reader.h"
 
+#include <cstdio>
+
 #include "core/error.h"
 
 namespace screwdem {
@@ -56,6 +58,23 @@ MeasureSpec read_measure_spec(TomlTable& t) {
     v.finish();
   }
   t.finish();
+  return m;
+}
+
+MeasureSpec read_measure_spec(TomlTable& t, const ScrewExtent& screw) {
+  MeasureSpec m = read_measure_spec(t);
+  if (!screw.present) return m;
+  for (std::size_t k = 0; k < m.blade_tips.size(); ++k) {
+    const double x = m.blade_tips[k];
+    if (x >= screw.lo && x <= screw.hi) continue;
+    // past an end the nearest crossing is the end's, which would be
+    // reported as the tip there
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "entry %zu, x = %g m, lies past the screw, which spans x = %g to %g m",
+                  k + 1, x, screw.lo, screw.hi);
+    t.fail("blade_tips", why);
+  }
   return m;
 }
 

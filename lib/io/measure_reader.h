@@ -10,4 +10,15 @@ namespace screwdem {
 /// and custom boxes, drive torque, blade tips, force network, velocity field.
 MeasureSpec read_measure_spec(TomlTable& table);
 
+/// The screw's extent along its axis (m), for the checks of [measure]
+/// against it; none where a scene has no screw.
+struct ScrewExtent {
+  bool present = false;
+  double lo = 0, hi = 0;
+};
+
+/// Read [measure] as read_measure_spec, and refuse what the scene's screw
+/// cannot give: blade tips measured past either end of the screw.
+MeasureSpec read_measure_spec(TomlTable& table, const ScrewExtent& screw);
+
 }  // namespace screwdem

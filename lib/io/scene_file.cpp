@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "dem/contact_law.h"
 #include "geometry/mesh_check.h"
 #include "feeder/feeder.h"
+#include "feeder/measurements.h"
 #include "io/bulk_reader.h"
 #include "io/feeder_reader.h"
 #include "io/measure_reader.h"
@@ -329,12 +331,36 @@ void read_output(TomlTable& root, Scene& s) {
   out.finish();
 }
 
+// The tables a scene file may have at its top level. Only the message of a
+// scene that already failed uses it (see read_setup), so a table missing
+// here can never refuse a valid scene.
+constexpr std::string_view kSceneTables[] = {
+    "bulk",  "contact",  "domain",     "effects",        "feeder",    "fill",     "gravity",
+    "initial_overlap", "materials", "measure", "neighbours", "outlets", "output",
+    "particle_types", "particles", "run", "scene", "settle", "time_step", "walls"};
+
+// A velocity field too fine for the domain => refused at its cell's line,
+// before a run makes its output folder (the domain is known only now:
+// a feeder sets it)
+void check_velocity_field(TomlTable& root, const SceneSetup& setup) {
+  const double cell = setup.measure.velocity_field.cell;
+  if (!setup.measure.velocity_field.enabled) return;
+  const double count = velocity_cell_count(setup.scene.domain, cell);
+  if (count <= kMaxVelocityCells) return;
+  const Vec3 size = setup.scene.domain.size();
+  char why[320];
+  std::snprintf(why, sizeof why,
+                "%g m makes %g cells over the domain (%g x %g x %g m), more than %g; "
+                "expected a larger cell",
+                cell, count, size.x(), size.y(), size.z(), kMaxVelocityCells);
+  root.table("measure").table("velocity_field").fail("cell", why);
+}
+
 // The scene file's tables in order, each by its stage; the feeder after the
 // walls, so that its bodies follow theirs.
-SceneSetup read_setup(toml::table& root_table, const std::string& file) {
+SceneSetup read_tables(TomlTable& root, const std::string& file) {
   SceneSetup setup;
   Scene& s = setup.scene;
-  TomlTable root(root_table, file, "");
   const std::string folder = std::filesystem::path(file).parent_path().string();
 
   read_identity(root, s);
@@ -359,7 +385,10 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
   read_time_and_phases(root, s);
   if (root.has("measure")) {
     TomlTable measure = root.table("measure");
-    setup.measure = read_measure_spec(measure);
+    ScrewExtent screw;
+    if (setup.feeder.present)
+      screw = {true, setup.feeder.design.start, setup.feeder.design.end()};
+    setup.measure = read_measure_spec(measure, screw);
   }
   if (root.has("bulk")) {
     TomlTable bulk = root.table("bulk");
@@ -383,7 +412,29 @@ SceneSetup read_setup(toml::table& root_table, const std::string& file) {
     throw Error(file + ": " + e.what());
   }
   check_output_intervals(root, s);
+  check_velocity_field(root, setup);
   return setup;
+}
+
+// read_tables, with a misspelt table named first: a reader that fails for
+// want of a table ([[xmaterials]]: "no material named ...") would
+// otherwise hide the misspelling, which root.finish() finds only at the end.
+SceneSetup read_setup(toml::table& root_table, const std::string& file) {
+  TomlTable root(root_table, file, "");
+  try {
+    return read_tables(root, file);
+  } catch (const Error& e) {
+    for (auto&& [key, value] : root_table) {
+      const std::string_view k = key.str();
+      if (std::find(std::begin(kSceneTables), std::end(kSceneTables), k) != std::end(kSceneTables))
+        continue;
+      std::string known;
+      for (std::string_view t : kSceneTables) known += " " + std::string(t);
+      root.fail(k, "unknown table or key at the top level; expected one of:" + known +
+                       " (reading on, the scene failed with: " + e.what() + ")");
+    }
+    throw;
+  }
 }
 
 }  // namespace
