@@ -198,6 +198,7 @@ TEST_CASE("option values out of range are refused with status 2 before anything 
       {{"sweep", "missing.toml", "--jobs", "-1"}, "--jobs"},
       {{"range", "A", "--duration", "0"}, "--duration: expected a number above 0, got 0"},
       {{"range", "A", "--rpm", "-600"}, "--rpm"},
+      {{"range", "A", "--rpm", "1e6"}, "--rpm: expected a number in [1e-06, 100000]"},
       {{"export", "liggghts", "--duration", "-5"}, "--duration"},
       {{"export", "liggghts", "--wall-thickness", "-1"}, "--wall-thickness"},
       {{"export", "housing", "--facets-per-turn", "100000000"}, "--facets-per-turn"},

@@ -101,7 +101,8 @@ void add_range_command(CLI::App& app) {
   auto a = std::make_shared<RangeArgs>();
   cmd->add_option("screw", a->spec.screw,
                   "A built-in design (A, B, C, D), a design .toml or a mesh file (default A)");
-  cmd->add_option("--rpm", a->spec.rpm, "Screw speed, rev/min (default 600)")->check(kAboveZero);
+  cmd->add_option("--rpm", a->spec.rpm, "Screw speed, rev/min (default 600)")
+      ->check(finite_range(1e-6, 1e5));  // feeder.rpm's range, above 0
   cmd->add_option("--base", a->spec.base,
                   "Base feeder scene (default: builtin, the reduced feeder)");
   cmd->add_option("--low", a->spec.search.low, "Least cohesion probed, |mg| (default 0)")
