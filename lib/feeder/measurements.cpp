@@ -21,10 +21,8 @@ struct Measurements::VelocityGrid {
   std::size_t samples = 0;
 };
 
-double velocity_cell_count(const Aabb& domain, double cell) {
-  double count = 1;
-  for (int k = 0; k < 3; ++k) count *= std::max(1.0, std::ceil(domain.size()[k] / cell));
-  return count;
+Vec3 velocity_cells_along(const Aabb& domain, double cell) {
+  return (domain.size() / cell).array().ceil().max(1.0).matrix();
 }
 
 ScrewContext screw_context(const Feeder& feeder) {
@@ -80,16 +78,15 @@ Measurements::Measurements(const Scene& scene, const MeasureSpec& spec, ScrewCon
     velocity_->origin = scene.domain.lo;
     velocity_->cell = spec_.velocity_field.cell;
     // the scene reader refused a grid past the limit, at its key
-    const double count = velocity_cell_count(scene.domain, velocity_->cell);
+    const Vec3 along = velocity_cells_along(scene.domain, velocity_->cell);
+    const double count = along.prod();
     if (count > kMaxVelocityCells) {
       std::ostringstream why;
       why << "measure.velocity_field.cell = " << velocity_->cell << " m makes " << count
           << " cells over the domain, more than " << kMaxVelocityCells << "; enlarge cell";
       throw Error(why.str());
     }
-    for (int k = 0; k < 3; ++k)
-      velocity_->dims[k] =
-          static_cast<int>(std::max(1.0, std::ceil(scene.domain.size()[k] / velocity_->cell)));
+    for (int k = 0; k < 3; ++k) velocity_->dims[k] = static_cast<int>(along[k]);
     const std::size_t cells = static_cast<std::size_t>(velocity_->dims.prod());
     velocity_->sum.assign(cells, Vec3::Zero());
     velocity_->count.assign(cells, 0.0);

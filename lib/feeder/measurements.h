@@ -30,10 +30,10 @@ struct ScrewContext {
   double bin_length = 0, casing_radius = 0;
 };
 
-/// The cells of a velocity field of cubic cells of `cell` m over `domain`,
-/// counted in doubles (a cell of 1e-7 m makes an axis's count overflow an
-/// int); the grid's limit is kMaxVelocityCells.
-double velocity_cell_count(const Aabb& domain, double cell);
+/// The cells along x, y and z of a velocity field of cubic cells of `cell`
+/// m over `domain`, in doubles (a cell of 1e-7 m makes an axis's count
+/// overflow an int); their product may be at most kMaxVelocityCells.
+Vec3 velocity_cells_along(const Aabb& domain, double cell);
 inline constexpr double kMaxVelocityCells = 5e7;
 
 /// The screw of a built feeder (none when it is not present).

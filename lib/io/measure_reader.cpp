@@ -6,7 +6,7 @@
 
 namespace screwdem {
 
-MeasureSpec read_measure_spec(TomlTable& t) {
+MeasureSpec read_measure_spec(TomlTable& t, const ScrewExtent& screw) {
   MeasureSpec m;
   m.flowrate_window = t.number("flowrate_window", m.flowrate_window, Range::positive());
   m.steady_after = t.number("steady_after", m.steady_after, Range::non_negative());
@@ -40,6 +40,17 @@ MeasureSpec read_measure_spec(TomlTable& t) {
     m.boxes.push_back(box);
   }
   if (t.has("blade_tips")) m.blade_tips = t.numbers("blade_tips");
+  for (std::size_t k = 0; screw.present && k < m.blade_tips.size(); ++k) {
+    const double x = m.blade_tips[k];
+    if (x >= screw.lo && x <= screw.hi) continue;
+    // past an end the nearest crossing is the end's, which would be
+    // reported as the tip there
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "entry %zu, x = %g m, lies past the screw, which spans x = %g to %g m",
+                  k + 1, x, screw.lo, screw.hi);
+    t.fail("blade_tips", why);
+  }
   if (t.has("force_network")) {
     TomlTable f = t.table("force_network");
     m.force_network.enabled = true;
@@ -58,23 +69,6 @@ MeasureSpec read_measure_spec(TomlTable& t) {
     v.finish();
   }
   t.finish();
-  return m;
-}
-
-MeasureSpec read_measure_spec(TomlTable& t, const ScrewExtent& screw) {
-  MeasureSpec m = read_measure_spec(t);
-  if (!screw.present) return m;
-  for (std::size_t k = 0; k < m.blade_tips.size(); ++k) {
-    const double x = m.blade_tips[k];
-    if (x >= screw.lo && x <= screw.hi) continue;
-    // past an end the nearest crossing is the end's, which would be
-    // reported as the tip there
-    char why[256];
-    std::snprintf(why, sizeof why,
-                  "entry %zu, x = %g m, lies past the screw, which spans x = %g to %g m",
-                  k + 1, x, screw.lo, screw.hi);
-    t.fail("blade_tips", why);
-  }
   return m;
 }
 

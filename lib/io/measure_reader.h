@@ -6,10 +6,6 @@
 
 namespace screwdem {
 
-/// Read [measure]: flowrate windows and regime times, study boxes by name
-/// and custom boxes, drive torque, blade tips, force network, velocity field.
-MeasureSpec read_measure_spec(TomlTable& table);
-
 /// The screw's extent along its axis (m), for the checks of [measure]
 /// against it; none where a scene has no screw.
 struct ScrewExtent {
@@ -17,8 +13,9 @@ struct ScrewExtent {
   double lo = 0, hi = 0;
 };
 
-/// Read [measure] as read_measure_spec, and refuse what the scene's screw
-/// cannot give: blade tips measured past either end of the screw.
+/// Read [measure]: flowrate windows and regime times, study boxes by name
+/// and custom boxes, drive torque, blade tips, force network, velocity
+/// field; blade tips past either end of the scene's screw are refused.
 MeasureSpec read_measure_spec(TomlTable& table, const ScrewExtent& screw);
 
 }  // namespace screwdem

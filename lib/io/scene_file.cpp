@@ -343,9 +343,9 @@ constexpr std::string_view kSceneTables[] = {
 // before a run makes its output folder (the domain is known only now:
 // a feeder sets it)
 void check_velocity_field(TomlTable& root, const SceneSetup& setup) {
-  const double cell = setup.measure.velocity_field.cell;
   if (!setup.measure.velocity_field.enabled) return;
-  const double count = velocity_cell_count(setup.scene.domain, cell);
+  const double cell = setup.measure.velocity_field.cell;
+  const double count = velocity_cells_along(setup.scene.domain, cell).prod();
   if (count <= kMaxVelocityCells) return;
   const Vec3 size = setup.scene.domain.size();
   char why[320];
