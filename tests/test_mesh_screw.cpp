@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include <unistd.h>
+
 #include "dem/simulation.h"
 #include "feeder/feeder_walls.h"
 #include "feeder/flowrate.h"
@@ -65,9 +67,14 @@ TriangleMesh fitted(const std::string& design, bool shells, int facets_per_turn 
   return merge_shells({blade.mesh, shaft});
 }
 
+// written whole, then renamed into place: ctest runs several of these
+// cases at once, and they write the same files (a-shells.stl); written in
+// place, a case once read another's half-written file
 std::string written(const TriangleMesh& mesh, const std::string& name) {
   const fs::path p = folder() / name;
-  write_mesh(mesh, p.string(), MeshFormat::stl_binary);
+  const fs::path part = folder() / (name + "." + std::to_string(getpid()) + ".part.stl");
+  write_mesh(mesh, part.string(), MeshFormat::stl_binary);
+  fs::rename(part, p);
   return p.string();
 }
 
